@@ -1,0 +1,44 @@
+# ropewrap — top-level entry points. Every target installs missing Debian packages first
+# (scripts/install-deps.sh is idempotent and quick when nothing is missing), configures the
+# CMake build in build/ and builds with ccache; binaries land in build/bin/.
+#
+#   make demo    one simulated wrapping run and its HTML page (out/demo/index.html)
+#   make test    build and run every test (CTest)
+#   make bench   build and run the Google Benchmark binary (JSON in out/bench/)
+#   make sweep   the physics acceptance sweep; rewrites its table in docs/simulation.md
+
+BUILD ?= build
+JOBS ?= 2
+CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
+
+.PHONY: all deps configure build test demo bench sweep clean
+
+all: build
+
+deps:
+	@bash scripts/install-deps.sh
+
+configure: deps
+	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > /dev/null
+
+build: configure
+	@cmake --build $(BUILD) -j$(JOBS)
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
+
+demo: build
+	$(BUILD)/bin/ropewrap sim-wrap --scenario scenarios/paper/rod1_rope1.yaml \
+	  --advance-mm 20 --radius-mm 21 --lprime-mm 60 --out out/demo
+	@echo "demo: open out/demo/index.html (frames in out/demo/before, out/demo/after; truth in out/demo/truth.json)"
+
+bench: build
+	@mkdir -p out/bench
+	$(BUILD)/bin/ropewrap-bench --benchmark_format=console \
+	  --benchmark_out=out/bench/$$(hostname).json --benchmark_out_format=json
+
+sweep: build
+	$(BUILD)/bin/ropewrap sim-sweep --out out/sweep --doc docs/simulation.md
+
+clean:
+	rm -rf $(BUILD) out
