@@ -1,0 +1,19 @@
+// ropewrap: the one command-line tool (DESIGN §1). Subcommands register themselves from the
+// files beside this one; `ropewrap --help` lists them.
+
+#include <CLI/CLI.hpp>
+
+#include "sim_commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"ropewrap: robotic rope wrapping by perception-motion synergy"};
+  app.require_subcommand(1);
+  int exit_code = 0;
+  ropewrap::app::add_sim_commands(app, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  return exit_code;
+}

@@ -1,0 +1,101 @@
+#include "sim/detail/urdf_scene.hpp"
+
+#include <urdf_model/model.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <deque>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace ropewrap::sim::detail {
+namespace {
+
+Pose to_pose(const urdf::Pose& p) {
+  double qx, qy, qz, qw;
+  p.rotation.getQuaternion(qx, qy, qz, qw);
+  Pose T = Pose::Identity();
+  T.linear() = Eigen::Quaterniond(qw, qx, qy, qz).normalized().toRotationMatrix();
+  T.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
+  return T;
+}
+
+}  // namespace
+
+Result<UrdfScene> UrdfScene::load(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) {
+    return make_error(ErrorCode::kFileNotFound, "robot model '" + path + "' does not exist");
+  }
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text.str());
+  if (!model) return make_error(ErrorCode::kParseError, "robot model '" + path + "' is not valid URDF");
+  UrdfScene scene;
+  scene.root_ = model->getRoot()->name;
+  // breadth-first so that a joint's parent link is posed before its child
+  std::deque<urdf::LinkConstSharedPtr> queue{model->getRoot()};
+  while (!queue.empty()) {
+    const urdf::LinkConstSharedPtr link = queue.front();
+    queue.pop_front();
+    UrdfLink out{link->name, {}};
+    for (const auto& c : link->collision_array) {
+      if (!c || !c->geometry) continue;
+      UrdfPrimitive prim;
+      prim.T_link_geom = to_pose(c->origin);
+      if (c->geometry->type == urdf::Geometry::BOX) {
+        const auto& b = static_cast<const urdf::Box&>(*c->geometry);
+        prim.shape = UrdfPrimitive::Shape::kBox;
+        prim.size = Eigen::Vector3d(b.dim.x, b.dim.y, b.dim.z);
+      } else if (c->geometry->type == urdf::Geometry::CYLINDER) {
+        const auto& cy = static_cast<const urdf::Cylinder&>(*c->geometry);
+        prim.shape = UrdfPrimitive::Shape::kCylinder;
+        prim.size = Eigen::Vector3d(cy.radius, cy.length, 0);
+      } else if (c->geometry->type == urdf::Geometry::SPHERE) {
+        prim.shape = UrdfPrimitive::Shape::kSphere;
+        prim.size = Eigen::Vector3d(static_cast<const urdf::Sphere&>(*c->geometry).radius, 0, 0);
+      } else {
+        continue;  // meshes are not drawn; the project's URDF uses primitives only
+      }
+      out.primitives.push_back(prim);
+    }
+    if (!out.primitives.empty()) scene.links_.push_back(out);
+    for (const auto& j : link->child_joints) {
+      Joint joint;
+      joint.name = j->name;
+      joint.parent = link->name;
+      joint.child = j->child_link_name;
+      joint.T_parent_joint = to_pose(j->parent_to_joint_origin_transform);
+      joint.axis = Eigen::Vector3d(j->axis.x, j->axis.y, j->axis.z);
+      joint.type = j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::CONTINUOUS
+                       ? Joint::Type::kRevolute
+                       : (j->type == urdf::Joint::PRISMATIC ? Joint::Type::kPrismatic : Joint::Type::kFixed);
+      scene.joints_.push_back(joint);
+    }
+    for (const auto& child : link->child_links) queue.push_back(child);
+  }
+  return scene;
+}
+
+std::map<std::string, Pose> UrdfScene::link_poses(const std::map<std::string, double>& q) const {
+  std::map<std::string, Pose> poses{{root_, Pose::Identity()}};
+  for (const Joint& j : joints_) {
+    Pose motion = Pose::Identity();
+    const auto it = q.find(j.name);
+    const double v = it == q.end() ? 0.0 : it->second;
+    if (j.type == Joint::Type::kRevolute) motion.linear() = Eigen::AngleAxisd(v, j.axis).toRotationMatrix();
+    if (j.type == Joint::Type::kPrismatic) motion.translation() = v * j.axis;
+    poses[j.child] = poses.at(j.parent) * j.T_parent_joint * motion;
+  }
+  return poses;
+}
+
+std::vector<std::string> UrdfScene::joint_names() const {
+  std::vector<std::string> names;
+  for (const Joint& j : joints_) {
+    if (j.type != Joint::Type::kFixed) names.push_back(j.name);
+  }
+  return names;
+}
+
+}  // namespace ropewrap::sim::detail

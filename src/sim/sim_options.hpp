@@ -1,0 +1,27 @@
+#pragma once
+// Settings of the simulated world that are not part of a scenario: numerical model of the
+// rope, solver, gripper slot and rendering. Defaults are the ones docs/simulation.md argues
+// for (from notes/simulation-findings.md §9–§10 and this project's sweep). SI units.
+
+namespace ropewrap::sim {
+
+struct SimOptions {
+  double timestep_s{0.001};           //!< physics step [s]
+  double segment_length_m{0.0075};    //!< capsule length of the rope model [m]
+  int subchain_bodies{10};            //!< bodies per freejoint-rooted sub-chain
+  double damping_time_s{0.05};        //!< bending damping c = k τ [s]
+  double inertia_scale{10.0};         //!< rotational inertia inflation (statics unchanged)
+  double slot_squeeze{0.25};          //!< pad interference as a fraction of the rope radius
+  double slot_radial_play_m{0.004};   //!< radial play between the slot's closing capsules [m]
+  double pad_friction{1.0};           //!< gripper pad friction
+  double slot_length_m{0.030};        //!< length of the slot along the rope [m]
+  double pad_solref_s{0.004};         //!< contact time constant of the slot's pads [s]
+  double drag_coefficient{1.2};       //!< air drag C_d on the rope's normal velocity
+  double air_density{1.2};            //!< [kg/m³]
+  double fixed_below_rod_m{0.013};    //!< l_gp of the fixed section below the rod [m]
+  double axial_start_m{-0.02};        //!< rod-frame y where the rope first meets the rod [m]
+  bool render{true};                  //!< create the offscreen renderer (needed by capture())
+  double max_penetration_m{0.001};    //!< rope inside the rod beyond this is a simulation error
+};
+
+}  // namespace ropewrap::sim

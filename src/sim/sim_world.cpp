@@ -1,0 +1,362 @@
+#include "sim/sim_world.hpp"
+
+#include <mujoco/mujoco.h>
+#include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <mutex>
+#include <opencv2/aruco.hpp>
+#include <sstream>
+
+#include "core/data_paths.hpp"
+#include "core/units.hpp"
+#include "planning/spiral_path.hpp"
+#include "sim/detail/offscreen_renderer.hpp"
+#include "sim/detail/rope_layout.hpp"
+#include "sim/detail/rope_mechanics.hpp"
+#include "sim/detail/scene_xml.hpp"
+#include "sim/detail/urdf_scene.hpp"
+
+namespace ropewrap::sim {
+namespace {
+
+// The arms' parking pose (the paper author's robot_default_l and its mirror), chain order
+// joints 1, 2, 7, 3, 4, 5, 6: out of the rope's way, grippers low at the sides.
+std::map<std::string, double> home_joints() {
+  const char* names[] = {"1", "2", "7", "3", "4", "5", "6"};
+  const double left[] = {-1.4069, -2.0969, 0.7069, 0.2969, 0, 0, 0};
+  std::map<std::string, double> q;
+  for (int i = 0; i < 7; ++i) {
+    q[std::string("yumi_joint_") + names[i] + "_l"] = left[i];
+    q[std::string("yumi_joint_") + names[i] + "_r"] = (i == 0 || i == 2) ? -left[i] : left[i];
+  }
+  return q;
+}
+
+Result<detail::MarkerSpec> load_marker(const std::map<std::string, Pose>& link_poses) {
+  const auto path = data_path("robots/yumi/marker.yaml");
+  YAML::Node y;
+  try {
+    y = YAML::LoadFile(path.string());
+  } catch (const YAML::Exception& e) {
+    return make_error(ErrorCode::kFileNotFound, "marker description " + path.string() + ": " + e.what());
+  }
+  detail::MarkerSpec m;
+  try {
+    m.id = y["id"].as<int>();
+    m.size_m = mm_to_m(y["size_mm"].as<double>());
+    const std::string parent = y["parent_link"].as<std::string>();
+    const auto xyz = y["xyz_m"].as<std::vector<double>>();
+    const auto rpy = y["rpy_deg"].as<std::vector<double>>();
+    if (y["dictionary"].as<std::string>() != "DICT_4X4_50" || xyz.size() != 3 || rpy.size() != 3 ||
+        !link_poses.count(parent)) {
+      return make_error(ErrorCode::kParseError, path.string() +
+                                                    ": expected dictionary DICT_4X4_50, a parent_link of the robot, "
+                                                    "xyz_m and rpy_deg with 3 numbers each");
+    }
+    m.T_world_marker = link_poses.at(parent) *
+                       pose_from_xyz_rpy({xyz[0], xyz[1], xyz[2]}, Eigen::Vector3d(rpy[0], rpy[1], rpy[2]) * kPi / 180);
+  } catch (const YAML::Exception& e) {
+    return make_error(ErrorCode::kParseError, path.string() + ": " + e.what());
+  }
+  // one pixel per cell, border included, exactly as OpenCV prints the marker
+  cv::Mat bits;
+  cv::aruco::drawMarker(cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50), m.id, 6, bits, 1);
+  m.black.assign(6, std::vector<bool>(6, false));
+  for (int r = 0; r < 6; ++r) {
+    for (int c = 0; c < 6; ++c) m.black[r][c] = bits.at<uchar>(r, c) < 128;
+  }
+  return m;
+}
+
+thread_local std::string g_mujoco_warning;
+void record_warning(const char* msg) { g_mujoco_warning = msg; }
+
+}  // namespace
+
+struct SimWorld::Impl {
+  Scenario scenario;
+  SimOptions options;
+  mjModel* m{nullptr};
+  mjData* d{nullptr};
+  std::unique_ptr<detail::RopeMechanics> rope;
+  std::unique_ptr<detail::OffscreenRenderer> renderer;
+  detail::RopeLayout layout;
+  detail::MarkerSpec marker;
+  int camera_id{-1};
+  int gripper_mocap{-1};
+  std::vector<int> pad_geoms;
+  int fixed_index{0};
+  Eigen::Vector3d fixed_initial{0, 0, 0};
+
+  ~Impl() {
+    rope.reset();
+    renderer.reset();
+    if (d) mj_deleteData(d);
+    if (m) mj_deleteModel(m);
+  }
+};
+
+SimWorld::SimWorld(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+SimWorld::~SimWorld() = default;
+
+Result<std::unique_ptr<SimWorld>> SimWorld::create(const Scenario& scenario, const SimOptions& options,
+                                                   const InitialGrasp& grasp) {
+  auto impl = std::make_unique<Impl>();
+  impl->scenario = scenario;
+  impl->options = options;
+  const auto urdf_path = data_path("robots/yumi/yumi.urdf");
+  auto robot = detail::UrdfScene::load(urdf_path.string());
+  if (!robot) return robot.error();
+  const auto link_poses = robot->link_poses(home_joints());
+  auto marker = load_marker(link_poses);
+  if (!marker) return marker.error();
+  impl->marker = marker.value();
+
+  // rope layout: riding over the rod, with the active section straight through the grasp point
+  const RopeProperties& rp = scenario.rope.properties;
+  const double r = 0.5 * rp.diameter_m;
+  detail::RopeLayoutInput li;
+  li.T_world_rod = scenario.rod.T_world_rod();
+  li.rod_radius_m = scenario.rod.radius_m;
+  li.rope_radius_m = r;
+  li.rope_length_m = rp.length_m;
+  li.segment_length_m = options.segment_length_m;
+  li.prewraps = scenario.rope.prewraps;
+  li.fixed_below_rod_m = options.fixed_below_rod_m;
+  li.axial_start_m = options.axial_start_m;
+  planning::SpiralParams spiral;
+  spiral.radius_m = grasp.grasped ? grasp.radius_m : scenario.rod.radius_m + r;
+  spiral.lprime_m = grasp.lprime_m;
+  li.p_rod_grasp = Eigen::Vector3d(spiral.radius_m, 0, -spiral.rope_length_to_grasp_m());
+  impl->layout = detail::layout_rope(li);
+  spiral.axial_origin_m = impl->layout.axial_departure_m;
+
+  detail::SceneXmlInput xi;
+  xi.scenario = &impl->scenario;
+  xi.options = &impl->options;
+  xi.rope = &impl->layout;
+  xi.robot = &robot.value();
+  xi.robot_link_poses = link_poses;
+  xi.marker = impl->marker;
+  const Pose T_wr = scenario.rod.T_world_rod();
+  xi.T_world_left_gripper = grasp.grasped ? T_wr * planning::spiral_pose_in_rod(spiral, 0.0)
+                                          : pose_from_xyz_rpy({0.30, 0.40, 0.25}, {0, 0, 0});
+  {
+    // right gripper clamps segment 0: x up along the rope, y (toward its base) = −rod axis
+    const auto& nodes = impl->layout.nodes;
+    const Eigen::Vector3d x = (nodes[1] - nodes[0]).normalized();
+    Eigen::Vector3d y = -scenario.rod.axis();
+    y = (y - y.dot(x) * x).normalized();
+    Pose T = Pose::Identity();
+    T.linear().col(0) = x;
+    T.linear().col(1) = y;
+    T.linear().col(2) = x.cross(y);
+    T.translation() = nodes[0] + 0.5 * options.segment_length_m * x;
+    xi.T_world_right_gripper = T;
+  }
+  const std::string xml = detail::scene_xml(xi);
+
+  std::unique_ptr<mjVFS> vfs(new mjVFS);
+  mj_defaultVFS(vfs.get());
+  mj_makeEmptyFileVFS(vfs.get(), "scene.xml", static_cast<int>(xml.size()));
+  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), "scene.xml")], xml.data(), xml.size());
+  char err[1000] = "";
+  {
+    static std::mutex compile_mutex;  // the XML compiler is not known to be thread-safe
+    std::lock_guard<std::mutex> lock(compile_mutex);
+    mju_user_warning = record_warning;
+    impl->m = mj_loadXML("scene.xml", vfs.get(), err, sizeof(err));
+  }
+  mj_deleteVFS(vfs.get());
+  if (!impl->m) return make_error(ErrorCode::kSimulationError, std::string("MuJoCo rejected the scene: ") + err);
+  impl->d = mj_makeData(impl->m);
+
+  // write the draped shape into qpos: freejoint roots get the segment pose, hinges their angles
+  const int n = static_cast<int>(impl->layout.frames.size());
+  for (int i = 0; i < n; ++i) {
+    if (i % options.subchain_bodies == 0) {
+      if (i == 0) continue;
+      const int j = mj_name2id(impl->m, mjOBJ_JOINT, ("rope_free" + std::to_string(i)).c_str());
+      mjtNum* q = impl->d->qpos + impl->m->jnt_qposadr[j];
+      const Eigen::Vector3d& p = impl->layout.nodes[i];
+      const Eigen::Quaterniond& o = impl->layout.frames[i];
+      q[0] = p.x(), q[1] = p.y(), q[2] = p.z(), q[3] = o.w(), q[4] = o.x(), q[5] = o.y(), q[6] = o.z();
+    } else {
+      for (int a = 0; a < 2; ++a) {
+        const int j = mj_name2id(impl->m, mjOBJ_JOINT, detail::rope_hinge_name(i, a == 0 ? 'y' : 'z').c_str());
+        impl->d->qpos[impl->m->jnt_qposadr[j]] = impl->layout.hinge[i][a];
+      }
+    }
+  }
+  detail::RopeMechanicsParams mp;
+  mp.segment_length_m = options.segment_length_m;
+  mp.rope_diameter_m = rp.diameter_m;
+  mp.bending_stiffness_Nm2 = rp.bending_stiffness_Nm2;
+  mp.yield_curvature_per_m = rp.yield_curvature_per_m;
+  mp.damping_time_s = options.damping_time_s;
+  mp.air_density = options.air_density;
+  mp.drag_coefficient = options.drag_coefficient;
+  impl->rope = std::make_unique<detail::RopeMechanics>(impl->m, n, options.subchain_bodies, mp);
+  mj_forward(impl->m, impl->d);
+
+  impl->camera_id = mj_name2id(impl->m, mjOBJ_CAMERA, "d415");
+  impl->gripper_mocap = impl->m->body_mocapid[mj_name2id(impl->m, mjOBJ_BODY, "gripper_l")];
+  for (const char* g : {"gripper_l_padp", "gripper_l_padn", "gripper_l_stopp", "gripper_l_stopn"}) {
+    impl->pad_geoms.push_back(mj_name2id(impl->m, mjOBJ_GEOM, g));
+  }
+  if (!grasp.grasped) {
+    for (int g : impl->pad_geoms) impl->m->geom_contype[g] = 0;
+  }
+  // the fixed section's reference point: the node nearest the back tangent point A
+  {
+    const Eigen::Vector3d a = T_wr * Eigen::Vector3d(-(scenario.rod.radius_m + r), options.axial_start_m, 0);
+    double best = 1e9;
+    for (int i = 0; i <= n; ++i) {
+      const double dist = (impl->layout.nodes[i] - a).norm();
+      if (dist < best) best = dist, impl->fixed_index = i;
+    }
+    impl->fixed_initial = impl->layout.nodes[impl->fixed_index];
+  }
+  if (options.render) {
+    auto renderer =
+        detail::OffscreenRenderer::create(impl->m, scenario.camera.intrinsics.width, scenario.camera.intrinsics.height);
+    if (!renderer) return renderer.error();
+    impl->renderer = std::move(renderer).value();
+  }
+  return std::unique_ptr<SimWorld>(new SimWorld(std::move(impl)));
+}
+
+const Scenario& SimWorld::scenario() const { return impl_->scenario; }
+const SimOptions& SimWorld::options() const { return impl_->options; }
+double SimWorld::time_s() const { return impl_->d->time; }
+int SimWorld::contact_count() const { return impl_->d->ncon; }
+double SimWorld::axial_departure_m() const { return impl_->layout.axial_departure_m; }
+
+RodGeometry SimWorld::rod() const {
+  return {impl_->scenario.rod.T_world_rod(), impl_->scenario.rod.radius_m, impl_->scenario.rod.length_m};
+}
+
+Status SimWorld::advance(double seconds, const std::function<void(double)>& command) {
+  Impl& s = *impl_;
+  const int steps = static_cast<int>(std::lround(seconds / s.m->opt.timestep));
+  const RodGeometry rod_geom = rod();
+  const Pose T_rod_world = rod_geom.T_world_rod.inverse();
+  const double r = 0.5 * s.scenario.rope.properties.diameter_m;
+  for (int k = 0; k < steps; ++k) {
+    if (command) command(s.d->time);
+    g_mujoco_warning.clear();
+    mj_step(s.m, s.d);
+    s.rope->update_plastic_set(s.m, s.d);
+    if (k % 20 != 19 && k != steps - 1) continue;
+    for (int w = 0; w < mjNWARNING; ++w) {
+      if (s.d->warning[w].number > 0 && w != mjWARN_INERTIA) {
+        std::ostringstream msg;
+        msg << "MuJoCo warning " << w << " at t = " << s.d->time << " s"
+            << (g_mujoco_warning.empty() ? "" : ": " + g_mujoco_warning);
+        return make_error(ErrorCode::kSimulationError, msg.str());
+      }
+    }
+    for (int i = 0; i < s.m->nq; ++i) {
+      if (!std::isfinite(s.d->qpos[i])) {
+        return make_error(ErrorCode::kSimulationError,
+                          "the state became NaN at t = " + std::to_string(s.d->time) + " s (rope exploded)");
+      }
+    }
+    for (const Eigen::Vector3d& p : s.rope->nodes(s.d)) {
+      const Eigen::Vector3d q = T_rod_world * p;
+      if (std::abs(q.y()) > 0.5 * rod_geom.length_m) continue;
+      const double depth = rod_geom.radius_m + r - std::hypot(q.x(), q.z());
+      if (depth > s.options.max_penetration_m) {
+        std::ostringstream msg;
+        msg.precision(3);
+        msg << "the rope is " << m_to_mm(depth) << " mm inside the rod at t = " << s.d->time
+            << " s, expected at most " << m_to_mm(s.options.max_penetration_m) << " mm (tunnelling)";
+        return make_error(ErrorCode::kSimulationError, msg.str());
+      }
+    }
+  }
+  return {};
+}
+
+void SimWorld::set_gripper_pose(const Pose& T) {
+  mjtNum* p = impl_->d->mocap_pos + 3 * impl_->gripper_mocap;
+  mjtNum* q = impl_->d->mocap_quat + 4 * impl_->gripper_mocap;
+  const Eigen::Quaterniond o(T.linear());
+  p[0] = T.translation().x(), p[1] = T.translation().y(), p[2] = T.translation().z();
+  q[0] = o.w(), q[1] = o.x(), q[2] = o.y(), q[3] = o.z();
+}
+
+Pose SimWorld::gripper_pose() const {
+  const mjtNum* p = impl_->d->mocap_pos + 3 * impl_->gripper_mocap;
+  const mjtNum* q = impl_->d->mocap_quat + 4 * impl_->gripper_mocap;
+  Pose T = Pose::Identity();
+  T.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
+  T.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
+  return T;
+}
+
+void SimWorld::set_gripper_closed(bool closed) {
+  for (int g : impl_->pad_geoms) impl_->m->geom_contype[g] = closed ? 4 : 0;
+}
+
+double SimWorld::rope_distance_to_gripper() const {
+  const Eigen::Vector3d g = gripper_pose().translation();
+  const auto nodes = rope_centreline();
+  double best = 1e9;
+  for (std::size_t i = 0; i + 1 < nodes.size(); ++i) {
+    const Eigen::Vector3d a = nodes[i], ab = nodes[i + 1] - nodes[i];
+    const double t = std::clamp((g - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+    best = std::min(best, (a + t * ab - g).norm());
+  }
+  return best;
+}
+
+std::vector<Eigen::Vector3d> SimWorld::rope_centreline() const { return impl_->rope->nodes(impl_->d); }
+
+WrapMetrics SimWorld::metrics() const {
+  return compute_wrap_metrics(rope_centreline(), rod(), impl_->scenario.rope.properties.diameter_m,
+                              impl_->fixed_index, impl_->fixed_initial);
+}
+
+Result<RgbdFrame> SimWorld::capture(std::uint64_t noise_seed) {
+  if (!impl_->renderer) {
+    return make_error(ErrorCode::kRenderError, "capture() on a SimWorld created with options.render = false");
+  }
+  const detail::RenderedImages img = impl_->renderer->render(impl_->m, impl_->d, impl_->camera_id);
+  D415NoiseOptions noise;
+  noise.enabled = impl_->scenario.camera.noise;
+  RgbdFrame f = make_d415_frame(img.color_bgr, img.depth_m, impl_->scenario.camera.intrinsics, noise, noise_seed);
+  f.T_world_camera = impl_->scenario.camera.T_world_camera();
+  return f;
+}
+
+std::string SimWorld::truth_json() const {
+  const Scenario& sc = impl_->scenario;
+  nlohmann::json j;
+  const Eigen::Vector3d c = sc.rod.center_m, a = sc.rod.axis();
+  j["scenario"] = sc.name;
+  j["seed"] = sc.seed;
+  j["time_s"] = time_s();
+  j["rod"] = {{"radius_mm", m_to_mm(sc.rod.radius_m)},
+              {"length_mm", m_to_mm(sc.rod.length_m)},
+              {"center_m", {c.x(), c.y(), c.z()}},
+              {"axis", {a.x(), a.y(), a.z()}}};
+  nlohmann::json line = nlohmann::json::array();
+  for (const auto& p : rope_centreline()) line.push_back({p.x(), p.y(), p.z()});
+  j["rope"] = {{"preset", sc.rope.preset},
+               {"diameter_mm", m_to_mm(sc.rope.properties.diameter_m)},
+               {"length_m", sc.rope.properties.length_m},
+               {"centreline_m", line}};
+  const Eigen::Matrix4d M = impl_->marker.T_world_marker.matrix();
+  std::vector<double> flat;
+  for (int i = 0; i < 16; ++i) flat.push_back(M(i / 4, i % 4));
+  j["marker"] = {{"id", impl_->marker.id}, {"size_mm", m_to_mm(impl_->marker.size_m)}, {"T_world_marker", flat}};
+  j["wrap"] = nlohmann::json::parse(metrics().to_json());
+  return j.dump(1);
+}
+
+}  // namespace ropewrap::sim

@@ -1,0 +1,85 @@
+#pragma once
+// SimWorld: the MuJoCo 2.2.2 simulation of the paper's setup, built from a Scenario — table,
+// rod on supports, the kinematic YuMi, the fiducial marker, the synthetic D415, a floating left
+// gripper with the paper's slot, the fixed section held below the rod, and the rope.
+//
+// Most callers want `SimWorld::create`, then `set_gripper_pose` / `advance` to move, `capture`
+// for a D415 frame and `metrics` / `truth_json` for ground truth (evaluation only: perception
+// never sees these). Poses are world-frame, SI units. Not thread-safe; one SimWorld per thread,
+// and capture() only on the thread that first rendered (one GL context per process).
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/rgbd_frame.hpp"
+#include "core/scenario.hpp"
+#include "sim/d415_noise.hpp"
+#include "sim/sim_options.hpp"
+#include "sim/wrap_metrics.hpp"
+
+namespace ropewrap::sim {
+
+//! Where the left gripper starts.
+struct InitialGrasp {
+  bool grasped{true};       //!< false: gripper parked away, rope hanging free (perception input)
+  double radius_m{0.021};   //!< R of the first spiral: the grasp point is its θ = 0 point
+  double lprime_m{0.06};    //!< L′ of the first spiral
+};
+
+class SimWorld {
+ public:
+  //! Builds and compiles the scene. Errors: kFileNotFound (robot model or marker file),
+  //! kSimulationError (MuJoCo rejected the model, with its message), kRenderError.
+  static Result<std::unique_ptr<SimWorld>> create(const Scenario& scenario, const SimOptions& options = {},
+                                                  const InitialGrasp& grasp = {});
+  ~SimWorld();
+  SimWorld(const SimWorld&) = delete;
+  SimWorld& operator=(const SimWorld&) = delete;
+
+  const Scenario& scenario() const;
+  const SimOptions& options() const;
+  RodGeometry rod() const;
+  double time_s() const;
+
+  //! Steps the physics for `seconds`; `command(t)` runs before each step to set mocap poses.
+  //! Errors: kSimulationError (MuJoCo warning, NaN state, or the rope pushed deeper than
+  //! options().max_penetration_m into the rod), naming the time and the measured value.
+  Status advance(double seconds, const std::function<void(double)>& command = nullptr);
+
+  //! Left gripper rope frame (x along the rope, y toward the gripper base) in world.
+  void set_gripper_pose(const Pose& T_world_gripper);
+  Pose gripper_pose() const;
+  //! Closed: the slot squeezes the rope; open: the gripper no longer touches it.
+  void set_gripper_closed(bool closed);
+
+  //! Distance from the gripper's slot centre to the nearest rope centreline point [m].
+  double rope_distance_to_gripper() const;
+
+  //! Rope centreline: the N+1 segment end points in world, from the fixed end.
+  std::vector<Eigen::Vector3d> rope_centreline() const;
+
+  //! Rod-frame y of the departure point B in the initial layout (the spiral's axial origin).
+  double axial_departure_m() const;
+
+  //! Ground-truth wrap metrics of the current rope.
+  WrapMetrics metrics() const;
+
+  //! A D415 frame of the current state, with T_world_camera set. Error: kRenderError.
+  Result<RgbdFrame> capture(std::uint64_t noise_seed);
+
+  //! truth.json (DESIGN §3.3): rod, rope, marker and the current wrap metrics.
+  std::string truth_json() const;
+
+  //! Contacts in the last step (for speed reports).
+  int contact_count() const;
+
+ private:
+  struct Impl;
+  explicit SimWorld(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace ropewrap::sim

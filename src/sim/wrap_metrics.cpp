@@ -1,0 +1,139 @@
+#include "sim/wrap_metrics.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/units.hpp"
+
+namespace ropewrap::sim {
+namespace {
+
+struct Polar {
+  double phi, rho, y, z;
+  bool touching;
+};
+
+// y of a turn at angle phi, interpolated; nullopt outside the turn's angle range
+std::optional<double> axial_at(const std::vector<Polar>& p, int begin, int end, double phi) {
+  for (int i = begin; i < end; ++i) {
+    const double a = p[i].phi, b = p[i + 1].phi;
+    if ((phi - a) * (phi - b) <= 0 && a != b) {
+      const double t = (phi - a) / (b - a);
+      return p[i].y + t * (p[i + 1].y - p[i].y);
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+WrapMetrics compute_wrap_metrics(const std::vector<Eigen::Vector3d>& c, const RodGeometry& rod, double d,
+                                 int fixed_index, const Eigen::Vector3d& p_fixed0) {
+  WrapMetrics m;
+  if (c.size() < 2) return m;
+  const double r = 0.5 * d;
+  const double touch = rod.radius_m + r + std::max(0.008, 1.2 * d);
+  const Pose T_rod_world = rod.T_world_rod.inverse();
+  std::vector<Polar> p(c.size());
+  double prev = 0;
+  m.min_clearance_m = 1e9;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const Eigen::Vector3d q = T_rod_world * c[i];
+    double phi = std::atan2(-q.z(), q.x());
+    if (i > 0) {  // unwrap along the rope
+      while (phi - prev > kPi) phi -= 2 * kPi;
+      while (phi - prev < -kPi) phi += 2 * kPi;
+    } else if (phi < 0) {
+      phi += 2 * kPi;  // start in [0, 2π): the fixed end hangs at the back, φ ≈ π
+    }
+    prev = phi;
+    const double rho = std::hypot(q.x(), q.z());
+    const bool on_rod = std::abs(q.y()) <= 0.5 * rod.length_m;
+    p[i] = {phi, rho, q.y(), q.z(), on_rod && rho <= touch};
+    if (on_rod) m.min_clearance_m = std::min(m.min_clearance_m, rho - rod.radius_m - r);
+  }
+  if (m.min_clearance_m > 1e8) m.min_clearance_m = 0;
+
+  // winding and top crossings (φ = 3π/2 + 2πk), recording the segment index of each
+  std::vector<double> crossing_phi;
+  std::vector<int> crossing_seg;
+  for (std::size_t i = 0; i + 1 < p.size(); ++i) {
+    if (!(p[i].touching && p[i + 1].touching)) continue;
+    m.winding_rad += std::abs(p[i + 1].phi - p[i].phi);
+    const double a = p[i].phi, b = p[i + 1].phi;
+    const double k_lo = std::ceil((std::min(a, b) - 1.5 * kPi) / (2 * kPi));
+    const double k_hi = std::floor((std::max(a, b) - 1.5 * kPi) / (2 * kPi));
+    for (double k = k_lo; k <= k_hi; ++k) {
+      const double target = 1.5 * kPi + 2 * kPi * k;
+      if (b <= a) continue;  // count forward (wrapping) crossings only
+      const double t = (target - a) / (b - a);
+      m.crossing_axial_m.push_back(p[i].y + t * (p[i + 1].y - p[i].y));
+      crossing_phi.push_back(target);
+      crossing_seg.push_back(static_cast<int>(i));
+    }
+  }
+
+  const std::size_t nc = m.crossing_axial_m.size();
+  if (nc >= 2) {
+    const double dy = m.crossing_axial_m[nc - 1] - m.crossing_axial_m[nc - 2];
+    m.pitch_m = std::abs(dy);
+    m.gap_m = dy - d;
+    // last wrap: between the last two crossings
+    const int begin = crossing_seg[nc - 2] + 1, end = crossing_seg[nc - 1];
+    double lowest = 1e9, lift = 0;
+    for (int i = begin; i <= end; ++i) {
+      lowest = std::min(lowest, p[i].z);
+      lift = std::max(lift, p[i].rho - rod.radius_m - r);
+    }
+    if (begin <= end) {
+      m.sag_m = -rod.radius_m - lowest;
+      m.max_radial_gap_m = lift;
+    }
+  }
+  // crossing: two consecutive turns closer than 0.75 d axially at the same wrap angle. Touching
+  // turns sit one diameter apart and cannot pass through each other, so closer means one rides
+  // on or crosses the other. Turn t runs from crossing t to crossing t+1. After the last
+  // crossing only points still lying on the rod (lift < d/2) count: where the rope leaves the
+  // rod it rises over the previous turn without touching it.
+  if (nc >= 2) {
+    int last_touch = crossing_seg[nc - 1];
+    while (last_touch + 1 < static_cast<int>(p.size()) && p[last_touch + 1].touching) ++last_touch;
+    auto turn_end = [&](std::size_t t) { return t + 1 < nc ? crossing_seg[t + 1] : last_touch; };
+    for (std::size_t t = 0; t + 1 < nc; ++t) {
+      const int b0 = crossing_seg[t] + 1, e0 = turn_end(t);
+      const int b1 = e0 + 1, e1 = turn_end(t + 1);
+      const bool partial = t + 2 >= nc;
+      for (int i = b1; i <= e1; ++i) {
+        if (partial && p[i].rho - rod.radius_m - r > 0.5 * d) continue;
+        const auto y_prev = axial_at(p, b0, e0, p[i].phi - 2 * kPi);
+        if (y_prev && p[i].y - *y_prev < 0.75 * d) m.crossed = true;
+      }
+    }
+  }
+  if (fixed_index >= 0 && fixed_index < static_cast<int>(c.size())) {
+    m.fixed_shift_m = (c[fixed_index] - p_fixed0).norm();
+  }
+  return m;
+}
+
+std::string WrapMetrics::to_json() const {
+  nlohmann::json j;
+  auto opt_mm = [](const std::optional<double>& v) { return v ? nlohmann::json(m_to_mm(*v)) : nlohmann::json(); };
+  j["winding_deg"] = rad_to_deg(winding_rad);
+  j["turns"] = turns();
+  j["gap_mm"] = opt_mm(gap_m);
+  j["sag_mm"] = opt_mm(sag_m);
+  j["pitch_mm"] = opt_mm(pitch_m);
+  j["max_radial_gap_mm"] = opt_mm(max_radial_gap_m);
+  j["crossed"] = crossed;
+  j["fixed_shift_mm"] = m_to_mm(fixed_shift_m);
+  j["min_clearance_mm"] = m_to_mm(min_clearance_m);
+  nlohmann::json ys = nlohmann::json::array();
+  for (double y : crossing_axial_m) ys.push_back(m_to_mm(y));
+  j["crossing_axial_mm"] = ys;
+  return j.dump();
+}
+
+}  // namespace ropewrap::sim
