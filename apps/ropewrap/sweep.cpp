@@ -18,13 +18,23 @@ struct SweepArgs {
   std::string out{"out/sweep"};
   std::vector<std::string> presets{"yarn_light", "yarn_heavy", "paracord"};
   std::vector<double> rods_mm{21, 17};
-  std::vector<double> advances_mm{-40, -30, -20, -10, 0, 10, 20, 30, 40, 50};
+  std::vector<double> advances_mm;  // empty: each preset's default grid (default_grid_mm)
   double wide_advance_mm{10};
   int jobs{2};
   double tolerance_mm{0.1};
   std::string doc{"docs/simulation.md"};
   bool no_doc{false};
 };
+
+// Ten advances 5 mm apart per preset, placed so that [a*, a* + 30 mm] around the knee the
+// prototype found (notes/simulation-findings.md §10.3: paracord −17.5…−10, light yarn 5…12.5,
+// chenille 12.5…20 mm) lies inside the grid on both rods.
+std::vector<double> default_grid_mm(const std::string& preset) {
+  const double start = preset == "paracord" ? -25 : (preset == "yarn_light" ? -5 : 5);
+  std::vector<double> grid;
+  for (int i = 0; i < 10; ++i) grid.push_back(start + 5 * i);
+  return grid;
+}
 
 constexpr const char* kBegin = "<!-- sim-sweep:begin -->";
 constexpr const char* kEnd = "<!-- sim-sweep:end -->";
@@ -33,7 +43,8 @@ int run(const SweepArgs& a) {
   std::vector<sim::SweepCase> cases;
   for (const auto& p : a.presets) {
     for (double rod : a.rods_mm) {
-      for (double adv : a.advances_mm) cases.push_back({p, mm_to_m(rod), mm_to_m(adv), mm_to_m(rod), 0.06});
+      const auto grid = a.advances_mm.empty() ? default_grid_mm(p) : a.advances_mm;
+      for (double adv : grid) cases.push_back({p, mm_to_m(rod), mm_to_m(adv), mm_to_m(rod), 0.06});
       cases.push_back({p, mm_to_m(rod), mm_to_m(a.wide_advance_mm), 1.5 * mm_to_m(rod), 0.06});
     }
   }
@@ -92,7 +103,7 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   c->add_option("--out", a->out, "output folder for sweep.json and sweep.md")->capture_default_str();
   c->add_option("--presets", a->presets, "rope presets")->capture_default_str();
   c->add_option("--rods-mm", a->rods_mm, "rod radii [mm]")->capture_default_str();
-  c->add_option("--advances-mm", a->advances_mm, "advances a [mm]")->capture_default_str();
+  c->add_option("--advances-mm", a->advances_mm, "advances a [mm] for every preset (default: 10 per preset, 5 mm apart, around its knee)");
   c->add_option("--wide-advance-mm", a->wide_advance_mm, "a of the R = 1.5 r runs [mm]")->capture_default_str();
   c->add_option("--jobs", a->jobs, "parallel simulations")->capture_default_str();
   c->add_option("--tolerance-mm", a->tolerance_mm, "monotonicity tolerance [mm]")->capture_default_str();

@@ -14,7 +14,7 @@ struct SimOptions {
   double slot_squeeze{0.25};          //!< pad interference as a fraction of the rope radius
   double slot_radial_play_m{0.004};   //!< radial play between the slot's closing capsules [m]
   double pad_friction{1.0};           //!< gripper pad friction
-  double slot_length_m{0.030};        //!< length of the slot along the rope [m]
+  double slot_length_m{0.016};        //!< length of the slot along the rope [m]
   double pad_solref_s{0.004};         //!< contact time constant of the slot's pads [s]
   double drag_coefficient{1.2};       //!< air drag C_d on the rope's normal velocity
   double air_density{1.2};            //!< [kg/m³]

@@ -59,9 +59,12 @@ WrapMetrics compute_wrap_metrics(const std::vector<Eigen::Vector3d>& c, const Ro
   // winding and top crossings (φ = 3π/2 + 2πk), recording the segment index of each
   std::vector<double> crossing_phi;
   std::vector<int> crossing_seg;
+  const double contact = 0.001 + 0.1 * d;  // lift that still counts as lying on the rod
   for (std::size_t i = 0; i + 1 < p.size(); ++i) {
     if (!(p[i].touching && p[i + 1].touching)) continue;
-    m.winding_rad += std::abs(p[i + 1].phi - p[i].phi);
+    if (p[i].rho - rod.radius_m - r <= contact && p[i + 1].rho - rod.radius_m - r <= contact) {
+      m.winding_rad += std::abs(p[i + 1].phi - p[i].phi);
+    }
     const double a = p[i].phi, b = p[i + 1].phi;
     const double k_lo = std::ceil((std::min(a, b) - 1.5 * kPi) / (2 * kPi));
     const double k_hi = std::floor((std::max(a, b) - 1.5 * kPi) / (2 * kPi));

@@ -23,7 +23,7 @@ struct RodGeometry {
 };
 
 struct WrapMetrics {
-  double winding_rad{0};                    //!< Σ|Δφ| over consecutive touching points
+  double winding_rad{0};                    //!< Σ|Δφ| where the rope lies on the rod (lift ≤ 1 mm + d/10)
   std::vector<double> crossing_axial_m;     //!< rod-frame y of each top crossing, in rope order
   std::optional<double> pitch_m;            //!< |Δy| between the last two crossings
   std::optional<double> gap_m;              //!< signed axial gap of the last two turns: Δy − d

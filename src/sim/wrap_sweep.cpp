@@ -123,20 +123,20 @@ std::optional<double> knee_advance(const std::vector<SweepRun>& runs_in, double 
 }
 
 std::string sweep_report_markdown(const std::vector<SweepRun>& runs, double tol) {
-  std::set<double> advances;
   std::map<std::pair<std::string, double>, std::vector<SweepRun>> main_runs, wide_runs;
   for (const SweepRun& r : runs) {
     const bool main = std::abs(r.c.spiral_radius_m - r.c.rod_radius_m) < 1e-9;
     (main ? main_runs : wide_runs)[{r.c.preset, r.c.rod_radius_m}].push_back(r);
-    if (main) advances.insert(r.c.advance_m);
   }
+  std::size_t columns = 0;
+  for (const auto& [key, list] : main_runs) columns = std::max(columns, list.size());
   std::ostringstream md;
-  md << "Settled signed axial gap (mm) after one scripted wrap from one pre-wrap, R = r_rod, L' = 60 mm. "
-        "`X` = the new turn crossed or rode on the previous one, `lost` = the rope left the gripper, "
-        "`err` = simulation error.\n\n| preset | rod r (mm) |";
-  for (double a : advances) md << " a=" << fmt(m_to_mm(a), 0) << " |";
-  md << " a* (mm) |\n|---|---|";
-  for (std::size_t i = 0; i < advances.size(); ++i) md << "---|";
+  md << "Settled signed axial gap (mm) after one scripted wrap from one pre-wrap, R = r_rod, L' = 60 mm, "
+        "at each preset's advances a (mm). `X` = the new turn crossed or rode on the previous one, "
+        "`lost` = the rope left the gripper, `err` = simulation error.\n\n| preset | rod r (mm) | |";
+  for (std::size_t i = 0; i < columns; ++i) md << " " << i + 1 << " |";
+  md << " a* (mm) |\n|---|---|---|";
+  for (std::size_t i = 0; i < columns; ++i) md << "---|";
   md << "---|\n";
   std::map<std::pair<std::string, double>, std::optional<double>> knees;
   int lost = 0, failed = 0, total = 0, inside = 0;
@@ -145,7 +145,9 @@ std::string sweep_report_markdown(const std::vector<SweepRun>& runs, double tol)
   for (auto& [key, list] : main_runs) {
     std::sort(list.begin(), list.end(), [](const SweepRun& a, const SweepRun& b) { return a.c.advance_m < b.c.advance_m; });
     knees[key] = knee_advance(list, tol);
-    md << "| " << key.first << " | " << fmt(m_to_mm(key.second), 0) << " |";
+    md << "| " << key.first << " | " << fmt(m_to_mm(key.second), 0) << " | a |";
+    for (const SweepRun& r : list) md << " " << fmt(m_to_mm(r.c.advance_m), 0) << " |";
+    md << " |\n| | | gap |";
     for (const SweepRun& r : list) {
       ++total;
       if (!r.ok) {

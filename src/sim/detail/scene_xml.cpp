@@ -90,7 +90,7 @@ std::string scene_xml(const SceneXmlInput& in) {
   x << "  <option timestep=\"" << o.timestep_s
     << "\" integrator=\"Euler\" solver=\"Newton\" iterations=\"50\" tolerance=\"1e-10\" cone=\"pyramidal\" "
        "impratio=\"1\" jacobian=\"auto\" gravity=\"0 0 -9.81\"/>\n";
-  x << "  <size njmax=\"8000\" nconmax=\"3000\" nstack=\"3000000\"/>\n";
+  x << "  <size njmax=\"2000\" nconmax=\"600\" nstack=\"1500000\"/>\n";
   x << "  <visual>\n    <global offwidth=\"" << k.width << "\" offheight=\"" << k.height << "\" fovy=\""
     << rad_to_deg(k.fovy_rad()) << "\"/>\n";
   x << "    <map znear=\"0.01\" zfar=\"20\"/>\n    <quality shadowsize=\"0\" offsamples=\"4\"/>\n";

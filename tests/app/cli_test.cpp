@@ -1,0 +1,93 @@
+// The ropewrap CLI as a user runs it: exit codes, messages, and nothing half-written.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <opencv2/core.hpp>
+#include <fstream>
+
+#include "core/rgbd_frame.hpp"
+
+namespace ropewrap {
+namespace {
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int code;
+  std::string output;
+};
+
+CliRun run(const std::string& args) {
+  const std::string cmd = std::string(ROPEWRAP_CLI) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (p && fgets(buf, sizeof(buf), p)) out += buf;
+  const int status = p ? pclose(p) : -1;
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("ropewrap_cli_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path write_scenario(const std::string& rope_line, const std::string& rod_center = "[0.45, 0.02, 0.40]") {
+    const fs::path p = dir_ / "s.yaml";
+    std::ofstream(p) << "name: cli\nrod: {radius_mm: 21, length_mm: 280, center_m: " << rod_center << "}\n"
+                     << rope_line << "\ncamera: {position_m: [1.05, 0.02, 0.48], look_at_m: [0.45, 0.02, 0.40]}\n";
+    return p;
+  }
+  fs::path dir_;
+};
+
+TEST_F(Cli, UnknownPresetExitsWithBadInputAndWritesNothing) {
+  const auto s = write_scenario("rope: {preset: nylon}");
+  const CliRun r = run("sim-frame --scenario " + s.string() + " --out " + (dir_ / "f").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("rope.preset: unknown value 'nylon'"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "f"));
+}
+
+TEST_F(Cli, UnreachableRodExitsWithBadInput) {
+  const auto s = write_scenario("rope: {preset: paracord}", "[0.9, 0.02, 0.40]");
+  const CliRun r = run("sim-wrap --scenario " + s.string() + " --out " + (dir_ / "w").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("unreachable"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "w"));
+}
+
+TEST_F(Cli, NegativeSpiralRadiusExitsWithBadInput) {
+  const auto s = write_scenario("rope: {preset: paracord}");
+  const CliRun r = run("sim-wrap --scenario " + s.string() + " --radius-mm -5 --out " + (dir_ / "w").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("--radius-mm -5"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "w"));
+}
+
+TEST_F(Cli, MissingScenarioFileIsNamed) {
+  const CliRun r = run("sim-frame --scenario " + (dir_ / "none.yaml").string() + " --out " + (dir_ / "f").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("none.yaml' cannot be opened"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, SimFrameWritesALoadableFrameWithTruth) {
+  const auto s = write_scenario("rope: {preset: yarn_light}");
+  const CliRun r = run("sim-frame --scenario " + s.string() + " --seed 4 --out " + (dir_ / "f").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir_ / "f" / "truth.json"));
+  const auto f = load_frame(dir_ / "f");
+  ASSERT_TRUE(f.ok()) << f.error().brief();
+  EXPECT_EQ(f->intrinsics.width, 1280);
+  EXPECT_GT(cv::countNonZero(f->depth), 1280 * 720 / 2);
+  EXPECT_TRUE(f->T_world_camera.has_value());
+}
+
+}  // namespace
+}  // namespace ropewrap

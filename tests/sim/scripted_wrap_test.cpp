@@ -1,0 +1,65 @@
+// A few runs of the physics acceptance sweep (docs/simulation.md): per preset on the paper's
+// 21 mm rod, one advance below the knee (a tight wrap) and one 20 mm above it (an open gap),
+// from one pre-wrap, R = r_rod, L' = 60 mm. The full sweep is `ropewrap sim-sweep`.
+
+#include "sim/scripted_wrap.hpp"
+
+#include <gtest/gtest.h>
+
+#include "sim/wrap_sweep.hpp"
+
+namespace ropewrap::sim {
+namespace {
+
+struct Knee {
+  const char* preset;
+  double tight_mm;  // a*: the sweep's knee on the 21 mm rod
+};
+
+class ScriptedWrap : public ::testing::TestWithParam<Knee> {};
+
+TEST_P(ScriptedWrap, GapClosesAtTheKneeAndOpensTwentyMillimetresAboveIt) {
+  const Knee k = GetParam();
+  const SweepRun tight = run_sweep_case({k.preset, 0.021, 1e-3 * k.tight_mm, 0.021, 0.06});
+  const SweepRun open = run_sweep_case({k.preset, 0.021, 1e-3 * (k.tight_mm + 20), 0.021, 0.06});
+  ASSERT_TRUE(tight.ok) << tight.error;
+  ASSERT_TRUE(open.ok) << open.error;
+  const double d = tight.rope_diameter_m;
+  ASSERT_TRUE(tight.metrics.gap_m && open.metrics.gap_m && tight.metrics.sag_m && open.metrics.sag_m);
+  EXPECT_LE(*tight.metrics.gap_m, 0.1 * d) << k.preset;
+  EXPECT_GE(*open.metrics.gap_m, 0.5 * d) << k.preset;
+  EXPECT_FALSE(tight.metrics.crossed);
+  EXPECT_FALSE(open.metrics.crossed);
+  // radial tightness with R = r_rod: the last turn hangs at most 1.5 d below the rod
+  EXPECT_LE(*tight.metrics.sag_m, 1.5 * d);
+  EXPECT_LE(*open.metrics.sag_m, 1.5 * d);
+  // nothing tunnels: no capsule more than 1 mm inside the rod
+  EXPECT_GT(tight.metrics.min_clearance_m, -0.001);
+  EXPECT_GT(open.metrics.min_clearance_m, -0.001);
+}
+
+INSTANTIATE_TEST_SUITE_P(Presets, ScriptedWrap,
+                         ::testing::Values(Knee{"yarn_light", 10}, Knee{"yarn_heavy", 10},
+                                           Knee{"paracord", -20}),
+                         [](const auto& info) { return std::string(info.param.preset); });
+
+TEST(ScriptedWrapFailure, SlotThatDoesNotHoldLosesTheRopeWithAReason) {
+  auto sc = sweep_scenario("yarn_light", 0.021);
+  ASSERT_TRUE(sc.ok());
+  SimOptions o;
+  o.render = false;
+  o.slot_squeeze = -1.0;       // a 3 r wide slot: clearance instead of interference
+  o.pad_friction = 0.0;
+  o.slot_radial_play_m = 0.03;
+  auto world = SimWorld::create(sc.value(), o, {true, 0.021, 0.06});
+  ASSERT_TRUE(world.ok()) << world.error().brief();
+  planning::SpiralParams spiral;
+  spiral.advance_m = 0.01;
+  const auto out = run_scripted_wrap(*world.value(), spiral);
+  ASSERT_FALSE(out.ok());
+  EXPECT_EQ(out.error().code, ErrorCode::kRopeLost);
+  EXPECT_NE(out.error().message.find("the rope left the gripper during the"), std::string::npos) << out.error().message;
+}
+
+}  // namespace
+}  // namespace ropewrap::sim

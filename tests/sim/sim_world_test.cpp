@@ -1,0 +1,120 @@
+#include "sim/sim_world.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+#include <opencv2/aruco.hpp>
+
+#include "core/units.hpp"
+#include "sim/wrap_sweep.hpp"
+
+namespace ropewrap::sim {
+namespace {
+
+SimOptions physics_only() {
+  SimOptions o;
+  o.render = false;
+  return o;
+}
+
+class SimWorldPreset : public ::testing::TestWithParam<std::string> {};
+
+// Every MuJoCo warning, NaN or tunnelling makes advance() fail, so ok() is the "no warning" check.
+TEST_P(SimWorldPreset, SettlesWithThePreWrapOnTheRodAndTheRopeInTheSlot) {
+  auto sc = sweep_scenario(GetParam(), 0.021);
+  ASSERT_TRUE(sc.ok()) << sc.error().brief();
+  auto world = SimWorld::create(sc.value(), physics_only());
+  ASSERT_TRUE(world.ok()) << world.error().brief();
+  SimWorld& w = *world.value();
+  const Status s = w.advance(1.0);
+  ASSERT_TRUE(s.ok()) << s.error().brief();
+  const WrapMetrics m = w.metrics();
+  const double d = sc->rope.properties.diameter_m;
+  EXPECT_EQ(m.turns(), 1);                          // the pre-wrap
+  // drape + one turn, plus where the rope meets and leaves the rod tangentially
+  EXPECT_GT(m.winding_rad, 3 * kPi);
+  EXPECT_LT(m.winding_rad, 3.6 * kPi);
+  EXPECT_GT(m.min_clearance_m, -0.0005);
+  ASSERT_TRUE(m.pitch_m.has_value());
+  EXPECT_NEAR(*m.pitch_m, d + 0.0005, 0.5 * d);  // laid at d + 0.5 mm, stays near it
+  EXPECT_LT(w.rope_distance_to_gripper(), 0.5 * d + 0.004);
+}
+
+INSTANTIATE_TEST_SUITE_P(Presets, SimWorldPreset, ::testing::Values("yarn_light", "yarn_heavy", "paracord"));
+
+TEST(SimWorld, SameScenarioGivesTheSameTrajectory) {
+  auto sc = sweep_scenario("yarn_light", 0.017);
+  ASSERT_TRUE(sc.ok());
+  std::vector<Eigen::Vector3d> runs[2];
+  for (auto& out : runs) {
+    auto w = SimWorld::create(sc.value(), physics_only());
+    ASSERT_TRUE(w.ok());
+    ASSERT_TRUE(w.value()->advance(0.3).ok());
+    out = w.value()->rope_centreline();
+  }
+  ASSERT_EQ(runs[0].size(), runs[1].size());
+  for (std::size_t i = 0; i < runs[0].size(); ++i) EXPECT_EQ(runs[0][i], runs[1][i]) << i;
+}
+
+TEST(SimWorld, CaptureSeesTheRodWhereTheScenarioPutsIt) {
+  auto sc = sweep_scenario("yarn_light", 0.021);
+  ASSERT_TRUE(sc.ok());
+  Scenario scenario = sc.value();
+  scenario.camera.noise = false;
+  auto world = SimWorld::create(scenario, {}, {false, 0.021, 0.06});
+  ASSERT_TRUE(world.ok()) << world.error().brief();
+  auto frame = world.value()->capture(1);
+  ASSERT_TRUE(frame.ok()) << frame.error().brief();
+  const RgbdFrame& f = frame.value();
+  ASSERT_TRUE(f.T_world_camera.has_value());
+  // a rod-surface point off the rope: rod centre + 80 mm along the axis, on the camera side
+  const Pose T_cw = f.T_world_camera->inverse();
+  const Eigen::Vector3d c = scenario.rod.center_m + Eigen::Vector3d(0, 0.08, 0);
+  const Eigen::Vector3d to_cam = (scenario.camera.position_m - c).normalized();
+  const Eigen::Vector3d surface = c + scenario.rod.radius_m * Eigen::Vector3d(to_cam.x(), 0, to_cam.z()).normalized();
+  const Eigen::Vector3d p_c = T_cw * surface;
+  const Eigen::Vector2d uv = f.intrinsics.project(p_c);
+  const int u = static_cast<int>(std::lround(uv.x())), v = static_cast<int>(std::lround(uv.y()));
+  EXPECT_NEAR(f.depth_m(u, v), p_c.z(), 0.0015);
+  const cv::Vec3b bgr = f.color.at<cv::Vec3b>(v, u);
+  EXPECT_GT(bgr[0], bgr[2] + 60) << "rod pixel should be blue, got BGR " << bgr;
+  // the marker on the robot is an OpenCV ArUco marker that OpenCV finds again
+  std::vector<int> ids;
+  std::vector<std::vector<cv::Point2f>> corners;
+  cv::aruco::detectMarkers(f.color, cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50), corners, ids);
+  ASSERT_EQ(ids.size(), 1u);
+  EXPECT_EQ(ids[0], 23);
+}
+
+TEST(SimWorld, MissingRobotModelIsFileNotFound) {
+  auto sc = sweep_scenario("paracord", 0.021);
+  ASSERT_TRUE(sc.ok());
+  ::setenv("ROPEWRAP_DATA_DIR", "/nonexistent/ropewrap", 1);
+  auto world = SimWorld::create(sc.value(), physics_only());
+  ::unsetenv("ROPEWRAP_DATA_DIR");
+  ASSERT_FALSE(world.ok());
+  EXPECT_EQ(world.error().code, ErrorCode::kFileNotFound);
+  EXPECT_NE(world.error().message.find("yumi.urdf"), std::string::npos);
+}
+
+TEST(SimWorld, TruthJsonCarriesTheDesignKeys) {
+  auto sc = sweep_scenario("yarn_heavy", 0.017);
+  ASSERT_TRUE(sc.ok());
+  auto world = SimWorld::create(sc.value(), physics_only());
+  ASSERT_TRUE(world.ok());
+  const auto j = nlohmann::json::parse(world.value()->truth_json());
+  EXPECT_NEAR(j["rod"]["radius_mm"].get<double>(), 17.0, 1e-9);
+  EXPECT_NEAR(j["rod"]["length_mm"].get<double>(), 280.0, 1e-9);
+  EXPECT_NEAR(j["rod"]["center_m"][2].get<double>(), 0.40, 1e-12);
+  EXPECT_NEAR(j["rod"]["axis"][1].get<double>(), 1.0, 1e-12);
+  EXPECT_NEAR(j["rope"]["diameter_mm"].get<double>(), 10.0, 1e-9);
+  for (const char* key : {"gap_mm", "sag_mm", "pitch_mm", "winding_deg", "crossed", "fixed_shift_mm"}) {
+    EXPECT_TRUE(j["wrap"].contains(key)) << key;
+  }
+  EXPECT_EQ(j["marker"]["T_world_marker"].size(), 16u);
+  EXPECT_EQ(j["rope"]["centreline_m"].size(), 94u);  // 0.7 m / 7.5 mm = 93 segments
+}
+
+}  // namespace
+}  // namespace ropewrap::sim

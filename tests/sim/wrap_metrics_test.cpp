@@ -1,0 +1,130 @@
+#include "sim/wrap_metrics.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "core/units.hpp"
+
+namespace ropewrap::sim {
+namespace {
+
+constexpr double kRod = 0.021, kD = 0.007, kR = kD / 2;
+
+struct Shape {
+  int turns{2};                 // full turns after the drape
+  double pitch{kD};             // axial advance per turn
+  double last_pitch{kD};        // pitch of the last turn
+  double last_sag{0};           // extra radius at the bottom of the last turn [m]
+  Pose T_world_rod{pose_from_xyz_rpy({0.45, 0.02, 0.40}, {0, 0, 0})};
+};
+
+// A hand-built centreline: fixed section up the back, helix over the top and around, then the
+// active section straight down from the front tangent point.
+std::vector<Eigen::Vector3d> centreline(const Shape& s) {
+  std::vector<Eigen::Vector3d> p;
+  const double rho = kRod + kR;
+  for (double z = -(kRod + 0.013); z < 0; z += 0.002) p.emplace_back(-rho, 0, z);
+  const double end = kPi + kPi + 2 * kPi * s.turns;
+  double y = 0;
+  const double step = 0.02;
+  for (double phi = kPi; phi <= end + 1e-9; phi += step) {
+    // the last wrap runs between the last two top crossings (φ = 3π/2 mod 2π)
+    const bool last = phi > end - 2.5 * kPi;
+    const double pitch = last ? s.last_pitch : s.pitch;
+    double rr = rho;
+    if (last) rr += s.last_sag * std::max(0.0, std::sin(phi));  // bottom is sin φ = 1
+    p.emplace_back(rr * std::cos(phi), y, -rr * std::sin(phi));
+    y += pitch * step / (2 * kPi);
+  }
+  for (double z = 0; z > -0.2; z -= 0.005) p.emplace_back(rho, y, z);
+  for (auto& q : p) q = s.T_world_rod * q;
+  return p;
+}
+
+WrapMetrics measure(const Shape& s) {
+  const auto c = centreline(s);
+  return compute_wrap_metrics(c, {s.T_world_rod, kRod, 0.28}, kD, 0, c[0]);
+}
+
+TEST(WrapMetrics, TightHelixHasNoGapAndSagOfOneRopeRadius) {
+  const WrapMetrics m = measure({});
+  ASSERT_TRUE(m.gap_m && m.sag_m && m.pitch_m);
+  EXPECT_EQ(m.turns(), 2);
+  EXPECT_NEAR(*m.gap_m, 0.0, 1e-4);
+  EXPECT_NEAR(*m.pitch_m, kD, 1e-4);
+  EXPECT_NEAR(*m.sag_m, kR, 1e-4);
+  EXPECT_NEAR(*m.max_radial_gap_m, 0.0, 1e-6);
+  EXPECT_FALSE(m.crossed);
+  // drape (A → top → B, π) + 2 turns; where the rope meets and leaves the rod tangentially it
+  // counts while within 1 mm + 0.1 d of the surface (≈ 0.3 rad each end here)
+  EXPECT_NEAR(m.winding_rad, kPi + 4 * kPi + 0.6, 0.2);
+  EXPECT_NEAR(m.fixed_shift_m, 0.0, 1e-12);
+}
+
+TEST(WrapMetrics, GapIsTheAxialSpacingOfTheLastTwoTurnsMinusTheDiameter) {
+  Shape s;
+  s.last_pitch = kD + 0.005;
+  const WrapMetrics m = measure(s);
+  ASSERT_TRUE(m.gap_m);
+  EXPECT_NEAR(*m.gap_m, 0.005, 2e-4);
+  EXPECT_FALSE(m.crossed);
+}
+
+TEST(WrapMetrics, SagMeasuresTheLastTurnBelowTheRodsLowerEdge) {
+  Shape s;
+  s.last_sag = 0.010;
+  const WrapMetrics m = measure(s);
+  ASSERT_TRUE(m.sag_m);
+  EXPECT_NEAR(*m.sag_m, kR + 0.010, 2e-4);
+  EXPECT_NEAR(*m.max_radial_gap_m, 0.010, 2e-4);
+}
+
+TEST(WrapMetrics, TurnWoundBackOverThePreviousOneIsCrossed) {
+  Shape s;
+  s.last_pitch = -0.5 * kD;
+  EXPECT_TRUE(measure(s).crossed);
+  s.last_pitch = 0.6 * kD;  // closer than touching: riding on the previous turn
+  EXPECT_TRUE(measure(s).crossed);
+}
+
+TEST(WrapMetrics, DrapeAloneHasNoTurnsAndNoGap) {
+  Shape s;
+  s.turns = 0;
+  const WrapMetrics m = measure(s);
+  EXPECT_EQ(m.turns(), 0);
+  EXPECT_FALSE(m.gap_m.has_value());
+  EXPECT_FALSE(m.sag_m.has_value());
+  EXPECT_NEAR(m.winding_rad, kPi + 0.6, 0.2);
+}
+
+TEST(WrapMetrics, WorkInTheRodFrameOfAYawedAndPitchedRod) {
+  Shape s;
+  s.last_pitch = kD + 0.003;
+  s.T_world_rod = pose_from_xyz_rpy({0.44, 0.0, 0.38}, {0, deg_to_rad(5), deg_to_rad(10)});
+  const WrapMetrics m = measure(s);
+  ASSERT_TRUE(m.gap_m && m.sag_m);
+  EXPECT_NEAR(*m.gap_m, 0.003, 2e-4);
+  EXPECT_NEAR(*m.sag_m, kR, 1e-4);
+}
+
+TEST(WrapMetrics, FixedShiftIsTheDisplacementOfTheReferencePoint) {
+  const auto c = centreline({});
+  const Eigen::Vector3d start = c[3] - Eigen::Vector3d(0, 0.004, 0.003);
+  const WrapMetrics m = compute_wrap_metrics(c, {Shape{}.T_world_rod, kRod, 0.28}, kD, 3, start);
+  EXPECT_NEAR(m.fixed_shift_m, 0.005, 1e-12);
+}
+
+TEST(WrapMetrics, JsonUsesMillimetresAndDegrees) {
+  Shape s;
+  s.last_pitch = kD + 0.002;
+  const auto j = nlohmann::json::parse(measure(s).to_json());
+  EXPECT_NEAR(j["gap_mm"].get<double>(), 2.0, 0.2);
+  EXPECT_NEAR(j["sag_mm"].get<double>(), 3.5, 0.1);
+  EXPECT_FALSE(j["crossed"].get<bool>());
+  EXPECT_NEAR(j["winding_deg"].get<double>(), 900 + 34, 12);
+}
+
+}  // namespace
+}  // namespace ropewrap::sim
