@@ -10,6 +10,7 @@ function(ropewrap_test stage name)
   if(TARGET ropewrap::${stage})
     target_link_libraries(${target} PRIVATE ropewrap::${stage})
   endif()
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${target} PRIVATE GTest::gtest_main ropewrap_warnings ${ARGN})
   target_compile_definitions(${target} PRIVATE ROPEWRAP_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/${stage}/testdata"
                                                ROPEWRAP_CLI="$<TARGET_FILE:ropewrap>")

@@ -1,40 +1,46 @@
 #include "core/rope_properties.hpp"
 
+#include <utility>
+
 namespace ropewrap {
+namespace {
+
+// diameter [m], linear density [kg/m], EI [N m²], μ, κ_y [1/m], albedo; sources in
+// docs/simulation.md ("Presets"). Length is the model default (0.7 m).
+RopeProperties preset(double d, double rho, double ei, double mu, double ky, std::array<std::uint8_t, 3> rgb) {
+  RopeProperties p;
+  p.diameter_m = d;
+  p.linear_density_kg_per_m = rho;
+  p.bending_stiffness_Nm2 = ei;
+  p.friction = mu;
+  p.yield_curvature_per_m = ky;
+  p.color_rgb = rgb;
+  return p;
+}
+
+const std::vector<std::pair<std::string, RopeProperties>>& presets() {
+  static const std::vector<std::pair<std::string, RopeProperties>> table{
+      {"yarn_light", preset(0.007, 0.00101, 2e-7, 0.6, 40.0, {{200, 30, 35}})},   // Rope1, Bernat Softee Chunky
+      {"yarn_heavy", preset(0.010, 0.0027, 4e-7, 0.8, 40.0, {{190, 25, 40}})},    // Rope2, Loops & Threads Chenille Home
+      {"paracord", preset(0.0032, 0.0025, 1.25e-5, 0.4, 30.0, {{210, 35, 30}})},  // Rope3, Everbilt 1/8 in.
+  };
+  return table;
+}
+
+}  // namespace
 
 const std::vector<std::string>& rope_preset_names() {
-  static const std::vector<std::string> names{"yarn_light", "yarn_heavy", "paracord"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const auto& [name, props] : presets()) n.push_back(name);
+    return n;
+  }();
   return names;
 }
 
 std::optional<RopeProperties> rope_preset(const std::string& name) {
-  RopeProperties p;
-  if (name == "yarn_light") {  // Rope1: Bernat Softee Chunky (docs/simulation.md)
-    p.diameter_m = 0.007;
-    p.linear_density_kg_per_m = 0.00101;
-    p.bending_stiffness_Nm2 = 2e-7;
-    p.friction = 0.6;
-    p.yield_curvature_per_m = 40.0;
-    p.color_rgb = {{200, 30, 35}};
-    return p;
-  }
-  if (name == "yarn_heavy") {  // Rope2: Loops & Threads Chenille Home
-    p.diameter_m = 0.010;
-    p.linear_density_kg_per_m = 0.0027;
-    p.bending_stiffness_Nm2 = 4e-7;
-    p.friction = 0.8;
-    p.yield_curvature_per_m = 40.0;
-    p.color_rgb = {{190, 25, 40}};
-    return p;
-  }
-  if (name == "paracord") {  // Rope3: Everbilt 1/8 in. paracord
-    p.diameter_m = 0.0032;
-    p.linear_density_kg_per_m = 0.0025;
-    p.bending_stiffness_Nm2 = 1.25e-5;
-    p.friction = 0.4;
-    p.yield_curvature_per_m = 30.0;
-    p.color_rgb = {{210, 35, 30}};
-    return p;
+  for (const auto& [n, props] : presets()) {
+    if (n == name) return props;
   }
   return std::nullopt;
 }

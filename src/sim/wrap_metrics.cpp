@@ -80,9 +80,7 @@ WrapMetrics compute_wrap_metrics(const std::vector<Eigen::Vector3d>& c, const Ro
 
   const std::size_t nc = m.crossing_axial_m.size();
   if (nc >= 2) {
-    const double dy = m.crossing_axial_m[nc - 1] - m.crossing_axial_m[nc - 2];
-    m.pitch_m = std::abs(dy);
-    m.gap_m = dy - d;
+    m.gap_at_top_m = m.crossing_axial_m[nc - 1] - m.crossing_axial_m[nc - 2] - d;
     // last wrap: between the last two crossings
     const int begin = crossing_seg[nc - 2] + 1, end = crossing_seg[nc - 1];
     double lowest = 1e9, lift = 0;
@@ -115,6 +113,31 @@ WrapMetrics compute_wrap_metrics(const std::vector<Eigen::Vector3d>& c, const Ro
       }
     }
   }
+  // axial gap of the last two turns, averaged over the newest turn: the last 2π of rope lying on
+  // the rod (lift < d/2) before it leaves, against the rope one turn earlier at the same angle.
+  // Averaging makes it robust to the turns' waviness, which a single angle is not.
+  if (nc >= 2) {
+    int end = static_cast<int>(p.size()) - 1;
+    while (end > 0 && !(p[end].touching && p[end].rho - rod.radius_m - r < 0.5 * d)) --end;
+    const double phi_end = p[end].phi;
+    int a = end;
+    while (a > 0 && p[a].phi > phi_end - 2 * kPi) --a;
+    int b = a;
+    while (b > 0 && p[b].phi > phi_end - 4 * kPi) --b;
+    double sum = 0;
+    int count = 0;
+    for (int i = a + 1; i <= end; ++i) {
+      if (p[i].rho - rod.radius_m - r >= 0.5 * d) continue;
+      const auto y_prev = axial_at(p, b, a, p[i].phi - 2 * kPi);
+      if (!y_prev) continue;
+      sum += p[i].y - *y_prev;
+      ++count;
+    }
+    if (count > 0) {
+      m.pitch_m = sum / count;
+      m.gap_m = sum / count - d;
+    }
+  }
   if (fixed_index >= 0 && fixed_index < static_cast<int>(c.size())) {
     m.fixed_shift_m = (c[fixed_index] - p_fixed0).norm();
   }
@@ -127,6 +150,7 @@ std::string WrapMetrics::to_json() const {
   j["winding_deg"] = rad_to_deg(winding_rad);
   j["turns"] = turns();
   j["gap_mm"] = opt_mm(gap_m);
+  j["gap_at_top_mm"] = opt_mm(gap_at_top_m);
   j["sag_mm"] = opt_mm(sag_m);
   j["pitch_mm"] = opt_mm(pitch_m);
   j["max_radial_gap_mm"] = opt_mm(max_radial_gap_m);

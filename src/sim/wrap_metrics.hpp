@@ -6,7 +6,8 @@
 // wrap angle (the paper's θ: A at φ = π, the top at 3π/2, B at 2π), unwrapped along the rope.
 // A point touches the rod when ρ ≤ r_rod + r + max(8 mm, 1.2 d). A *top crossing* is where φ
 // passes 3π/2 mod 2π while touching; each full turn adds one. The *last wrap* is the rope
-// between the last two top crossings.
+// between the last two top crossings; the *newest turn* is the last 2π of rope on the rod before
+// it leaves, and the gap compares it with the rope one turn earlier at the same angle.
 
 #include <optional>
 #include <string>
@@ -25,9 +26,11 @@ struct RodGeometry {
 struct WrapMetrics {
   double winding_rad{0};                    //!< Σ|Δφ| where the rope lies on the rod (lift ≤ 1 mm + d/10)
   std::vector<double> crossing_axial_m;     //!< rod-frame y of each top crossing, in rope order
-  std::optional<double> pitch_m;            //!< |Δy| between the last two crossings
-  std::optional<double> gap_m;              //!< signed axial gap of the last two turns: Δy − d
-                                            //!< (+ = along the advance, the rod's +y)
+  std::optional<double> pitch_m;            //!< mean axial spacing Δy of the last two turns
+  std::optional<double> gap_m;              //!< signed axial gap of the last two turns, Δy − d
+                                            //!< averaged over the newest turn (+ = along the
+                                            //!< advance, the rod's +y)
+  std::optional<double> gap_at_top_m;       //!< the same at the top only: last two crossings' Δy − d
   std::optional<double> sag_m;              //!< rod's lower edge to the last wrap's lowest
                                             //!< centreline point (paper's h; tight = r)
   std::optional<double> max_radial_gap_m;   //!< last wrap's largest lift off the rod
@@ -37,7 +40,8 @@ struct WrapMetrics {
 
   //! Whole turns after the drape (crossings − 1, ≥ 0).
   int turns() const { return crossing_axial_m.empty() ? 0 : static_cast<int>(crossing_axial_m.size()) - 1; }
-  //! JSON object with the DESIGN §3.3 keys in mm and degrees (null where undefined).
+  //! JSON object with the DESIGN §3.3 keys in mm and degrees (null where undefined), plus
+  //! gap_at_top_mm, turns, max_radial_gap_mm, min_clearance_mm and crossing_axial_mm.
   std::string to_json() const;
 };
 

@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "core/rgbd_frame.hpp"
+#include "testing/temp_dir.hpp"
 
 namespace ropewrap {
 namespace {
@@ -29,22 +30,14 @@ CliRun run(const std::string& args) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
 
-class Cli : public ::testing::Test {
+class Cli : public testing::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("ropewrap_cli_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   fs::path write_scenario(const std::string& rope_line, const std::string& rod_center = "[0.45, 0.02, 0.40]") {
     const fs::path p = dir_ / "s.yaml";
     std::ofstream(p) << "name: cli\nrod: {radius_mm: 21, length_mm: 280, center_m: " << rod_center << "}\n"
                      << rope_line << "\ncamera: {position_m: [1.05, 0.02, 0.48], look_at_m: [0.45, 0.02, 0.40]}\n";
     return p;
   }
-  fs::path dir_;
 };
 
 TEST_F(Cli, UnknownPresetExitsWithBadInputAndWritesNothing) {

@@ -7,22 +7,14 @@
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 
+#include "testing/temp_dir.hpp"
+
 namespace ropewrap {
 namespace {
 namespace fs = std::filesystem;
 
-class RgbdFrameTest : public ::testing::Test {
+class RgbdFrameTest : public testing::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("ropewrap_frame_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-  }
-  void TearDown() override {
-    fs::remove_all(dir_);
-    fs::remove_all(dir_.string() + ".partial");
-  }
-
   static RgbdFrame make_frame() {
     RgbdFrame f;
     f.intrinsics = CameraIntrinsics::d415(640, 480);
@@ -34,14 +26,13 @@ class RgbdFrameTest : public ::testing::Test {
     f.T_world_camera = look_at({1.05, 0.02, 0.48}, {0.45, 0.02, 0.40});
     return f;
   }
-
-  fs::path dir_;
 };
 
 TEST_F(RgbdFrameTest, RoundTripKeepsPixelsIntrinsicsAndExtrinsics) {
   const RgbdFrame f = make_frame();
   ASSERT_TRUE(save_frame(f, dir_).ok());
   EXPECT_FALSE(fs::exists(dir_.string() + ".partial"));
+  EXPECT_FALSE(fs::exists(dir_.string() + ".old"));
   auto g = load_frame(dir_);
   ASSERT_TRUE(g.ok()) << g.error().brief();
   EXPECT_EQ(cv::norm(f.color, g->color, cv::NORM_INF), 0);
@@ -55,7 +46,6 @@ TEST_F(RgbdFrameTest, RoundTripKeepsPixelsIntrinsicsAndExtrinsics) {
 }
 
 TEST_F(RgbdFrameTest, SaveKeepsOtherFilesOfTheFolder) {
-  fs::create_directories(dir_);
   std::ofstream(dir_ / "truth.json") << "{}";
   ASSERT_TRUE(save_frame(make_frame(), dir_).ok());
   EXPECT_TRUE(fs::exists(dir_ / "truth.json"));
@@ -100,10 +90,10 @@ TEST_F(RgbdFrameTest, NanInCameraYamlIsAParseErrorNamingTheKey) {
 TEST_F(RgbdFrameTest, EightBitDepthIsRejected) {
   RgbdFrame f = make_frame();
   f.depth.convertTo(f.depth, CV_8UC1);
-  const Status s = save_frame(f, dir_);
+  const Status s = save_frame(f, dir_ / "frame");
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.error().message.find("16-bit"), std::string::npos);
-  EXPECT_FALSE(fs::exists(dir_));
+  EXPECT_FALSE(fs::exists(dir_ / "frame"));
 }
 
 }  // namespace

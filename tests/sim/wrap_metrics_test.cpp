@@ -30,11 +30,11 @@ std::vector<Eigen::Vector3d> centreline(const Shape& s) {
   double y = 0;
   const double step = 0.02;
   for (double phi = kPi; phi <= end + 1e-9; phi += step) {
-    // the last wrap runs between the last two top crossings (φ = 3π/2 mod 2π)
-    const bool last = phi > end - 2.5 * kPi;
-    const double pitch = last ? s.last_pitch : s.pitch;
+    // the last pitch over the last two turns, so that the newest turn keeps it against the one
+    // before at every angle; the sag on the last wrap (between the last two top crossings)
+    const double pitch = phi > end - 4 * kPi ? s.last_pitch : s.pitch;
     double rr = rho;
-    if (last) rr += s.last_sag * std::max(0.0, std::sin(phi));  // bottom is sin φ = 1
+    if (phi > end - 2.5 * kPi) rr += s.last_sag * std::max(0.0, std::sin(phi));  // bottom: sin φ = 1
     p.emplace_back(rr * std::cos(phi), y, -rr * std::sin(phi));
     y += pitch * step / (2 * kPi);
   }
