@@ -26,13 +26,13 @@ struct SweepArgs {
   bool no_doc{false};
 };
 
-// Ten advances 5 mm apart per preset, placed so that [a*, a* + 30 mm] around the knee the
-// prototype found (notes/simulation-findings.md §10.3: paracord −17.5…−10, light yarn 5…12.5,
-// chenille 12.5…20 mm) lies inside the grid on both rods.
-std::vector<double> default_grid_mm(const std::string& preset) {
-  const double start = preset == "paracord" ? -25 : (preset == "yarn_light" ? -5 : 5);
+// Ten advances, 10 mm apart from −40 to +50 mm, the same for every preset: it spans the knees
+// the prototype found (notes/simulation-findings.md §10.3: paracord −17.5…−10, light yarn
+// 5…12.5, chenille 12.5…20 mm) with [a*, a* + 30 mm] inside. At 5 mm spacing single runs
+// scatter by about 1 mm (stick-slip of the pre-wrap), comparable to the rise per step.
+std::vector<double> default_grid_mm() {
   std::vector<double> grid;
-  for (int i = 0; i < 10; ++i) grid.push_back(start + 5 * i);
+  for (int i = 0; i < 10; ++i) grid.push_back(-40 + 10 * i);
   return grid;
 }
 
@@ -43,7 +43,7 @@ int run(const SweepArgs& a) {
   std::vector<sim::SweepCase> cases;
   for (const auto& p : a.presets) {
     for (double rod : a.rods_mm) {
-      const auto grid = a.advances_mm.empty() ? default_grid_mm(p) : a.advances_mm;
+      const auto grid = a.advances_mm.empty() ? default_grid_mm() : a.advances_mm;
       for (double adv : grid) cases.push_back({p, mm_to_m(rod), mm_to_m(adv), mm_to_m(rod), 0.06});
       cases.push_back({p, mm_to_m(rod), mm_to_m(a.wide_advance_mm), 1.5 * mm_to_m(rod), 0.06});
     }
@@ -103,7 +103,7 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   c->add_option("--out", a->out, "output folder for sweep.json and sweep.md")->capture_default_str();
   c->add_option("--presets", a->presets, "rope presets")->capture_default_str();
   c->add_option("--rods-mm", a->rods_mm, "rod radii [mm]")->capture_default_str();
-  c->add_option("--advances-mm", a->advances_mm, "advances a [mm] for every preset (default: 10 per preset, 5 mm apart, around its knee)");
+  c->add_option("--advances-mm", a->advances_mm, "advances a [mm] for every preset (default: -40 to 50 in 10 mm steps)");
   c->add_option("--wide-advance-mm", a->wide_advance_mm, "a of the R = 1.5 r runs [mm]")->capture_default_str();
   c->add_option("--jobs", a->jobs, "parallel simulations")->capture_default_str();
   c->add_option("--tolerance-mm", a->tolerance_mm, "monotonicity tolerance [mm]")->capture_default_str();

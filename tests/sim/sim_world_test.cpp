@@ -32,9 +32,10 @@ TEST_P(SimWorldPreset, SettlesWithThePreWrapOnTheRodAndTheRopeInTheSlot) {
   const WrapMetrics m = w.metrics();
   const double d = sc->rope.properties.diameter_m;
   EXPECT_EQ(m.turns(), 1);                          // the pre-wrap
-  // drape + one turn, plus where the rope meets and leaves the rod tangentially
-  EXPECT_GT(m.winding_rad, 3 * kPi);
-  EXPECT_LT(m.winding_rad, 3.6 * kPi);
+  // the rope in contact with the rod: drape and pre-wrap (3π as laid) less where the held fixed
+  // section and the active section pull away from the surface near A and B
+  EXPECT_GT(m.winding_rad, 2.3 * kPi);
+  EXPECT_LT(m.winding_rad, 3.3 * kPi);
   EXPECT_GT(m.min_clearance_m, -0.0005);
   ASSERT_TRUE(m.pitch_m.has_value());
   EXPECT_NEAR(*m.pitch_m, d + 0.0005, 0.5 * d);  // laid at d + 0.5 mm, stays near it
