@@ -39,7 +39,10 @@ RgbdFrame make_d415_frame(const cv::Mat& color_bgr, const cv::Mat& depth_m, cons
   cv::RNG rng(seed);
   const double fb = k.fx * o.depth.baseline_m;  // disparity [px] = fb / z
   const double min_z = o.depth.min_z_m_at_1280 * k.width / 1280.0;
-  cv::Mat gauss(H, W, CV_32FC1), uniform(H, W, CV_32FC1);
+  // scratch images reused between frames of the same size (no page faults per frame)
+  thread_local cv::Mat gauss, uniform, noise, c16;
+  gauss.create(H, W, CV_32FC1);
+  uniform.create(H, W, CV_32FC1);
   rng.fill(gauss, cv::RNG::NORMAL, 0.0, 1.0);
   rng.fill(uniform, cv::RNG::UNIFORM, 0.0, 1.0);
   std::vector<float> right(W);
@@ -62,14 +65,13 @@ RgbdFrame make_d415_frame(const cv::Mat& color_bgr, const cv::Mat& depth_m, cons
       }
       if (valid && un[u] < o.depth.dropout_fraction) valid = false;
       if (valid && u > 0 && v > 0 && u + 1 < W && v + 1 < H) {
-        // grazing incidence from the local surface normal of the ideal depth
+        // grazing incidence: the depth slope per metre of image-plane footprint gives
+        // cos(incidence) = 1 / sqrt(1 + gx² + gy²) (the ray's own tilt, < 22° here, ignored)
         const float zl = z[u - 1], zr = z[u + 1], zt = depth_m.ptr<float>(v - 1)[u], zb = depth_m.ptr<float>(v + 1)[u];
         if (zl > 0 && zr > 0 && zt > 0 && zb > 0) {
-          const Eigen::Vector3d pu = k.unproject(u + 1, v, zr) - k.unproject(u - 1, v, zl);
-          const Eigen::Vector3d pv = k.unproject(u, v + 1, zb) - k.unproject(u, v - 1, zt);
-          const Eigen::Vector3d n = pu.cross(pv).normalized();
-          const Eigen::Vector3d ray = k.unproject(u, v, 1.0).normalized();
-          if (std::abs(n.dot(ray)) < o.depth.grazing_cos) valid = false;
+          const double gx = (zr - zl) * k.fx / (2 * zu), gy = (zb - zt) * k.fy / (2 * zu);
+          const double cos2 = 1.0 / (1.0 + gx * gx + gy * gy);
+          if (cos2 < o.depth.grazing_cos * o.depth.grazing_cos) valid = false;
         }
       }
       if (!valid) {
@@ -86,9 +88,8 @@ RgbdFrame make_d415_frame(const cv::Mat& color_bgr, const cv::Mat& depth_m, cons
   cv::Mat c;
   cv::transform(color_bgr, c, color_matrix(gain, hue));
   if (o.blur_sigma_px > 0) cv::GaussianBlur(c, c, cv::Size(3, 3), o.blur_sigma_px);
-  cv::Mat noise(H, W, CV_16SC3);
+  noise.create(H, W, CV_16SC3);
   rng.fill(noise, cv::RNG::NORMAL, 0.0, o.color_sigma_dn);
-  cv::Mat c16;
   c.convertTo(c16, CV_16SC3);
   c16 += noise;
   c16.convertTo(f.color, CV_8UC3);

@@ -326,7 +326,7 @@ Result<RgbdFrame> SimWorld::capture(std::uint64_t noise_seed) {
   if (!impl_->renderer) {
     return make_error(ErrorCode::kRenderError, "capture() on a SimWorld created with options.render = false");
   }
-  const detail::RenderedImages img = impl_->renderer->render(impl_->m, impl_->d, impl_->camera_id);
+  const detail::RenderedImages& img = impl_->renderer->render(impl_->m, impl_->d, impl_->camera_id);
   D415NoiseOptions noise;
   noise.enabled = impl_->scenario.camera.noise;
   RgbdFrame f = make_d415_frame(img.color_bgr, img.depth_m, impl_->scenario.camera.intrinsics, noise, noise_seed);

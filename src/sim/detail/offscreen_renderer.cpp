@@ -96,7 +96,7 @@ void OffscreenRenderer::upload_texture(const mjModel* model, int texture_id) {
   mjr_uploadTexture(model, &context_, texture_id);
 }
 
-RenderedImages OffscreenRenderer::render(const mjModel* model, mjData* data, int camera_id,
+const RenderedImages& OffscreenRenderer::render(const mjModel* model, mjData* data, int camera_id,
                                          unsigned hidden_groups) {
   EglContext& ctx = egl();
   eglMakeCurrent(ctx.display, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx.context);
@@ -112,7 +112,7 @@ RenderedImages OffscreenRenderer::render(const mjModel* model, mjData* data, int
   const double extent = model->stat.extent;
   const double zn = model->vis.map.znear * extent;
   const double zf = model->vis.map.zfar * extent;
-  RenderedImages out;
+  RenderedImages& out = last_;  // reused between frames: no page faults per frame
   out.color_bgr.create(height_, width_, CV_8UC3);
   out.depth_m.create(height_, width_, CV_32FC1);
   for (int row = 0; row < height_; ++row) {

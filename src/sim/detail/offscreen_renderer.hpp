@@ -29,8 +29,8 @@ class OffscreenRenderer {
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
 
   //! Renders camera `camera_id` of the current state `data`. Geom groups listed hidden in
-  //! `hidden_groups` (bit i = group i) are not drawn.
-  RenderedImages render(const mjModel* model, mjData* data, int camera_id, unsigned hidden_groups = 1u << 3);
+  //! `hidden_groups` (bit i = group i) are not drawn. The images stay valid until the next call.
+  const RenderedImages& render(const mjModel* model, mjData* data, int camera_id, unsigned hidden_groups = 1u << 3);
 
   //! Re-uploads texture `texture_id` after its pixels changed in the model.
   void upload_texture(const mjModel* model, int texture_id);
@@ -46,6 +46,7 @@ class OffscreenRenderer {
   mjrContext context_{};
   std::vector<unsigned char> rgb_;
   std::vector<float> depth_;
+  RenderedImages last_;
 };
 
 }  // namespace ropewrap::sim::detail

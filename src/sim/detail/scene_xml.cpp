@@ -93,7 +93,7 @@ std::string scene_xml(const SceneXmlInput& in) {
   x << "  <size njmax=\"2000\" nconmax=\"600\" nstack=\"1500000\"/>\n";
   x << "  <visual>\n    <global offwidth=\"" << k.width << "\" offheight=\"" << k.height << "\" fovy=\""
     << rad_to_deg(k.fovy_rad()) << "\"/>\n";
-  x << "    <map znear=\"0.01\" zfar=\"20\"/>\n    <quality shadowsize=\"0\" offsamples=\"4\"/>\n";
+  x << "    <map znear=\"0.01\" zfar=\"20\"/>\n    <quality shadowsize=\"0\" offsamples=\"0\" numslices=\"16\" numstacks=\"8\"/>\n";
   x << "    <headlight ambient=\"0.30 0.30 0.30\" diffuse=\"0.45 0.45 0.45\" specular=\"0.05 0.05 0.05\"/>\n";
   x << "  </visual>\n";
   x << "  <default>\n    <geom solref=\"0.004 1\" solimp=\"0.95 0.99 0.0005 0.5 2\" condim=\"3\"/>\n  </default>\n";
