@@ -4,7 +4,9 @@
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <chrono>
+#include <optional>
 #include <cmath>
 #include <cstring>
 #include <mutex>
@@ -91,6 +93,9 @@ struct SimWorld::Impl {
   std::vector<int> pad_geoms;
   int fixed_index{0};
   Eigen::Vector3d fixed_initial{0, 0, 0};
+  std::optional<detail::UrdfScene> robot;
+  std::map<std::string, double> joints;
+  std::map<std::string, int> link_mocap;  // robot link -> mocap index
 
   ~Impl() {
     rope.reset();
@@ -203,6 +208,12 @@ Result<std::unique_ptr<SimWorld>> SimWorld::create(const Scenario& scenario, con
   impl->rope = std::make_unique<detail::RopeMechanics>(impl->m, n, options.subchain_bodies, mp);
   mj_forward(impl->m, impl->d);
 
+  impl->robot = robot.value();
+  impl->joints = home_joints();
+  for (const auto& link : impl->robot->links()) {
+    const int body = mj_name2id(impl->m, mjOBJ_BODY, detail::robot_body_name(link.name).c_str());
+    if (body >= 0) impl->link_mocap[link.name] = impl->m->body_mocapid[body];
+  }
   impl->camera_id = mj_name2id(impl->m, mjOBJ_CAMERA, "d415");
   impl->gripper_mocap = impl->m->body_mocapid[mj_name2id(impl->m, mjOBJ_BODY, "gripper_l")];
   for (const char* g : {"gripper_l_padp", "gripper_l_padn", "gripper_l_stopp", "gripper_l_stopn"}) {
@@ -296,6 +307,40 @@ Pose SimWorld::gripper_pose() const {
   Pose T = Pose::Identity();
   T.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
   T.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
+  return T;
+}
+
+Status SimWorld::set_arm_joints(const std::map<std::string, double>& q) {
+  const auto names = impl_->robot->joint_names();
+  for (const auto& [name, value] : q) {
+    if (std::find(names.begin(), names.end(), name) == names.end()) {
+      return make_error(ErrorCode::kInvalidArgument, "joint '" + name + "' is not in the robot model");
+    }
+    if (!std::isfinite(value)) {
+      return make_error(ErrorCode::kInvalidArgument, "joint '" + name + "' commanded to a non-finite value");
+    }
+  }
+  for (const auto& [name, value] : q) impl_->joints[name] = value;
+  const auto poses = impl_->robot->link_poses(impl_->joints);
+  for (const auto& [link, mocap] : impl_->link_mocap) {
+    const Pose& T = poses.at(link);
+    const Eigen::Quaterniond o(T.linear());
+    mjtNum* p = impl_->d->mocap_pos + 3 * mocap;
+    mjtNum* r = impl_->d->mocap_quat + 4 * mocap;
+    p[0] = T.translation().x(), p[1] = T.translation().y(), p[2] = T.translation().z();
+    r[0] = o.w(), r[1] = o.x(), r[2] = o.y(), r[3] = o.z();
+  }
+  mj_kinematics(impl_->m, impl_->d);
+  return {};
+}
+
+Pose SimWorld::robot_link_pose(const std::string& link) const {
+  const int body = mj_name2id(impl_->m, mjOBJ_BODY, detail::robot_body_name(link).c_str());
+  ROPEWRAP_CHECK(body >= 0, "robot link '" + link + "' is not drawn");
+  Pose T = Pose::Identity();
+  const mjtNum* q = impl_->d->xquat + 4 * body;
+  T.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
+  T.translation() = Eigen::Vector3d(impl_->d->xpos[3 * body], impl_->d->xpos[3 * body + 1], impl_->d->xpos[3 * body + 2]);
   return T;
 }
 

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -54,6 +55,15 @@ class SimWorld {
   Pose gripper_pose() const;
   //! Closed: the slot squeezes the rope; open: the gripper no longer touches it.
   void set_gripper_closed(bool closed);
+
+  //! Commands YuMi joint positions by URDF joint name [rad] (others keep their value): every
+  //! robot link's mocap body is re-posed by forward kinematics. Error: kInvalidArgument naming
+  //! a joint the robot model does not have, or a non-finite value; nothing moves then.
+  Status set_arm_joints(const std::map<std::string, double>& q);
+
+  //! World pose of a robot link as drawn (after the last set_arm_joints). Precondition: the link
+  //! carries collision primitives (e.g. "gripper_l_base", "yumi_link_7_l").
+  Pose robot_link_pose(const std::string& link) const;
 
   //! Distance from the gripper's slot centre to the nearest rope centreline point [m].
   double rope_distance_to_gripper() const;

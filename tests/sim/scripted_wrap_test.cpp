@@ -19,6 +19,10 @@ struct Knee {
   double open_mm;   // an advance where the gap is open
 };
 
+void PrintTo(const Knee& k, std::ostream* os) {
+  *os << k.preset << " a* = " << k.tight_mm << " mm, open at " << k.open_mm << " mm";
+}
+
 class ScriptedWrap : public ::testing::TestWithParam<Knee> {};
 
 TEST_P(ScriptedWrap, GapClosesAtTheKneeAndOpensAboveIt) {

@@ -88,6 +88,42 @@ TEST(SimWorld, CaptureSeesTheRodWhereTheScenarioPutsIt) {
   EXPECT_EQ(ids[0], 23);
 }
 
+// Test vectors of notes/yumi-model.md §8 (KDL on the same URDF): gripper_base positions.
+TEST(SimWorld, ArmLinksFollowCommandedJointsByForwardKinematics) {
+  auto sc = sweep_scenario("yarn_light", 0.021);
+  ASSERT_TRUE(sc.ok());
+  auto world = SimWorld::create(sc.value(), physics_only());
+  ASSERT_TRUE(world.ok());
+  SimWorld& w = *world.value();
+  std::map<std::string, double> zero;
+  for (const char* j : {"1", "2", "7", "3", "4", "5", "6"}) {
+    zero[std::string("yumi_joint_") + j + "_l"] = 0;
+    zero[std::string("yumi_joint_") + j + "_r"] = 0;
+  }
+  ASSERT_TRUE(w.set_arm_joints(zero).ok());
+  EXPECT_TRUE(w.robot_link_pose("gripper_l_base").translation().isApprox(Eigen::Vector3d(0.5686, -0.0050, 0.5136), 2e-4));
+  EXPECT_TRUE(w.robot_link_pose("gripper_r_base").translation().isApprox(Eigen::Vector3d(0.5685, 0.0059, 0.5146), 2e-4));
+  const double q[] = {-1.1694, -2.3213, 1.1694, -0.3665, 0.2792, 1.2392, -0.3491};
+  const char* names[] = {"1", "2", "7", "3", "4", "5", "6"};
+  std::map<std::string, double> low;
+  for (int i = 0; i < 7; ++i) low[std::string("yumi_joint_") + names[i] + "_l"] = q[i];
+  ASSERT_TRUE(w.set_arm_joints(low).ok());
+  EXPECT_NEAR((w.robot_link_pose("gripper_l_base").translation() - Eigen::Vector3d(0.1517, 0.3159, 0.0966)).norm(), 0, 2e-4);
+}
+
+TEST(SimWorld, UnknownJointIsRejectedAndNothingMoves) {
+  auto sc = sweep_scenario("yarn_light", 0.021);
+  ASSERT_TRUE(sc.ok());
+  auto world = SimWorld::create(sc.value(), physics_only());
+  ASSERT_TRUE(world.ok());
+  const Pose before = world.value()->robot_link_pose("gripper_l_base");
+  const Status s = world.value()->set_arm_joints({{"yumi_joint_1_l", 0.3}, {"elbow", 1.0}});
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.error().code, ErrorCode::kInvalidArgument);
+  EXPECT_NE(s.error().message.find("joint 'elbow' is not in the robot model"), std::string::npos);
+  EXPECT_TRUE(world.value()->robot_link_pose("gripper_l_base").isApprox(before));
+}
+
 TEST(SimWorld, MissingRobotModelIsFileNotFound) {
   auto sc = sweep_scenario("paracord", 0.021);
   ASSERT_TRUE(sc.ok());
