@@ -32,10 +32,12 @@ CliRun run(const std::string& args) {
 
 class Cli : public testing::TempDirTest {
  protected:
-  fs::path write_scenario(const std::string& rope_line, const std::string& rod_center = "[0.45, 0.02, 0.40]") {
+  fs::path write_scenario(const std::string& rope_line, const std::string& rod_center = "[0.45, 0.02, 0.40]",
+                          const std::string& size = "") {
     const fs::path p = dir_ / "s.yaml";
     std::ofstream(p) << "name: cli\nrod: {radius_mm: 21, length_mm: 280, center_m: " << rod_center << "}\n"
-                     << rope_line << "\ncamera: {position_m: [1.05, 0.02, 0.48], look_at_m: [0.45, 0.02, 0.40]}\n";
+                     << rope_line << "\ncamera: {" << size
+                     << "position_m: [1.05, 0.02, 0.48], look_at_m: [0.45, 0.02, 0.40]}\n";
     return p;
   }
 };
@@ -80,6 +82,20 @@ TEST_F(Cli, SimFrameWritesALoadableFrameWithTruth) {
   EXPECT_EQ(f->intrinsics.width, 1280);
   EXPECT_GT(cv::countNonZero(f->depth), 1280 * 720 / 2);
   EXPECT_TRUE(f->T_world_camera.has_value());
+}
+
+TEST_F(Cli, SimFrameRendersTheVgaMode) {
+  const auto s = write_scenario("rope: {preset: paracord}", "[0.45, 0.02, 0.40]", "width: 640, height: 480, ");
+  const CliRun r = run("sim-frame --scenario " + s.string() + " --out " + (dir_ / "f").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto f = load_frame(dir_ / "f");
+  ASSERT_TRUE(f.ok()) << f.error().brief();
+  EXPECT_EQ(f->color.cols, 640);
+  EXPECT_EQ(f->depth.rows, 480);
+  EXPECT_NEAR(f->intrinsics.fx, 613.3, 0.05);
+  // the rod centre sits near the image centre, at the distance the scenario puts it
+  const double z = f->depth_m(320, 240 + 8);
+  EXPECT_NEAR(z, 0.6 - 0.021, 0.01);
 }
 
 }  // namespace

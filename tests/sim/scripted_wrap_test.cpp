@@ -1,8 +1,7 @@
 // A few runs of the physics acceptance sweep (docs/simulation.md): per preset on the paper's
 // 21 mm rod, the knee a* (a tight wrap) and an advance above it where the gap is open by at
-// least half a diameter, from one pre-wrap, R = r_rod, L' = 60 mm. The chenille opens more
-// slowly than the others (its gap at a* + 20 mm is 4.98 mm, just short of 0.5 d: the known
-// shortfall of criterion C.1), so it is checked 30 mm above. The full sweep is `ropewrap sim-sweep`.
+// least half a diameter (20 mm above a*, criterion C.1), from one pre-wrap, R = r_rod,
+// L' = 60 mm. The full sweep is `ropewrap sim-sweep`.
 
 #include "sim/scripted_wrap.hpp"
 
@@ -46,7 +45,7 @@ TEST_P(ScriptedWrap, GapClosesAtTheKneeAndOpensAboveIt) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Presets, ScriptedWrap,
-                         ::testing::Values(Knee{"yarn_light", 10, 30}, Knee{"yarn_heavy", 20, 50},
+                         ::testing::Values(Knee{"yarn_light", 10, 30}, Knee{"yarn_heavy", 20, 40},
                                            Knee{"paracord", -10, 10}),
                          [](const auto& info) { return std::string(info.param.preset); });
 
