@@ -13,7 +13,4 @@ constexpr double deg_to_rad(double deg) { return deg * kPi / 180.0; }
 constexpr double rad_to_deg(double rad) { return rad * 180.0 / kPi; }
 constexpr double g_per_m_to_kg_per_m(double g_per_m) { return g_per_m * 1e-3; }
 
-//! Standard gravity [m/s²].
-constexpr double kGravity = 9.81;
-
 }  // namespace ropewrap

@@ -45,7 +45,6 @@ RgbdFrame make_d415_frame(const cv::Mat& color_bgr, const cv::Mat& depth_m, cons
   uniform.create(H, W, CV_32FC1);
   rng.fill(gauss, cv::RNG::NORMAL, 0.0, 1.0);
   rng.fill(uniform, cv::RNG::UNIFORM, 0.0, 1.0);
-  std::vector<float> right(W);
   for (int v = 0; v < H; ++v) {
     const float* z = depth_m.ptr<float>(v);
     const float* g = gauss.ptr<float>(v);

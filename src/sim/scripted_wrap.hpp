@@ -7,6 +7,8 @@
 // release — slide straight down along the rope keeping the orientation, open, withdraw; settle.
 // The spiral's axial origin is the departure point B of the initial layout.
 
+#include <functional>
+
 #include "core/result.hpp"
 #include "planning/spiral_path.hpp"
 #include "sim/sim_world.hpp"

@@ -92,10 +92,6 @@ OffscreenRenderer::~OffscreenRenderer() {
   mjv_freeScene(&scene_);
 }
 
-void OffscreenRenderer::upload_texture(const mjModel* model, int texture_id) {
-  mjr_uploadTexture(model, &context_, texture_id);
-}
-
 const RenderedImages& OffscreenRenderer::render(const mjModel* model, mjData* data, int camera_id,
                                          unsigned hidden_groups) {
   EglContext& ctx = egl();

@@ -32,9 +32,6 @@ class OffscreenRenderer {
   //! `hidden_groups` (bit i = group i) are not drawn. The images stay valid until the next call.
   const RenderedImages& render(const mjModel* model, mjData* data, int camera_id, unsigned hidden_groups = 1u << 3);
 
-  //! Re-uploads texture `texture_id` after its pixels changed in the model.
-  void upload_texture(const mjModel* model, int texture_id);
-
  private:
   OffscreenRenderer() = default;
   int width_{0};

@@ -46,9 +46,6 @@ class RopeMechanics {
   //! World positions of the N+1 segment end points.
   std::vector<Eigen::Vector3d> nodes(const mjData* data) const;
 
-  //! Body ids of the segments, in rope order.
-  const std::vector<int>& bodies() const { return body_; }
-
  private:
   struct Junction {
     int a, b;                 // body ids

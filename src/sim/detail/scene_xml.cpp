@@ -136,12 +136,10 @@ std::string scene_xml(const SceneXmlInput& in) {
   for (int s : {-1, 1}) {
     // a post under each end, down to the table (world z = 0), and a collar around the rod end
     const Eigen::Vector3d end_w = Tr * Eigen::Vector3d(0, s * (hl - 0.012), 0);
-    const double post_h = end_w.z() - sc.rod.radius_m;
     const Eigen::Vector3d foot = Tr.inverse() * Eigen::Vector3d(end_w.x(), end_w.y(), 0.0);
     const Eigen::Vector3d top = Eigen::Vector3d(0, s * (hl - 0.012), -sc.rod.radius_m);
     x << "      <geom name=\"support_" << (s > 0 ? "l" : "r") << "\" type=\"capsule\" size=\"0.012\" fromto=\""
       << vec(foot) << " " << vec(top) << "\" material=\"support\" contype=\"1\" conaffinity=\"0\"/>\n";
-    (void)post_h;
   }
   x << "    </body>\n";
 
