@@ -161,7 +161,8 @@ int run_sim_wrap(const WrapArgs& a) {
                 {"real-time factor", std::to_string(o.sim_time_s / o.wall_time_s)}};
   page.images = {{"before/color.png", "before the wrap (simulated D415 colour)"},
                  {"after/color.png", "after the wrap and release"}};
-  nlohmann::json truth = nlohmann::json::parse(w.truth_json());
+  const std::string truth_after = w.truth_json();
+  nlohmann::json truth = nlohmann::json::parse(truth_after);
   truth["command"] = {{"advance_mm", a.advance_mm}, {"R_mm", m_to_mm(spiral.radius_m)}, {"Lprime_mm", a.lprime_mm}};
   truth["wrap_at_spiral_end"] = nlohmann::json::parse(o.at_spiral_end.to_json());
   truth["timing"] = {{"sim_time_s", o.sim_time_s}, {"wall_time_s", o.wall_time_s},
@@ -171,7 +172,7 @@ int run_sim_wrap(const WrapArgs& a) {
     if (Status x = write_frame_files(before.value(), tmp / "before"); !x) return x;
     if (Status x = write_text(tmp / "before" / "truth.json", truth_before); !x) return x;
     if (Status x = write_frame_files(after.value(), tmp / "after"); !x) return x;
-    if (Status x = write_text(tmp / "after" / "truth.json", w.truth_json()); !x) return x;
+    if (Status x = write_text(tmp / "after" / "truth.json", truth_after); !x) return x;
     if (Status x = write_text(tmp / "truth.json", truth.dump(1)); !x) return x;
     if (Status x = write_text(tmp / "summary.txt", line.str() + "\n"); !x) return x;
     return write_text(tmp / "index.html", report::render_image_page(page));

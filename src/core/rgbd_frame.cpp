@@ -165,7 +165,7 @@ Status write_frame_files(const RgbdFrame& frame, const fs::path& dir) {
 }
 
 Status save_frame(const RgbdFrame& frame, const fs::path& dir) {
-  if (auto s = frame.validate(); !s) return s;
+  // write_frame_files validates; on failure the partial folder is removed and `dir` untouched
   return write_folder_atomically(dir, [&](const fs::path& tmp) { return write_frame_files(frame, tmp); });
 }
 
