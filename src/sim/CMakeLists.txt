@@ -8,4 +8,4 @@ ropewrap_stage(sim
           detail/scene_xml.cpp detail/urdf_scene.cpp
   PUBLIC_LINKS ropewrap::core ropewrap::planning
   PRIVATE_LINKS mujoco::mujoco OpenGL::EGL OpenGL::OpenGL urdfdom::urdfdom_model opencv_imgproc
-                opencv_aruco yaml-cpp nlohmann_json::nlohmann_json)
+                opencv_aruco nlohmann_json::nlohmann_json)

@@ -2,7 +2,6 @@
 
 #include <mujoco/mujoco.h>
 #include <nlohmann/json.hpp>
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <chrono>
@@ -14,6 +13,7 @@
 #include <sstream>
 
 #include "core/data_paths.hpp"
+#include "core/fiducial_marker.hpp"
 #include "core/units.hpp"
 #include "planning/spiral_path.hpp"
 #include "sim/detail/offscreen_renderer.hpp"
@@ -40,30 +40,16 @@ std::map<std::string, double> home_joints() {
 
 Result<detail::MarkerSpec> load_marker(const std::map<std::string, Pose>& link_poses) {
   const auto path = data_path("robots/yumi/marker.yaml");
-  YAML::Node y;
-  try {
-    y = YAML::LoadFile(path.string());
-  } catch (const YAML::Exception& e) {
-    return make_error(ErrorCode::kFileNotFound, "marker description " + path.string() + ": " + e.what());
+  auto spec = load_fiducial_marker(path);
+  if (!spec) return spec.error();
+  if (!link_poses.count(spec->parent_link)) {
+    return make_error(ErrorCode::kParseError,
+                      path.string() + ": parent_link '" + spec->parent_link + "' is not a link of the robot");
   }
   detail::MarkerSpec m;
-  try {
-    m.id = y["id"].as<int>();
-    m.size_m = mm_to_m(y["size_mm"].as<double>());
-    const std::string parent = y["parent_link"].as<std::string>();
-    const auto xyz = y["xyz_m"].as<std::vector<double>>();
-    const auto rpy = y["rpy_deg"].as<std::vector<double>>();
-    if (y["dictionary"].as<std::string>() != "DICT_4X4_50" || xyz.size() != 3 || rpy.size() != 3 ||
-        !link_poses.count(parent)) {
-      return make_error(ErrorCode::kParseError, path.string() +
-                                                    ": expected dictionary DICT_4X4_50, a parent_link of the robot, "
-                                                    "xyz_m and rpy_deg with 3 numbers each");
-    }
-    m.T_world_marker = link_poses.at(parent) *
-                       pose_from_xyz_rpy({xyz[0], xyz[1], xyz[2]}, Eigen::Vector3d(rpy[0], rpy[1], rpy[2]) * kPi / 180);
-  } catch (const YAML::Exception& e) {
-    return make_error(ErrorCode::kParseError, path.string() + ": " + e.what());
-  }
+  m.id = spec->id;
+  m.size_m = spec->size_m;
+  m.T_world_marker = link_poses.at(spec->parent_link) * spec->T_parent_marker;
   // one pixel per cell, border included, exactly as OpenCV prints the marker
   cv::Mat bits;
   cv::aruco::drawMarker(cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50), m.id, 6, bits, 1);

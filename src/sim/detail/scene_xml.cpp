@@ -109,6 +109,21 @@ std::string scene_xml(const SceneXmlInput& in) {
   x << "    <material name=\"white\" rgba=\"0.97 0.97 0.97 1\" specular=\"0\"/>\n";
   x << "    <material name=\"black\" rgba=\"0.03 0.03 0.03 1\" specular=\"0\"/>\n";
   x << "    <material name=\"wall\" rgba=\"0.82 0.84 0.86 1\" specular=\"0\"/>\n";
+  {
+    // The rod as the camera sees it: a 128-sided prism (radius error 6 µm at r = 21 mm). The
+    // renderer's own cylinder is a 16-gon whose flats sit 1.9 % inside r, a bias perception
+    // would measure.
+    constexpr int kSides = 128;
+    x << "    <mesh name=\"rod_mesh\" vertex=\"";
+    for (int e = 0; e < 2; ++e) {
+      for (int i = 0; i < kSides; ++i) {
+        const double a = 2 * kPi * i / kSides;
+        x << sc.rod.radius_m * std::cos(a) << " " << (e ? 0.5 : -0.5) * sc.rod.length_m << " "
+          << sc.rod.radius_m * std::sin(a) << " ";
+      }
+    }
+    x << "\"/>\n";
+  }
   x << "  </asset>\n";
 
   x << "  <worldbody>\n";
@@ -131,8 +146,8 @@ std::string scene_xml(const SceneXmlInput& in) {
   x << "      <geom name=\"rod_collision\" type=\"capsule\" size=\"" << sc.rod.radius_m << "\" fromto=\"0 " << -hl
     << " 0 0 " << hl << " 0\" contype=\"1\" conaffinity=\"0\" friction=\"" << rp.friction
     << " 0.005 0.0001\" group=\"" << kHiddenGroup << "\"/>\n";
-  x << "      <geom name=\"rod_visual\" type=\"cylinder\" size=\"" << sc.rod.radius_m << "\" fromto=\"0 " << -hl
-    << " 0 0 " << hl << " 0\" contype=\"0\" conaffinity=\"0\" material=\"rod\"/>\n";
+  x << "      <geom name=\"rod_visual\" type=\"mesh\" mesh=\"rod_mesh\" contype=\"0\" conaffinity=\"0\" "
+       "material=\"rod\" mass=\"0\"/>\n";
   for (int s : {-1, 1}) {
     // a post under each end, down to the table (world z = 0), and a collar around the rod end
     const Eigen::Vector3d end_w = Tr * Eigen::Vector3d(0, s * (hl - 0.012), 0);
