@@ -39,11 +39,12 @@ endfunction()
 add_compile_definitions(ROPEWRAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs aruco)
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs calib3d aruco ximgproc)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(src/core)
+add_subdirectory(src/perception)
 add_subdirectory(src/planning)
 add_subdirectory(src/report)
 add_subdirectory(src/sim)

@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "perceive.hpp"
 #include "sim_commands.hpp"
 
 int main(int argc, char** argv) {
@@ -10,6 +11,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int exit_code = 0;
   ropewrap::app::add_sim_commands(app, exit_code);
+  ropewrap::app::add_perceive_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,104 @@
+#pragma once
+// What perception hands on: the estimates of the paper's §III and §IV-A/§IV-D, in the world
+// frame and SI units, each with the image evidence it came from. `to_json` writes the
+// DESIGN §3.3 keys (radius_mm, diameter_px, ...) plus diagnostics.
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+#include <opencv2/core/types.hpp>
+
+#include "core/pose.hpp"
+
+namespace ropewrap::perception {
+
+//! Camera extrinsics from the fiducial marker (or taken from camera.yaml).
+struct CameraLocalisation {
+  Pose T_world_camera{Pose::Identity()};
+  std::string source;                    //!< "marker" or "camera.yaml"
+  double reprojection_error_px{0};       //!< RMS over the four corners (0 for camera.yaml)
+  std::array<cv::Point2f, 4> marker_corners_px{};  //!< as detected (marker only)
+};
+
+struct RodEstimate {
+  Eigen::Vector3d center_world{0, 0, 0};  //!< midpoint of the axis segment [m]
+  Eigen::Vector3d axis_world{0, 1, 0};    //!< unit axis, pointing to world +y (or +x)
+  double radius_m{0};
+  double length_m{0};
+  double fit_rms_m{0};                     //!< RMS radial residual of the cylinder fit
+  int fit_points{0};                       //!< points of P' in the fit
+  double icp_rms_m{0};                     //!< template ICP residual
+  std::array<cv::Point2f, 4> box_px{};     //!< maximum inscribed rectangle Q' (paper's red box)
+  //! Projected silhouette of the fitted cylinder: top-left, top-right, bottom-right,
+  //! bottom-left (left/right in the image; top/bottom by image rows).
+  std::array<cv::Point2f, 4> outline_px{};
+  Pose T_world_camera{Pose::Identity()};   //!< extrinsics the estimate is expressed with
+  int cluster_points{0};                   //!< voxels in the chosen DBSCAN cluster
+  double hue{0};                           //!< k-means centre of the rod class [hue units]
+
+  //! Image scale at the rod's front surface [m per px] (depth of the front / fx).
+  double front_scale_m_per_px(double fx) const;
+};
+
+//! Hue interval in OpenCV units [0, 180); lo > hi means it wraps through 0 (red).
+struct HueRange {
+  double lo{0};
+  double hi{0};
+  bool contains(double hue) const;
+  double width() const;
+};
+
+struct RopeEstimate {
+  double diameter_m{0};
+  double diameter_px{0};
+  HueRange hue;
+  double hue_mean{0};         //!< fitted Gaussian mean [hue units]
+  double hue_sigma{0};        //!< fitted Gaussian sigma [hue units]
+  double rod_hue_mean{0};     //!< mean hue of the rod side of the Otsu split
+  double otsu_threshold{0};   //!< [hue units, unrotated]
+  int rope_pixels{0};         //!< rope pixels in Q'
+  cv::RotatedRect min_area_rect;  //!< of the rope's largest piece on the rod
+};
+
+//! One rope section found below the rod and the chosen point on it.
+struct SectionPoint {
+  std::vector<cv::Point> line_px;          //!< skeleton line, from the rod's lower edge downward
+  cv::Point2f point_px{0, 0};              //!< the point at l_gp
+  Eigen::Vector3d point_world{0, 0, 0};
+  bool from_depth{false};                  //!< true: depth; false: rod-tangent plane
+  bool extrapolated{false};                //!< the line ended before l_gp and was extended
+  double line_length_m{0};
+};
+
+struct GraspSelection {
+  SectionPoint active;                     //!< the section the left gripper picks
+  std::optional<SectionPoint> fixed;       //!< the held section, when it is visible
+  std::string fixed_note;                  //!< why `fixed` is empty
+  double l_gp_m{0};
+};
+
+struct WrapQuality {
+  double height_px{0};               //!< h: valley of the last wrap below the rod's lower edge
+  double height_m{0};
+  cv::Point2f valley_px{0, 0};
+  bool last_wrap_found{false};       //!< false: nothing of the last wrap below the rod (h = 0)
+  double rope_area_px{0};            //!< S_r
+  double gap_area_px{0};             //!< S_g
+  double q_a{0};                     //!< S_g / (S_g + S_r); 0 when both are 0
+  double gap_m{0};                   //!< mean gap between the last two wraps on the rod's front
+  int gap_rows{0};                   //!< rows that measured a gap (or contact)
+  bool crossed{false};               //!< two wraps cross each other on the rod's front
+  std::string crossing_note;         //!< the evidence when `crossed`
+};
+
+// nlohmann::json conversions (found by ADL: `nlohmann::json j = estimate;`).
+void to_json(nlohmann::json& j, const CameraLocalisation& c);
+void to_json(nlohmann::json& j, const RodEstimate& r);
+void to_json(nlohmann::json& j, const RopeEstimate& r);
+void to_json(nlohmann::json& j, const GraspSelection& g);
+void to_json(nlohmann::json& j, const WrapQuality& w);
+
+}  // namespace ropewrap::perception

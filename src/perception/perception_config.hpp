@@ -1,0 +1,68 @@
+#pragma once
+// Every tunable of the perception stage, with the defaults used in the paper's setup (D415 at
+// ~0.6 m from the rod, 1280x720). Lengths in metres, angles in radians, image sizes in pixels;
+// hues in OpenCV units (0-180, one unit = 2 degrees), saturation and value in 0-255.
+
+namespace ropewrap::perception {
+
+//! Gate applied before any hue statistic: grey, white or dark pixels have a meaningless hue.
+struct ChromaGate {
+  int min_saturation{60};
+  int min_value{40};
+};
+
+struct RodEstimationConfig {
+  // crop of the world-frame cloud (paper: between robot and camera, above the table)
+  double crop_front_of_marker_m{0.15};  //!< keep points at least this far in front (world x) of the marker
+  double crop_above_table_m{0.03};      //!< and this high above the tabletop (world z = 0)
+  double crop_half_width_m{0.40};       //!< and within this |y| of the camera's y
+  double voxel_m{0.004};                //!< voxel grid leaf
+  double dbscan_eps_m{0.010};           //!< DBSCAN neighbourhood radius
+  int dbscan_min_points{10};            //!< DBSCAN core-point threshold
+  int min_cluster_points{300};          //!< smaller clusters are rope fragments or noise
+  double bbox_pad_m{0.004};             //!< 3-D box padding (~3 sigma_z at 0.6 m: keeps the nearest points)
+  ChromaGate gate{};
+  int close_kernel_px{25};              //!< closes the rod mask across the rope (wider than the rope)
+  double min_radius_m{0.004};           //!< plausible rod radii
+  double max_radius_m{0.10};
+  double min_length_m{0.05};            //!< plausible rod lengths
+  int icp_iterations{30};
+  double icp_voxel_m{0.002};            //!< P' is thinned to this before ICP
+  double icp_max_correspondence_m{0.02};
+  int fit_max_points{12000};            //!< LM cylinder fit uses at most this many points of P'
+  double fit_huber_m{0.0015};           //!< robust loss scale of the cylinder fit
+  double length_trim_fraction{0.0003};  //!< rod ends from these quantiles of the axial extent
+};
+
+struct RopeEstimationConfig {
+  ChromaGate gate{};
+  double sigma_range{3.0};      //!< hue range = mu +- this many sigma (paper: 3)
+  double min_sigma_hue{1.0};    //!< floor of the fitted sigma [hue units]
+  int min_rope_pixels{40};      //!< fewer rope pixels in Q' = "no rope on the rod"
+  double min_hue_separation{8}; //!< rope and rod means closer than this [hue units] = same hue
+};
+
+struct GraspSelectionConfig {
+  int side_margin_px{120};      //!< sub-image: the rod box widened by this on each side
+  int loose_hue_margin{6};      //!< M2 = hue range widened by this [hue units]
+  ChromaGate loose_gate{30, 25};
+  int min_line_px{40};          //!< shorter skeleton lines are not rope sections
+  int extrapolate_fit_px{60};   //!< a line ending before l_gp is extrapolated along its last part
+  double depth_tolerance_m{0.015};  //!< depth farther than this from the rope plane is ignored
+};
+
+struct WrapQualityConfig {
+  double below_rod_m{0.03};     //!< height region: the rod box extended this far below (paper: 30 px)
+  double contact_runs{1.5};     //!< a first run longer than this many d = wraps in contact (paper)
+  double edge_margin{0.15};     //!< rows this fraction of the rod's image height from its edges are skipped
+  double crossing_min_slope_diff{0.25};  //!< strand slopes [px/px] differing by more = crossing candidates
+};
+
+struct PerceptionConfig {
+  RodEstimationConfig rod;
+  RopeEstimationConfig rope;
+  GraspSelectionConfig grasp;
+  WrapQualityConfig wrap;
+};
+
+}  // namespace ropewrap::perception

@@ -1,0 +1,56 @@
+#include "perception/point_cloud.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace ropewrap::perception {
+
+WorldCloud world_cloud(const RgbdFrame& frame, const Pose& T_world_camera, const WorldBox& box) {
+  WorldCloud out;
+  const auto& K = frame.intrinsics;
+  const Eigen::Matrix3f R = T_world_camera.linear().cast<float>();
+  const Eigen::Vector3f t = T_world_camera.translation().cast<float>();
+  const float scale = static_cast<float>(frame.depth_scale_m);
+  const float ifx = static_cast<float>(1.0 / K.fx), ify = static_cast<float>(1.0 / K.fy);
+  const float cx = static_cast<float>(K.cx), cy = static_cast<float>(K.cy);
+  out.points.reserve(frame.depth.total() / 2);
+  out.pixels.reserve(frame.depth.total() / 2);
+  for (int v = 0; v < frame.depth.rows; ++v) {
+    const auto* row = frame.depth.ptr<std::uint16_t>(v);
+    for (int u = 0; u < frame.depth.cols; ++u) {
+      if (row[u] == 0) continue;
+      const float z = row[u] * scale;
+      const Eigen::Vector3f p = R * Eigen::Vector3f((u - cx) * ifx * z, (v - cy) * ify * z, z) + t;
+      if (!box.contains(p)) continue;
+      out.points.push_back(p);
+      out.pixels.push_back(v * frame.depth.cols + u);
+    }
+  }
+  return out;
+}
+
+std::vector<Eigen::Vector3f> voxel_downsample(const std::vector<Eigen::Vector3f>& points, double leaf_m) {
+  // key = 21 bits per axis around an origin at the minimum corner
+  Eigen::Vector3f lo(1e9f, 1e9f, 1e9f);
+  for (const auto& p : points) lo = lo.cwiseMin(p);
+  const float inv = static_cast<float>(1.0 / leaf_m);
+  std::vector<std::pair<std::uint64_t, int>> keyed(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector3f c = ((points[i] - lo) * inv).array().floor();
+    const auto k = [](float f) { return static_cast<std::uint64_t>(std::min(f, 2097151.f)); };
+    keyed[i] = {(k(c.x()) << 42) | (k(c.y()) << 21) | k(c.z()), static_cast<int>(i)};
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<Eigen::Vector3f> out;
+  for (std::size_t i = 0; i < keyed.size();) {
+    std::size_t j = i;
+    Eigen::Vector3f sum(0, 0, 0);
+    for (; j < keyed.size() && keyed[j].first == keyed[i].first; ++j) sum += points[keyed[j].second];
+    out.push_back(sum / static_cast<float>(j - i));
+    i = j;
+  }
+  return out;
+}
+
+}  // namespace ropewrap::perception
