@@ -1,5 +1,7 @@
 #include "perceive.hpp"
 
+#include "exit_codes.hpp"
+
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -10,7 +12,10 @@
 #include "core/rgbd_frame.hpp"
 #include "core/units.hpp"
 #include "perception/camera_localisation.hpp"
+#include "perception/grasp_selection.hpp"
 #include "perception/rod_estimation.hpp"
+#include "perception/rope_estimation.hpp"
+#include "perception/wrap_quality.hpp"
 
 namespace ropewrap::app {
 namespace {
@@ -24,10 +29,7 @@ struct PerceiveArgs {
   bool use_camera_yaml{false};
 };
 
-int fail(const Error& e) {
-  std::cerr << "perceive: " << e.brief() << "\n";
-  return 1;
-}
+int fail(const Error& e) { return report_failure(e); }
 
 int run_perceive(const PerceiveArgs& a) {
   auto frame = load_frame(a.frame_dir);
@@ -43,14 +45,41 @@ int run_perceive(const PerceiveArgs& a) {
   const perception::PerceptionConfig config;
   nlohmann::json out;
 
-  auto camera = a.use_camera_yaml ? perception::camera_from_frame(frame.value())
-                                  : perception::localise_camera(frame.value(), marker.value(), T_world_marker);
+  // rod and rope come from the reference frame (the unwrapped scene) when one is given
+  std::optional<RgbdFrame> reference;
+  if (!a.reference_dir.empty()) {
+    auto r = load_frame(a.reference_dir);
+    if (!r) return fail(r.error());
+    reference = std::move(r).value();
+  }
+  const RgbdFrame& base = reference ? *reference : frame.value();
+  auto camera = a.use_camera_yaml ? perception::camera_from_frame(base)
+                                  : perception::localise_camera(base, marker.value(), T_world_marker);
   if (!camera) return fail(camera.error());
   out["camera"] = camera.value();
-  auto rod = perception::estimate_rod(frame.value(), camera->T_world_camera, T_world_marker.translation(), config.rod,
+  auto rod = perception::estimate_rod(base, camera->T_world_camera, T_world_marker.translation(), config.rod,
                                       debug.get());
   if (!rod) return fail(rod.error());
   out["rod_estimate"] = rod.value();
+  if (a.stage != "rod") {
+    auto rope = perception::estimate_rope(base, rod.value(), config.rope, debug.get());
+    if (!rope) return fail(rope.error());
+    out["rope_estimate"] = rope.value();
+    if (a.stage == "grasp" || a.stage == "all") {
+      const perception::HueSegmenter segmenter(rope->hue, config.rope.gate);
+      perception::GraspRequest request;
+      if (a.l_gp_mm > 0) request.l_gp_active_m = mm_to_m(a.l_gp_mm);
+      auto grasp = perception::select_grasp(frame.value(), rod.value(), rope.value(), request, config.grasp,
+                                            segmenter, debug.get());
+      if (!grasp) return fail(grasp.error());
+      out["grasp"] = grasp.value();
+    }
+    if (a.stage == "wrap" || a.stage == "all") {
+      auto wrap = perception::check_wrap(frame.value(), rod.value(), rope.value(), config.wrap, debug.get());
+      if (!wrap) return fail(wrap.error());
+      out["wrap_quality"] = wrap.value();
+    }
+  }
   std::cout << out.dump(1) << "\n";
   return 0;
 }
@@ -61,10 +90,13 @@ void add_perceive_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<PerceiveArgs>();
   CLI::App* cmd = app.add_subcommand("perceive", "Perception stages on one frame folder; JSON estimates on stdout");
   cmd->add_option("--frame", args->frame_dir, "frame folder (color.png, depth.png, camera.yaml)")->required();
+  cmd->add_option("--reference", args->reference_dir,
+                  "frame of the unwrapped scene to estimate rod and rope from (default: --frame itself)");
   cmd->add_option("--stage", args->stage, "rod | rope | grasp | wrap | all")
       ->check(CLI::IsMember({"rod", "rope", "grasp", "wrap", "all"}))
       ->capture_default_str();
   cmd->add_option("--debug", args->debug_dir, "write overlays and masks as PNGs into this folder");
+  cmd->add_option("--l-gp-mm", args->l_gp_mm, "active-section grasp length below the rod [mm] (default 190)");
   cmd->add_flag("--camera-yaml", args->use_camera_yaml, "take the camera pose from camera.yaml, not the marker");
   cmd->callback([args, &exit_code] { exit_code = run_perceive(*args); });
 }

@@ -14,20 +14,14 @@
 #include "report/image_page.hpp"
 #include "sim/scripted_wrap.hpp"
 #include "sim/sim_world.hpp"
+#include "exit_codes.hpp"
 #include "sweep.hpp"
 
 namespace ropewrap::app {
 namespace fs = std::filesystem;
 namespace {
 
-int fail(const Error& e) {
-  std::cerr << "ropewrap: " << e.brief() << "\n";
-  const bool bad_input = e.code == ErrorCode::kInvalidArgument || e.code == ErrorCode::kParseError ||
-                         e.code == ErrorCode::kUnknownKey || e.code == ErrorCode::kMissingKey ||
-                         e.code == ErrorCode::kFileNotFound || e.code == ErrorCode::kUnreachable ||
-                         e.code == ErrorCode::kNotVisible;
-  return bad_input ? 2 : 1;
-}
+int fail(const Error& e) { return report_failure(e); }
 
 Status write_text(const fs::path& p, const std::string& text) {
   std::ofstream out(p);

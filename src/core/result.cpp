@@ -18,6 +18,7 @@ const char* to_string(ErrorCode code) {
     case ErrorCode::kSimulationError: return "simulation_error";
     case ErrorCode::kRenderError: return "render_error";
     case ErrorCode::kRopeLost: return "rope_lost";
+    case ErrorCode::kAmbiguous: return "ambiguous";
   }
   return "unknown_error";
 }

@@ -28,6 +28,7 @@ enum class ErrorCode {
   kSimulationError,  //!< the physics went unstable or MuJoCo reported a warning
   kRenderError,      //!< the offscreen renderer could not be created or used
   kRopeLost,         //!< the rope left the gripper or the wrap fell apart
+  kAmbiguous,        //!< the input does not single out one answer (rope and rod of one colour)
 };
 
 //! Name of a code as it appears in messages and JSON ("invalid_argument").

@@ -59,6 +59,8 @@ void to_json(nlohmann::json& j, const RodEstimate& r) {
 void to_json(nlohmann::json& j, const RopeEstimate& r) {
   j = {{"diameter_mm", m_to_mm(r.diameter_m)},
        {"diameter_px", r.diameter_px},
+       {"diameter_px_on_rod", r.diameter_px_on_rod},
+       {"diameter_source", r.diameter_source},
        {"hue_range", {r.hue.lo, r.hue.hi}},
        {"hue_mean", r.hue_mean},
        {"hue_sigma", r.hue_sigma},

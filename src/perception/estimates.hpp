@@ -54,6 +54,8 @@ struct HueRange {
 struct RopeEstimate {
   double diameter_m{0};
   double diameter_px{0};
+  double diameter_px_on_rod{0};   //!< the paper's: short side of the largest piece's min-area rectangle
+  std::string diameter_source;    //!< "hanging section" or "rod rectangle"
   HueRange hue;
   double hue_mean{0};         //!< fitted Gaussian mean [hue units]
   double hue_sigma{0};        //!< fitted Gaussian sigma [hue units]

@@ -37,7 +37,7 @@ struct RodEstimationConfig {
 struct RopeEstimationConfig {
   ChromaGate gate{};
   double sigma_range{3.0};      //!< hue range = mu +- this many sigma (paper: 3)
-  double min_sigma_hue{1.0};    //!< floor of the fitted sigma [hue units]
+  double min_sigma_hue{1.5};    //!< floor of the fitted sigma [hue units]: frames drift by ~2 units
   int min_rope_pixels{40};      //!< fewer rope pixels in Q' = "no rope on the rod"
   double min_hue_separation{8}; //!< rope and rod means closer than this [hue units] = same hue
 };

@@ -144,46 +144,56 @@ Result<RodEstimate> estimate_rod(const RgbdFrame& frame, const Pose& T_world_cam
     ++size[labels[i]];
     dist[labels[i]] += (voxels[i].cast<double>() - cam).norm();
   }
-  int chosen = -1, largest = 0;
+  std::vector<int> candidates;
+  int largest = 0;
   for (int c = 0; c < n_clusters; ++c) {
     largest = std::max(largest, size[c]);
-    if (size[c] < cfg.min_cluster_points) continue;
-    if (chosen < 0 || dist[c] / size[c] < dist[chosen] / size[chosen]) chosen = c;
+    if (size[c] >= cfg.min_cluster_points) candidates.push_back(c);
   }
-  if (chosen < 0) {
+  if (candidates.empty()) {
     return make_error(ErrorCode::kNotVisible, "no point cluster of at least " + std::to_string(cfg.min_cluster_points) +
                                                   " voxels in front of the robot (largest: " + std::to_string(largest) +
                                                   " of " + std::to_string(voxels.size()) + "); no rod in view");
   }
-  WorldBox rod_box;
-  rod_box.lo = Eigen::Vector3f(1e9f, 1e9f, 1e9f);
-  rod_box.hi = -rod_box.lo;
-  for (std::size_t i = 0; i < voxels.size(); ++i) {
-    if (labels[i] != chosen) continue;
-    rod_box.lo = rod_box.lo.cwiseMin(voxels[i]);
-    rod_box.hi = rod_box.hi.cwiseMax(voxels[i]);
-  }
-  const float pad = static_cast<float>(cfg.bbox_pad_m + cfg.voxel_m);
-  rod_box.lo.array() -= pad;
-  rod_box.hi.array() += pad;
-
-  // 3. pixels in the box, hue 2-means
-  const int W = frame.depth.cols;
-  cv::Mat region = cv::Mat::zeros(frame.depth.size(), CV_8UC1);
-  for (std::size_t i = 0; i < cloud.points.size(); ++i) {
-    if (rod_box.contains(cloud.points[i])) region.data[cloud.pixels[i]] = 255;
-  }
+  std::sort(candidates.begin(), candidates.end(),
+            [&](int a, int b) { return dist[a] / size[a] < dist[b] / size[b]; });
+  // The nearest cluster is the rod and its support (paper); a grey gripper or arm link nearer
+  // the camera fails the chroma gate and is passed over.
   cv::Mat hsv;
   cv::cvtColor(frame.color, hsv, cv::COLOR_BGR2HSV);
-  const cv::Mat gated = chroma_mask(hsv, cfg.gate, region);
-  int rod_pixels = 0;
+  const int W = frame.depth.cols;
+  int chosen = -1, rod_pixels = 0;
   double rod_hue = 0;
-  const cv::Mat rod_class = rod_class_mask(hsv, gated, rod_pixels, rod_hue);
-  if (rod_pixels < 200) {
-    return make_error(ErrorCode::kNotVisible, "the nearest cluster has " + std::to_string(rod_pixels) +
-                                                  " coloured pixels (saturation >= " +
-                                                  std::to_string(cfg.gate.min_saturation) +
-                                                  "); expected a coloured rod of at least 200");
+  cv::Mat region, rod_class;
+  for (int c : candidates) {
+    WorldBox b;
+    b.lo = Eigen::Vector3f(1e9f, 1e9f, 1e9f);
+    b.hi = -b.lo;
+    for (std::size_t i = 0; i < voxels.size(); ++i) {
+      if (labels[i] != c) continue;
+      b.lo = b.lo.cwiseMin(voxels[i]);
+      b.hi = b.hi.cwiseMax(voxels[i]);
+    }
+    const float pad = static_cast<float>(cfg.bbox_pad_m + cfg.voxel_m);
+    b.lo.array() -= pad;
+    b.hi.array() += pad;
+    // 3. pixels in the box, hue 2-means on the chroma-gated ones
+    region = cv::Mat::zeros(frame.depth.size(), CV_8UC1);
+    for (std::size_t i = 0; i < cloud.points.size(); ++i) {
+      if (b.contains(cloud.points[i])) region.data[cloud.pixels[i]] = 255;
+    }
+    const cv::Mat gated = chroma_mask(hsv, cfg.gate, region);
+    rod_class = rod_class_mask(hsv, gated, rod_pixels, rod_hue);
+    if (rod_pixels >= 200) {
+      chosen = c;
+      break;
+    }
+  }
+  if (chosen < 0) {
+    return make_error(ErrorCode::kNotVisible, "none of the " + std::to_string(candidates.size()) +
+                                                  " large clusters in front of the robot has 200 coloured pixels "
+                                                  "(saturation >= " + std::to_string(cfg.gate.min_saturation) +
+                                                  "); expected a coloured rod");
   }
   // 4. close across the rope, main direction, inscribed rectangle
   cv::Mat closed;

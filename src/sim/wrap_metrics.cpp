@@ -59,6 +59,7 @@ WrapMetrics compute_wrap_metrics(const std::vector<Eigen::Vector3d>& c, const Ro
   // winding and top crossings (φ = 3π/2 + 2πk), recording the segment index of each
   std::vector<double> crossing_phi;
   std::vector<int> crossing_seg;
+  std::vector<double> front_axial;
   const double contact = 0.001 + 0.1 * d;  // lift that still counts as lying on the rod
   for (std::size_t i = 0; i + 1 < p.size(); ++i) {
     if (!(p[i].touching && p[i + 1].touching)) continue;
@@ -68,6 +69,12 @@ WrapMetrics compute_wrap_metrics(const std::vector<Eigen::Vector3d>& c, const Ro
     const double a = p[i].phi, b = p[i + 1].phi;
     const double k_lo = std::ceil((std::min(a, b) - 1.5 * kPi) / (2 * kPi));
     const double k_hi = std::floor((std::max(a, b) - 1.5 * kPi) / (2 * kPi));
+    // front passes (φ = 2πk, the camera's side of the rod)
+    for (double k = std::ceil(std::min(a, b) / (2 * kPi)); k <= std::floor(std::max(a, b) / (2 * kPi)); ++k) {
+      if (b <= a) continue;
+      const double t = (2 * kPi * k - a) / (b - a);
+      front_axial.push_back(p[i].y + t * (p[i + 1].y - p[i].y));
+    }
     for (double k = k_lo; k <= k_hi; ++k) {
       const double target = 1.5 * kPi + 2 * kPi * k;
       if (b <= a) continue;  // count forward (wrapping) crossings only
@@ -78,6 +85,7 @@ WrapMetrics compute_wrap_metrics(const std::vector<Eigen::Vector3d>& c, const Ro
     }
   }
 
+  if (front_axial.size() >= 2) m.gap_at_front_m = front_axial.back() - front_axial[front_axial.size() - 2] - d;
   const std::size_t nc = m.crossing_axial_m.size();
   if (nc >= 2) {
     m.gap_at_top_m = m.crossing_axial_m[nc - 1] - m.crossing_axial_m[nc - 2] - d;
@@ -151,6 +159,7 @@ std::string WrapMetrics::to_json() const {
   j["turns"] = turns();
   j["gap_mm"] = opt_mm(gap_m);
   j["gap_at_top_mm"] = opt_mm(gap_at_top_m);
+  j["gap_at_front_mm"] = opt_mm(gap_at_front_m);
   j["sag_mm"] = opt_mm(sag_m);
   j["pitch_mm"] = opt_mm(pitch_m);
   j["max_radial_gap_mm"] = opt_mm(max_radial_gap_m);

@@ -31,6 +31,8 @@ struct WrapMetrics {
                                             //!< averaged over the newest turn (+ = along the
                                             //!< advance, the rod's +y)
   std::optional<double> gap_at_top_m;       //!< the same at the top only: last two crossings' Δy − d
+  std::optional<double> gap_at_front_m;     //!< the same at the front (φ = 2πk, the camera's side):
+                                            //!< the last two front passes' Δy − d, what a camera sees
   std::optional<double> sag_m;              //!< rod's lower edge to the last wrap's lowest
                                             //!< centreline point (paper's h; tight = r)
   std::optional<double> max_radial_gap_m;   //!< last wrap's largest lift off the rod
@@ -41,7 +43,7 @@ struct WrapMetrics {
   //! Whole turns after the drape (crossings − 1, ≥ 0).
   int turns() const { return crossing_axial_m.empty() ? 0 : static_cast<int>(crossing_axial_m.size()) - 1; }
   //! JSON object with the DESIGN §3.3 keys in mm and degrees (null where undefined), plus
-  //! gap_at_top_mm, turns, max_radial_gap_mm, min_clearance_mm and crossing_axial_mm.
+  //! gap_at_top_mm, gap_at_front_mm, turns, max_radial_gap_mm, min_clearance_mm and crossing_axial_mm.
   std::string to_json() const;
 };
 

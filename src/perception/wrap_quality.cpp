@@ -1,0 +1,260 @@
+#include "perception/wrap_quality.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+
+#include "perception/rope_estimation.hpp"
+
+namespace ropewrap::perception {
+namespace {
+
+struct Run {
+  int start, end;  // [start, end)
+  double centre() const { return 0.5 * (start + end - 1); }
+  int length() const { return end - start; }
+};
+
+//! Rope runs of one row between columns [u0, u1], right to left.
+std::vector<Run> runs_right_to_left(const cv::Mat& mask, int v, int u0, int u1) {
+  std::vector<Run> out;
+  const auto* row = mask.ptr<std::uint8_t>(v);
+  for (int u = u1; u >= u0;) {
+    if (!row[u]) {
+      --u;
+      continue;
+    }
+    int e = u;
+    while (e >= u0 && row[e]) --e;
+    out.push_back({e + 1, u + 1});
+    u = e;
+  }
+  return out;
+}
+
+struct Strand {
+  std::vector<double> v, u;  // row and run centre
+  double slope{0}, intercept{0};
+  void fit() {
+    const double n = static_cast<double>(v.size());
+    double mv = 0, mu = 0;
+    for (std::size_t i = 0; i < v.size(); ++i) mv += v[i], mu += u[i];
+    mv /= n, mu /= n;
+    double svv = 0, suv = 0;
+    for (std::size_t i = 0; i < v.size(); ++i) svv += (v[i] - mv) * (v[i] - mv), suv += (v[i] - mv) * (u[i] - mu);
+    slope = svv > 0 ? suv / svv : 0;
+    intercept = mu - slope * mv;
+  }
+};
+
+}  // namespace
+
+Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, const RopeEstimate& rope,
+                               const WrapQualityConfig& cfg, const DebugWriter* debug) {
+  if (auto s = frame.validate(); !s) return s.error();
+  const double d = rope.diameter_px;
+  if (!(d >= 1)) {
+    return make_error(ErrorCode::kInvalidArgument, "rope diameter " + std::to_string(d) + " px, expected >= 1");
+  }
+  const double scale = rod.front_scale_m_per_px(frame.intrinsics.fx);
+  // rotate so the lower outline is horizontal
+  const cv::Point2f bl = rod.outline_px[3], br = rod.outline_px[2];
+  const double angle = std::atan2(br.y - bl.y, br.x - bl.x) * 180.0 / CV_PI;
+  const cv::Point2f centre = 0.25f * (rod.outline_px[0] + rod.outline_px[1] + rod.outline_px[2] + rod.outline_px[3]);
+  const cv::Mat M = cv::getRotationMatrix2D(centre, angle, 1.0);
+  cv::Mat hsv, rope_mask, mask;
+  cv::cvtColor(frame.color, hsv, cv::COLOR_BGR2HSV);
+  rope_mask = hue_range_mask(hsv, rope.hue, ChromaGate{});
+  cv::morphologyEx(rope_mask, rope_mask, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, {2, 2}));
+  cv::warpAffine(rope_mask, mask, M, frame.color.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT, 0);
+  std::vector<cv::Point2f> o;
+  cv::transform(std::vector<cv::Point2f>(rod.outline_px.begin(), rod.outline_px.end()), o, M);
+  const int W = mask.cols, H = mask.rows;
+  const int u_left = std::clamp(static_cast<int>(std::ceil(std::max(o[0].x, o[3].x))), 0, W - 1);
+  const int u_right = std::clamp(static_cast<int>(std::floor(std::min(o[1].x, o[2].x))), 0, W - 1);
+  const double v_top = 0.5 * (o[0].y + o[1].y), v_bottom = 0.5 * (o[2].y + o[3].y);
+  const double rod_px = v_bottom - v_top;
+  WrapQuality out;
+
+  // --- advance: rows of the rod's face
+  const int face_lo = static_cast<int>(std::ceil(v_top + cfg.edge_margin * rod_px));
+  const int face_hi = static_cast<int>(std::floor(v_bottom - cfg.edge_margin * rod_px));
+  double gap_sum_px = 0;
+  int rope_rows = 0;
+  std::vector<std::vector<Run>> face_runs;
+  std::vector<int> face_rows;
+  for (int v = std::max(0, face_lo); v <= std::min(H - 1, face_hi); ++v) {
+    const auto runs = runs_right_to_left(mask, v, u_left, u_right);
+    face_runs.push_back(runs);
+    face_rows.push_back(v);
+    if (runs.empty()) continue;
+    ++rope_rows;
+    const Run& last = runs[0];
+    // Areas in rope widths: a run's edge pixels blend with the rod's colour and fall outside the
+    // hue range, so a strand measures ~2 px thin; centre spacing minus d does not.
+    out.rope_area_px += d;
+    if (last.length() > cfg.contact_runs * d) {  // the last two wraps touch
+      ++out.gap_rows;
+      continue;
+    }
+    if (runs.size() < 2) continue;  // the background reaches the rod's end: no previous wrap in this row
+    const double gap = std::max(0.0, last.centre() - runs[1].centre() - d);
+    out.gap_area_px += gap;
+    gap_sum_px += gap;
+    ++out.gap_rows;
+  }
+  if (rope_rows == 0) {
+    return make_error(ErrorCode::kNotVisible, "no rope pixel on the rod's face (hue range [" +
+                                                  std::to_string(rope.hue.lo) + ", " + std::to_string(rope.hue.hi) +
+                                                  "]); expected the wrapped rope there");
+  }
+  const double total = out.gap_area_px + out.rope_area_px;
+  out.q_a = total > 0 ? out.gap_area_px / total : 0.0;
+  out.gap_m = out.gap_rows > 0 ? gap_sum_px / out.gap_rows * scale : 0.0;
+
+  // --- crossing: link runs row to row into strands, fit lines, look for a meeting on the face
+  std::vector<Strand> strands, open;
+  std::vector<Run> open_runs;
+  for (std::size_t r = 0; r < face_runs.size(); ++r) {
+    std::vector<Strand> next;
+    std::vector<Run> next_runs;
+    for (const Run& run : face_runs[r]) {
+      if (run.length() > cfg.contact_runs * d) continue;  // merged strands: ends what it touches
+      int match = -1;
+      for (std::size_t k = 0; k < open_runs.size(); ++k) {
+        if (run.start < open_runs[k].end && open_runs[k].start < run.end) match = static_cast<int>(k);
+      }
+      Strand s = match >= 0 ? open[match] : Strand{};
+      if (match >= 0) open_runs[match] = Run{0, 0};  // one continuation per strand
+      s.v.push_back(face_rows[r]);
+      s.u.push_back(run.centre());
+      next.push_back(std::move(s));
+      next_runs.push_back(run);
+    }
+    for (std::size_t k = 0; k < open.size(); ++k) {
+      if (open_runs[k].length() > 0) strands.push_back(std::move(open[k]));
+    }
+    open = std::move(next);
+    open_runs = std::move(next_runs);
+  }
+  for (auto& s : open) strands.push_back(std::move(s));
+  const std::size_t min_rows = std::max<std::size_t>(4, static_cast<std::size_t>(0.25 * face_runs.size()));
+  std::vector<Strand> long_strands;
+  for (auto& s : strands) {
+    if (s.v.size() >= min_rows) {
+      s.fit();
+      long_strands.push_back(s);
+    }
+  }
+  for (std::size_t a = 0; a < long_strands.size() && !out.crossed; ++a) {
+    for (std::size_t b = a + 1; b < long_strands.size(); ++b) {
+      const Strand& A = long_strands[a];
+      const Strand& B = long_strands[b];
+      const double ds = A.slope - B.slope;
+      if (std::abs(ds) < cfg.crossing_min_slope_diff) continue;
+      const double v_meet = (B.intercept - A.intercept) / ds;
+      if (v_meet < v_top || v_meet > v_bottom) continue;
+      std::ostringstream m;
+      m.precision(3);
+      m << "two strands on the rod's face (slopes " << A.slope << " and " << B.slope
+        << " px/px) meet at row " << v_meet << " of the rod (rows " << v_top << "-" << v_bottom << ")";
+      out.crossed = true;
+      out.crossing_note = m.str();
+      break;
+    }
+  }
+
+  // --- crossing, second sign: the hanging active section continues the last wrap, which the
+  // advance puts rightmost; rope on the rod's face right of it means the last wrap went back
+  // over earlier turns.
+  if (!out.crossed && !face_runs.empty()) {
+    const int probe = static_cast<int>(std::lround(v_bottom + 4 * d));
+    if (probe < H) {
+      const auto hanging = runs_right_to_left(mask, probe, std::max(0, u_left - 2 * static_cast<int>(d)),
+                                              std::min(W - 1, u_right + 2 * static_cast<int>(d)));
+      const auto& middle = face_runs[face_runs.size() / 2];
+      if (!hanging.empty() && !middle.empty() && middle[0].centre() > hanging[0].centre() + d) {
+        std::ostringstream m;
+        m.precision(4);
+        m << "rope on the rod's face at column " << middle[0].centre() << " lies beyond the hanging section at "
+          << hanging[0].centre() << ": the last wrap went back over earlier turns";
+        out.crossed = true;
+        out.crossing_note = m.str();
+      }
+    }
+  }
+
+  // --- height: the paper's row scan below and just above the lower edge
+  const int below_px = static_cast<int>(std::ceil(cfg.below_rod_m / scale));
+  const int h_lo = std::max(0, static_cast<int>(std::floor(v_bottom - 2 * d)));
+  const int h_hi = std::min(H - 1, static_cast<int>(std::ceil(v_bottom)) + below_px);
+  cv::Mat kept = cv::Mat::zeros(mask.size(), CV_8UC1);
+  const int margin = static_cast<int>(std::ceil(2 * d));
+  const int u_lo = std::max(0, u_left - margin), u_hi = std::min(W - 1, u_right + margin);
+  for (int v = h_lo; v <= h_hi; ++v) {
+    const auto* row = mask.ptr<std::uint8_t>(v);
+    auto* k = kept.ptr<std::uint8_t>(v);
+    int u = u_hi;
+    while (u >= u_lo && !row[u]) --u;  // background
+    int dropped = 0;
+    while (u >= u_lo && row[u] && dropped < d) --u, ++dropped;  // the hanging section
+    int rest = 0;
+    while (u - rest >= u_lo && row[u - rest]) ++rest;
+    if (rest <= 0.5 * d) {  // the hanging run ends here: skip its last pixels and the gap
+      u -= rest;
+      while (u >= u_lo && !row[u]) --u;
+    }  // else the last wrap touches the hanging section and continues this run
+    const int end = u;
+    while (u >= u_lo && row[u]) --u;
+    // the paper keeps this run only when shorter than d; where the last wrap passes under the
+    // rod it runs sideways and is longer, so the whole run is kept
+    for (int x = u + 1; x <= end; ++x) k[x] = 255;
+  }
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(kept, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  std::vector<cv::Point> valley_path;
+  if (!contours.empty()) {
+    const auto largest = std::max_element(contours.begin(), contours.end(), [](const auto& a, const auto& b) {
+      return cv::contourArea(a) < cv::contourArea(b);
+    });
+    cv::Mat piece = cv::Mat::zeros(kept.size(), CV_8UC1);
+    cv::drawContours(piece, contours, static_cast<int>(largest - contours.begin()), 255, cv::FILLED);
+    // The valley is the lowest point of the last wrap's centreline: the piece's lowest pixel
+    // lifted by half a rope width. (The paper took the skeleton's lowest point; Zhang-Suen
+    // branches run into the corners of a strand's blunt end, ~d/2 below the centreline.)
+    std::vector<cv::Point> px;
+    cv::findNonZero(piece, px);
+    double lowest = -1e9;
+    for (const auto& p : px) {
+      if (p.y - v_bottom > lowest) lowest = p.y - v_bottom, out.valley_px = p;
+    }
+    const double h = lowest + 0.5 - 0.5 * d;  // pixel centre to its lower edge, minus the radius
+    out.last_wrap_found = lowest > 0;
+    out.height_px = std::max(0.0, h);
+    out.valley_px.y -= static_cast<float>(0.5 * d - 0.5);
+  }
+  out.height_m = out.height_px * scale;
+  if (out.last_wrap_found) {  // back to the unrotated image
+    cv::Mat Minv;
+    cv::invertAffineTransform(M, Minv);
+    std::vector<cv::Point2f> q{out.valley_px}, r;
+    cv::transform(q, r, Minv);
+    out.valley_px = r[0];
+  }
+  if (debug) {
+    cv::Mat overlay = frame.color.clone();
+    cv::Mat kept_back, mask_back;
+    cv::Mat Minv;
+    cv::invertAffineTransform(M, Minv);
+    cv::warpAffine(kept, kept_back, Minv, frame.color.size(), cv::INTER_NEAREST);
+    overlay.setTo(cv::Scalar(255, 0, 0), kept_back);
+    cv::line(overlay, rod.outline_px[3], rod.outline_px[2], cv::Scalar(0, 0, 255), 1);
+    if (out.last_wrap_found) cv::circle(overlay, out.valley_px, 4, cv::Scalar(0, 255, 0), 2);
+    debug->write("wrap_overlay", overlay);
+    debug->write("wrap_rope_mask_rotated", mask);
+  }
+  return out;
+}
+
+}  // namespace ropewrap::perception

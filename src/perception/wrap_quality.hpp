@@ -1,0 +1,36 @@
+#pragma once
+// Wrap quality (paper §IV-D): the height h of the last wrap and the advance ratio q_a, the two
+// feedback signals, plus a crossing check the paper did not have.
+//
+// The image is rotated so the rod's lower outline is horizontal; the rope is the hue-range
+// mask. Height: rows from 2d above the lower edge to `below_rod_m` below it, scanned from the
+// right: the first d rope pixels (the hanging active section) are dropped, the next run is kept
+// (the last wrap; the paper kept it only when shorter than d, but where the last wrap passes
+// under the rod it runs sideways), the rest is dropped; the largest kept piece is thinned and its
+// lowest skeleton point below the edge is the valley; h = its distance below the edge (0 when
+// nothing of the last wrap shows below the rod). Advance: each row of the rod's face, from the
+// right: the first rope run is the last wrap (S_r += d); a run longer than 1.5 d means the last
+// two wraps touch (no gap); otherwise the gap to the next run on its left is their centre
+// spacing minus d (S_g), unless the row has no second run (the rod's end). q_a = S_g / (S_g +
+// S_r). Widths come from d and centres rather than the paper's raw run lengths because a
+// strand's edge pixels blend with the rod's colour and leave the hue range (~2 px per strand).
+// Crossing: the rope runs on the rod's face are linked row to row into strands; two strands
+// whose fitted lines meet on the rod's face with slopes differing by more than
+// `crossing_min_slope_diff` cross; and rope on the rod's face beyond the hanging active
+// section (which continues the last wrap) means the last wrap went back over earlier turns.
+// As in the paper, the advance runs toward the image's right.
+
+#include "core/rgbd_frame.hpp"
+#include "core/result.hpp"
+#include "perception/debug_images.hpp"
+#include "perception/estimates.hpp"
+#include "perception/perception_config.hpp"
+
+namespace ropewrap::perception {
+
+//! Errors: kInvalidArgument (frame.validate(), a rope diameter below 1 px), kNotVisible (no rope
+//! pixel on the rod's face: the rope is not on the rod).
+Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, const RopeEstimate& rope,
+                               const WrapQualityConfig& config, const DebugWriter* debug = nullptr);
+
+}  // namespace ropewrap::perception
