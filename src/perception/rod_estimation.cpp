@@ -250,9 +250,9 @@ Result<RodEstimate> estimate_rod(const RgbdFrame& frame, const Pose& T_world_cam
   for (const auto& p : voxel_downsample(pf, cfg.icp_voxel_m)) thinned.push_back(p.cast<double>());
   auto icp = icp_half_cylinder(thinned, init, extent_hi - extent_lo, cam, cfg.icp_iterations,
                                cfg.icp_max_correspondence_m);
-  if (!icp) return icp.error();
+  if (!icp) return make_error(ErrorCode::kNotVisible, "the rod rectangle's points are not a cylinder: " + icp.error().message);
   auto fit = fit_cylinder(p_prime, icp->cylinder, cfg.fit_huber_m, cfg.fit_max_points, &cam);
-  if (!fit) return fit.error();
+  if (!fit) return make_error(ErrorCode::kNotVisible, "the rod rectangle's points are not a cylinder: " + fit.error().message);
   const Cylinder& cyl = fit->cylinder;
   if (cyl.radius_m < cfg.min_radius_m || cyl.radius_m > cfg.max_radius_m) {
     return make_error(ErrorCode::kNotVisible, "fitted rod radius " + mm(cyl.radius_m) + " outside [" +

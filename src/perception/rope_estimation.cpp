@@ -128,11 +128,19 @@ Result<RopeEstimate> estimate_rope(const RgbdFrame& frame, const RodEstimate& ro
   out.hue.lo = unrotate(g.mu - cfg.sigma_range * out.hue_sigma);
   out.hue.hi = unrotate(g.mu + cfg.sigma_range * out.hue_sigma);
   const double separation = hue_distance(out.hue_mean, rod.hue);
-  if (separation < cfg.min_hue_separation || out.hue.contains(rod.hue) || out.hue.width() > 90) {
+  if (separation < cfg.min_hue_separation) {
+    // Otsu split the rod's own peak: one colour in Q' (no rope, or a rope of the rod's colour)
+    std::ostringstream m;
+    m.precision(3);
+    m << "no rope on the rod: the rod rectangle shows one hue peak (" << rod.hue << ", OpenCV units); expected "
+      << "a second one at least " << cfg.min_hue_separation << " away (a rope of another colour than the rod)";
+    return make_error(ErrorCode::kNotVisible, m.str());
+  }
+  if (out.hue.contains(rod.hue) || out.hue.width() > 90) {
     std::ostringstream m;
     m.precision(3);
     m << "rope and rod colours cannot be told apart: rope hue " << out.hue_mean << " +- " << out.hue_sigma
-      << ", rod hue " << rod.hue << " (OpenCV units); expected at least " << cfg.min_hue_separation << " apart";
+      << " overlaps the rod hue " << rod.hue << " (OpenCV units)";
     return make_error(ErrorCode::kAmbiguous, m.str());
   }
   // diameter, the paper's way: the largest rope piece inside Q'

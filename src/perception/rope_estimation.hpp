@@ -18,9 +18,9 @@
 
 namespace ropewrap::perception {
 
-//! Errors: kInvalidArgument (frame.validate()), kNotVisible (fewer than min_rope_pixels rope
-//! pixels on the rod: "no rope on the rod"), kAmbiguous (rope and rod hues closer than
-//! min_hue_separation, or a fitted range containing the rod's hue).
+//! Errors: kInvalidArgument (frame.validate()), kNotVisible ("no rope on the rod": fewer than
+//! min_rope_pixels of a second colour, or one hue peak only, which is also what a rope of the
+//! rod's colour looks like), kAmbiguous (a fitted rope range that holds the rod's hue).
 Result<RopeEstimate> estimate_rope(const RgbdFrame& frame, const RodEstimate& rod, const RopeEstimationConfig& config,
                                    const DebugWriter* debug = nullptr);
 

@@ -1,0 +1,162 @@
+// Rod estimation on simulated D415 frames, scored against the scene's truth (issue: rod radius
+// |mean error| <= 0.5 mm and SD <= 0.5 mm over 10 noise seeds, axis position <= 2 mm,
+// direction <= 1 deg, length <= 5 mm; also for a yawed and a pitched rod).
+
+#include "perception/rod_estimation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "core/units.hpp"
+#include "perception/camera_localisation.hpp"
+#include "perception/sim_frames.hpp"
+
+namespace ropewrap::perception {
+namespace {
+
+struct RodErrors {
+  double radius_m, position_m, direction_rad, length_m;
+};
+
+RodErrors errors(const RodEstimate& e, const RodSpec& truth, double length_m) {
+  const Eigen::Vector3d u = truth.axis();
+  const Eigen::Vector3d d = e.center_world - truth.center_m;
+  return {e.radius_m - truth.radius_m, (d - d.dot(u) * u).norm(),
+          std::acos(std::min(1.0, std::abs(e.axis_world.dot(u)))), e.length_m - length_m};
+}
+
+class RodAccuracy : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(RodAccuracy, RadiusUnbiasedAndPoseWithinTolerancesOverTenSeeds) {
+  const Scenario sc = testing::paper_scenario(GetParam());
+  auto world = testing::settled_world(sc);
+  ASSERT_TRUE(world);
+  const Pose T_world_marker = testing::world_marker_pose();
+  std::vector<double> radius_err;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    auto frame = world->capture(seed);
+    ASSERT_TRUE(frame.ok()) << frame.error().brief();
+    auto rod = estimate_rod(frame.value(), *frame->T_world_camera, T_world_marker.translation(), RodEstimationConfig{});
+    ASSERT_TRUE(rod.ok()) << rod.error().brief();
+    const RodErrors e = errors(rod.value(), sc.rod, sc.rod.length_m);
+    radius_err.push_back(e.radius_m);
+    EXPECT_LT(e.position_m, 0.002) << "seed " << seed;
+    EXPECT_LT(e.direction_rad, deg_to_rad(1.0)) << "seed " << seed;
+    EXPECT_LT(std::abs(e.length_m), 0.005) << "seed " << seed;
+    EXPECT_LT(std::abs((rod->center_world - sc.rod.center_m).dot(sc.rod.axis())), 0.0025) << "seed " << seed;
+  }
+  double mean = 0, var = 0;
+  for (double r : radius_err) mean += r / radius_err.size();
+  for (double r : radius_err) var += (r - mean) * (r - mean) / (radius_err.size() - 1);
+  EXPECT_LT(std::abs(mean), 0.0005) << "mean radius error " << m_to_mm(mean) << " mm";
+  EXPECT_LT(std::sqrt(var), 0.0005) << "radius SD " << m_to_mm(std::sqrt(var)) << " mm";
+}
+
+INSTANTIATE_TEST_SUITE_P(PaperRods, RodAccuracy, ::testing::Values("rod1_rope1", "rod2_rope1"));
+
+struct Tilted {
+  std::string name;
+  Eigen::Vector3d rpy_deg;
+};
+
+class RodTilted : public ::testing::TestWithParam<Tilted> {};
+
+TEST_P(RodTilted, AxisFollowsARodNotParallelToTheImage) {
+  Scenario sc = testing::paper_scenario("rod1_rope1");
+  sc.rod.rpy_rad = GetParam().rpy_deg * kPi / 180;
+  auto world = testing::settled_world(sc);
+  ASSERT_TRUE(world);
+  auto frame = world->capture(3);
+  ASSERT_TRUE(frame.ok());
+  auto rod = estimate_rod(frame.value(), *frame->T_world_camera, testing::world_marker_pose().translation(),
+                          RodEstimationConfig{});
+  ASSERT_TRUE(rod.ok()) << rod.error().brief();
+  const RodErrors e = errors(rod.value(), sc.rod, sc.rod.length_m);
+  EXPECT_LT(std::abs(e.radius_m), 0.0005);
+  EXPECT_LT(e.position_m, 0.002);
+  EXPECT_LT(e.direction_rad, deg_to_rad(1.0));
+  EXPECT_LT(std::abs(e.length_m), 0.005);
+}
+
+INSTANTIATE_TEST_SUITE_P(Poses, RodTilted,
+                         ::testing::Values(Tilted{"yawed10", {0, 0, 10}}, Tilted{"pitched5", {5, 0, 0}}),
+                         [](const auto& info) { return info.param.name; });
+
+TEST(CameraLocalisation, MarkerAndDepthPlaceTheCameraWithinTwoMillimetres) {
+  const Scenario sc = testing::paper_scenario("rod1_rope1");
+  auto world = testing::settled_world(sc);
+  ASSERT_TRUE(world);
+  auto marker = load_fiducial_marker(data_path("robots/yumi/marker.yaml"));
+  ASSERT_TRUE(marker.ok());
+  for (std::uint64_t seed : {1, 2, 3}) {
+    auto frame = world->capture(seed);
+    ASSERT_TRUE(frame.ok());
+    auto cam = localise_camera(frame.value(), marker.value(), testing::world_marker_pose());
+    ASSERT_TRUE(cam.ok()) << cam.error().brief();
+    const Pose& truth = *frame->T_world_camera;
+    EXPECT_LT((cam->T_world_camera.translation() - truth.translation()).norm(), 0.002);
+    const Eigen::AngleAxisd dR(truth.linear().transpose() * cam->T_world_camera.linear());
+    EXPECT_LT(dR.angle(), deg_to_rad(0.3));
+    EXPECT_LT(cam->reprojection_error_px, 0.5);
+    EXPECT_EQ(cam->source, "marker+depth");
+  }
+}
+
+TEST(CameraLocalisation, MissingMarkerIsNotVisibleAndNamesTheIdsSeen) {
+  const Scenario sc = testing::paper_scenario("rod1_rope1");
+  auto world = testing::settled_world(sc);
+  ASSERT_TRUE(world);
+  auto frame = world->capture(1);
+  ASSERT_TRUE(frame.ok());
+  RgbdFrame f = frame.value();
+  FiducialMarker m;
+  m.id = 7;  // not the one on the robot
+  auto cam = localise_camera(f, m, testing::world_marker_pose());
+  ASSERT_FALSE(cam.ok());
+  EXPECT_EQ(cam.error().code, ErrorCode::kNotVisible);
+  EXPECT_NE(cam.error().message.find("ids seen: 23"), std::string::npos) << cam.error().message;
+}
+
+TEST(RodEstimation, AllInvalidDepthIsRejected) {
+  const Scenario sc = testing::paper_scenario("rod1_rope1");
+  auto world = testing::settled_world(sc);
+  ASSERT_TRUE(world);
+  auto frame = world->capture(1);
+  ASSERT_TRUE(frame.ok());
+  RgbdFrame f = frame.value();
+  f.depth.setTo(0);
+  auto rod = estimate_rod(f, *f.T_world_camera, testing::world_marker_pose().translation(), RodEstimationConfig{});
+  ASSERT_FALSE(rod.ok());
+  EXPECT_EQ(rod.error().code, ErrorCode::kInvalidArgument);
+  EXPECT_NE(rod.error().message.find("no valid pixel"), std::string::npos) << rod.error().message;
+}
+
+TEST(RodEstimation, GreyRodIsNotTakenForARod) {
+  const Scenario base = testing::paper_scenario("rod1_rope1");
+  Scenario sc = base;
+  sc.rod.color_rgb = {150, 150, 152};
+  auto world = testing::settled_world(sc);
+  ASSERT_TRUE(world);
+  auto frame = world->capture(1);
+  ASSERT_TRUE(frame.ok());
+  auto rod = estimate_rod(frame.value(), *frame->T_world_camera, testing::world_marker_pose().translation(),
+                          RodEstimationConfig{});
+  // the red rope alone is not a rod: either no coloured cluster, or no rectangle / fit
+  ASSERT_FALSE(rod.ok());
+  EXPECT_EQ(rod.error().code, ErrorCode::kNotVisible) << rod.error().brief();
+}
+
+TEST(RodEstimation, ColourDepthSizeMismatchIsRejected) {
+  RgbdFrame f;
+  f.intrinsics = CameraIntrinsics::d415(640, 480);
+  f.color = cv::Mat(480, 640, CV_8UC3, cv::Scalar(0, 0, 0));
+  f.depth = cv::Mat(720, 1280, CV_16UC1, cv::Scalar(600));
+  auto rod = estimate_rod(f, Pose::Identity(), Eigen::Vector3d::Zero(), RodEstimationConfig{});
+  ASSERT_FALSE(rod.ok());
+  EXPECT_EQ(rod.error().code, ErrorCode::kInvalidArgument);
+}
+
+}  // namespace
+}  // namespace ropewrap::perception
