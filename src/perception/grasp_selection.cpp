@@ -4,6 +4,8 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include <Eigen/Eigenvalues>
+
 #include "core/units.hpp"
 #include "perception/rope_estimation.hpp"
 #include "perception/skeleton.hpp"
@@ -39,17 +41,24 @@ struct Placed {
   bool from_depth;
 };
 
-//! 3-D points of a line's pixels: each on its own ray, at the rope plane shifted by the
-//! line's depth offset from it (a running median over +-15 pixels of the valid depths, which
-//! keeps per-pixel depth noise from inflating the arc length); on the plane where no depth is.
+//! 3-D points of a line's pixels: each on the ray through the line smoothed over +-7 pixels
+//! (an 8-connected skeleton zig-zags by a pixel, ~3 % of extra length), at the rope plane
+//! shifted by the line's depth offset from it (a running median over +-15 pixels of the valid
+//! depths, which keeps per-pixel depth noise out of the arc length); on the plane where no
+//! depth is.
 std::vector<Placed> place_line(const RgbdFrame& frame, const Pose& T_world_camera, const RopePlane& plane,
                                const RopeEstimate& rope, const std::vector<cv::Point>& line, double tolerance) {
   const Eigen::Vector3d o = T_world_camera.translation();
   const std::size_t n = line.size();
   std::vector<Eigen::Vector3d> rays(n);
   std::vector<double> offset(n, std::nan(""));
+  constexpr int kSmooth = 7;
   for (std::size_t i = 0; i < n; ++i) {
-    rays[i] = (T_world_camera.linear() * frame.intrinsics.unproject(line[i].x, line[i].y, 1.0)).normalized();
+    cv::Point2d mean(0, 0);
+    int count = 0;
+    for (std::size_t k = i > kSmooth ? i - kSmooth : 0; k < std::min(n, i + kSmooth + 1); ++k) mean += cv::Point2d(line[k]), ++count;
+    mean /= count;
+    rays[i] = (T_world_camera.linear() * frame.intrinsics.unproject(mean.x, mean.y, 1.0)).normalized();
     const double z = frame.depth_m(line[i].x, line[i].y);
     if (z <= 0) continue;
     const Eigen::Vector3d centre =
@@ -104,13 +113,24 @@ SectionPoint point_along(const RgbdFrame& frame, const RodEstimate& rod, const R
     s += step;
   }
   out.line_length_m = s;
-  // extend straight along the last extrapolate_fit_px pixels
-  const std::size_t n = pts.size();
+  // extend straight along the line's last extrapolate_fit_px pixels (a least-squares direction;
+  // the last 8 pixels, where thinning bends the line into the image border, left out)
+  const std::size_t n_all = pts.size();
+  const std::size_t n = n_all > 16 ? n_all - 8 : n_all;
   const std::size_t k0 = n > static_cast<std::size_t>(cfg.extrapolate_fit_px) ? n - cfg.extrapolate_fit_px : 0;
-  Eigen::Vector3d dir = pts[n - 1].p - pts[k0].p;
-  if (dir.norm() < 1e-6) dir = plane.down;
-  dir.normalize();
-  out.point_world = pts[n - 1].p + (l - s) * dir;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (std::size_t k = k0; k < n; ++k) mean += pts[k].p / static_cast<double>(n - k0);
+  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
+  for (std::size_t k = k0; k < n; ++k) C += (pts[k].p - mean) * (pts[k].p - mean).transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
+  Eigen::Vector3d dir = es.eigenvectors().col(2);
+  if (!dir.allFinite() || n - k0 < 3) dir = plane.down;
+  if (dir.dot(pts[n - 1].p - pts[k0].p) < 0) dir = -dir;
+  // from the fitted line's point level with the last used pixel
+  const Eigen::Vector3d from = mean + dir.dot(pts[n - 1].p - mean) * dir;
+  double s_from = s;
+  for (std::size_t k = n; k < n_all; ++k) s_from -= (pts[k].p - pts[k - 1].p).norm();
+  out.point_world = from + (l - s_from) * dir;
   const Eigen::Vector2d q = frame.intrinsics.project(rod.T_world_camera.inverse() * out.point_world);
   out.point_px = cv::Point2f(static_cast<float>(q.x()), static_cast<float>(q.y()));
   out.from_depth = false;

@@ -1,0 +1,74 @@
+// Wrap quality on frames after scripted simulated wraps (issue: h within 2 mm of the true sag;
+// the measured gap within 0.5 rope diameters of the true axial gap; crossing detected on a
+// scene with crossed wraps and not on tight ones). The camera sees the rod's front, so the
+// gap is scored against the truth's gap at the front (gap_at_front).
+
+#include "perception/wrap_quality.hpp"
+
+#include <gtest/gtest.h>
+
+#include "core/units.hpp"
+#include "perception/rod_estimation.hpp"
+#include "perception/rope_estimation.hpp"
+#include "perception/sim_frames.hpp"
+#include "sim/scripted_wrap.hpp"
+
+namespace ropewrap::perception {
+namespace {
+
+struct WrapCase {
+  std::string label;
+  std::string scenario;
+  double advance_mm;
+};
+
+class WrapQualityAccuracy : public ::testing::TestWithParam<WrapCase> {};
+
+TEST_P(WrapQualityAccuracy, HeightGapAndCrossingMatchTheTruth) {
+  const WrapCase& c = GetParam();
+  const Scenario sc = testing::paper_scenario(c.scenario);
+  planning::SpiralParams spiral;
+  spiral.radius_m = sc.rod.radius_m;
+  spiral.lprime_m = 0.06;
+  spiral.advance_m = mm_to_m(c.advance_mm);
+  auto world = sim::SimWorld::create(sc, {}, sim::InitialGrasp{true, spiral.radius_m, spiral.lprime_m});
+  ASSERT_TRUE(world.ok()) << world.error().brief();
+  sim::SimWorld& w = *world.value();
+  auto before = w.capture(sc.seed);
+  ASSERT_TRUE(before.ok());
+  auto outcome = sim::run_scripted_wrap(w, spiral);
+  ASSERT_TRUE(outcome.ok()) << outcome.error().brief();
+  auto after = w.capture(sc.seed + 1);
+  ASSERT_TRUE(after.ok());
+  const sim::WrapMetrics& truth = outcome->metrics;
+
+  const RgbdFrame& f0 = before.value();
+  auto rod = estimate_rod(f0, *f0.T_world_camera, testing::world_marker_pose().translation(), RodEstimationConfig{});
+  ASSERT_TRUE(rod.ok()) << rod.error().brief();
+  auto rope = estimate_rope(f0, rod.value(), RopeEstimationConfig{});
+  ASSERT_TRUE(rope.ok()) << rope.error().brief();
+  auto q = check_wrap(after.value(), rod.value(), rope.value(), WrapQualityConfig{});
+  ASSERT_TRUE(q.ok()) << q.error().brief();
+
+  const double d = sc.rope.properties.diameter_m;
+  ASSERT_TRUE(truth.sag_m.has_value());
+  EXPECT_NEAR(q->height_m, *truth.sag_m, 0.002) << "true sag " << m_to_mm(*truth.sag_m) << " mm";
+  EXPECT_EQ(q->crossed, truth.crossed) << q->crossing_note;
+  if (!truth.crossed) {
+    ASSERT_TRUE(truth.gap_at_front_m.has_value());
+    EXPECT_NEAR(q->gap_m, std::max(0.0, *truth.gap_at_front_m), 0.5 * d)
+        << "true front gap " << m_to_mm(*truth.gap_at_front_m) << " mm, turn average " << m_to_mm(*truth.gap_m);
+    EXPECT_GE(q->q_a, 0.0);
+    EXPECT_LT(q->q_a, 1.0);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Wraps, WrapQualityAccuracy,
+    ::testing::Values(WrapCase{"paracord_tight", "rod1_rope3", 0}, WrapCase{"paracord_gap", "rod1_rope3", 40},
+                      WrapCase{"paracord_crossed", "rod1_rope3", -40}, WrapCase{"yarn_light_a20", "rod1_rope1", 20},
+                      WrapCase{"chenille_a10", "rod2_rope2", 10}),
+    [](const auto& info) { return info.param.label; });
+
+}  // namespace
+}  // namespace ropewrap::perception
