@@ -2,6 +2,7 @@
 
 #include "exit_codes.hpp"
 
+#include <chrono>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -19,6 +20,20 @@
 
 namespace ropewrap::app {
 namespace {
+
+//! Milliseconds since construction or the previous lap.
+class Stopwatch {
+ public:
+  double lap_ms() {
+    const auto now = std::chrono::steady_clock::now();
+    const double ms = std::chrono::duration<double, std::milli>(now - last_).count();
+    last_ = now;
+    return ms;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_{std::chrono::steady_clock::now()};
+};
 
 struct PerceiveArgs {
   std::string frame_dir;
@@ -55,28 +70,41 @@ int run_perceive(const PerceiveArgs& a) {
   const RgbdFrame& base = reference ? *reference : frame.value();
   auto camera = a.use_camera_yaml ? perception::camera_from_frame(base)
                                   : perception::localise_camera(base, marker.value(), T_world_marker);
+  std::string camera_note;
+  if (!camera && !a.use_camera_yaml && camera.error().code == ErrorCode::kNotVisible && base.T_world_camera) {
+    camera_note = camera.error().brief() + "; using camera.yaml's T_world_camera";
+    std::cerr << "ropewrap: " << camera_note << "\n";
+    camera = perception::camera_from_frame(base);
+  }
   if (!camera) return fail(camera.error());
   out["camera"] = camera.value();
+  if (!camera_note.empty()) out["camera"]["note"] = camera_note;
+  Stopwatch clock;
   auto rod = perception::estimate_rod(base, camera->T_world_camera, T_world_marker.translation(), config.rod,
                                       debug.get());
   if (!rod) return fail(rod.error());
+  out["timing_ms"]["rod_estimation"] = clock.lap_ms();
   out["rod_estimate"] = rod.value();
   if (a.stage != "rod") {
     auto rope = perception::estimate_rope(base, rod.value(), config.rope, debug.get());
     if (!rope) return fail(rope.error());
+    out["timing_ms"]["rope_estimation"] = clock.lap_ms();
     out["rope_estimate"] = rope.value();
     if (a.stage == "grasp" || a.stage == "all") {
       const perception::HueSegmenter segmenter(rope->hue, config.rope.gate);
       perception::GraspRequest request;
-      if (a.l_gp_mm > 0) request.l_gp_active_m = mm_to_m(a.l_gp_mm);
+      // default: the paper's first wrap, L = 2 pi R0 + L' with R0 = 1.5 r_rod and L' = 60 mm
+      request.l_gp_active_m = a.l_gp_mm > 0 ? mm_to_m(a.l_gp_mm) : 2 * kPi * 1.5 * rod->radius_m + 0.06;
       auto grasp = perception::select_grasp(frame.value(), rod.value(), rope.value(), request, config.grasp,
                                             segmenter, debug.get());
       if (!grasp) return fail(grasp.error());
+      out["timing_ms"]["grasp_selection"] = clock.lap_ms();
       out["grasp"] = grasp.value();
     }
     if (a.stage == "wrap" || a.stage == "all") {
       auto wrap = perception::check_wrap(frame.value(), rod.value(), rope.value(), config.wrap, debug.get());
       if (!wrap) return fail(wrap.error());
+      out["timing_ms"]["feedback"] = clock.lap_ms();
       out["wrap_quality"] = wrap.value();
     }
   }
@@ -92,11 +120,12 @@ void add_perceive_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--frame", args->frame_dir, "frame folder (color.png, depth.png, camera.yaml)")->required();
   cmd->add_option("--reference", args->reference_dir,
                   "frame of the unwrapped scene to estimate rod and rope from (default: --frame itself)");
-  cmd->add_option("--stage", args->stage, "rod | rope | grasp | wrap | all")
+  cmd->add_option("--stage", args->stage,
+                  "rod; rope (+rod); grasp (+rod, rope); wrap (+rod, rope: h, q_a, crossing); all")
       ->check(CLI::IsMember({"rod", "rope", "grasp", "wrap", "all"}))
       ->capture_default_str();
   cmd->add_option("--debug", args->debug_dir, "write overlays and masks as PNGs into this folder");
-  cmd->add_option("--l-gp-mm", args->l_gp_mm, "active-section grasp length below the rod [mm] (default 190)");
+  cmd->add_option("--l-gp-mm", args->l_gp_mm, "active-section grasp length below the rod [mm] (default: the paper's first L = 3 pi r_rod + 60)");
   cmd->add_flag("--camera-yaml", args->use_camera_yaml, "take the camera pose from camera.yaml, not the marker");
   cmd->callback([args, &exit_code] { exit_code = run_perceive(*args); });
 }

@@ -102,8 +102,8 @@ Result<CylinderFit> icp_half_cylinder(const std::vector<Eigen::Vector3d>& target
   Eigen::Vector3d toward = p_viewer - initial.point;
   toward = (toward - toward.dot(u) * u).normalized();
   const Eigen::Vector3d side = u.cross(toward);
-  const int n_angle = 60;
-  const int n_axial = std::max(10, static_cast<int>(length_m / 0.002));
+  const int n_angle = 36;
+  const int n_axial = std::max(10, static_cast<int>(length_m / 0.004));
   Eigen::Matrix3Xd tmpl(3, n_angle * n_axial);
   for (int i = 0; i < n_axial; ++i) {
     const double s = (i + 0.5) / n_axial * length_m - 0.5 * length_m;
@@ -170,7 +170,7 @@ Result<CylinderFit> fit_cylinder(const std::vector<Eigen::Vector3d>& points, con
   f.viewer = p_viewer;
   Cylinder current = initial;
   int total_iterations = 0;
-  for (int round = 0; round < 4; ++round) {
+  for (int round = 0; round < 3; ++round) {
     f.c0 = current.point;
     f.u0 = current.axis.normalized();
     basis(f.u0, f.e1, f.e2);

@@ -22,14 +22,14 @@ struct RodEstimationConfig {
   int min_cluster_points{300};          //!< smaller clusters are rope fragments or noise
   double bbox_pad_m{0.004};             //!< 3-D box padding (~3 sigma_z at 0.6 m: keeps the nearest points)
   ChromaGate gate{};
-  int close_kernel_px{25};              //!< closes the rod mask across the rope (wider than the rope)
+  int close_kernel_px{25};              //!< closes the rod mask across the rope (a 25 x 5 px box: wider than the rope)
   double min_radius_m{0.004};           //!< plausible rod radii
   double max_radius_m{0.10};
   double min_length_m{0.05};            //!< plausible rod lengths
   int icp_iterations{30};
   double icp_voxel_m{0.002};            //!< P' is thinned to this before ICP
   double icp_max_correspondence_m{0.02};
-  int fit_max_points{12000};            //!< LM cylinder fit uses at most this many points of P'
+  int fit_max_points{6000};             //!< LM cylinder fit uses at most this many points of P'
   double fit_huber_m{0.0015};           //!< robust loss scale of the cylinder fit
   double length_trim_fraction{0.0003};  //!< rod ends from these quantiles of the axial extent
 };

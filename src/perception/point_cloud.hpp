@@ -27,8 +27,13 @@ struct WorldBox {
   }
 };
 
-//! Every valid depth pixel inside `box`, back-projected and moved to the world frame.
-WorldCloud world_cloud(const RgbdFrame& frame, const Pose& T_world_camera, const WorldBox& box = {});
+//! Every `stride`-th valid depth pixel (in u and v) inside `box`, back-projected and moved to
+//! the world frame.
+WorldCloud world_cloud(const RgbdFrame& frame, const Pose& T_world_camera, const WorldBox& box = {}, int stride = 1);
+
+//! CV_8UC1 mask of the pixels whose depth point lies inside `box` (every pixel, searched only
+//! within the image rectangle the box projects to).
+cv::Mat box_mask(const RgbdFrame& frame, const Pose& T_world_camera, const WorldBox& box);
 
 //! Voxel grid: the centroid of the points in each occupied cube of edge `leaf_m`, in a
 //! deterministic order (sorted by voxel key).

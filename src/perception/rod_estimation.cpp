@@ -42,21 +42,29 @@ cv::Mat rod_class_mask(const cv::Mat& hsv, const cv::Mat& gated, int& rod_pixels
   cv::Mat out = cv::Mat::zeros(gated.size(), CV_8UC1);
   rod_pixels = 0;
   if (px.size() < 20) return out;
-  cv::Mat samples(static_cast<int>(px.size()), 2, CV_32F);
-  for (std::size_t i = 0; i < px.size(); ++i) {
-    const double a = hsv.at<cv::Vec3b>(px[i])[0] * (2 * CV_PI / kHueBins);
-    samples.at<float>(static_cast<int>(i), 0) = static_cast<float>(std::cos(a));
-    samples.at<float>(static_cast<int>(i), 1) = static_cast<float>(std::sin(a));
-  }
+  // k-means on at most ~8000 of them, then every pixel to its nearer centre
+  const std::size_t stride = std::max<std::size_t>(1, px.size() / 8000);
+  const auto unit = [&](const cv::Point& p) {
+    const double a = hsv.at<cv::Vec3b>(p)[0] * (2 * CV_PI / kHueBins);
+    return cv::Vec2f(static_cast<float>(std::cos(a)), static_cast<float>(std::sin(a)));
+  };
+  cv::Mat samples(static_cast<int>((px.size() + stride - 1) / stride), 2, CV_32F);
+  for (std::size_t i = 0; i < px.size(); i += stride) samples.at<cv::Vec2f>(static_cast<int>(i / stride)) = unit(px[i]);
   cv::Mat labels, centres;
   cv::theRNG().state = 0x5eed;  // deterministic k-means++ seeding
   cv::kmeans(samples, 2, labels, cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 30, 1e-4), 3,
              cv::KMEANS_PP_CENTERS, centres);
+  const cv::Vec2f c0 = centres.at<cv::Vec2f>(0), c1 = centres.at<cv::Vec2f>(1);
+  std::vector<std::uint8_t> label(px.size());
   int count[2] = {0, 0};
-  for (int i = 0; i < labels.rows; ++i) ++count[labels.at<int>(i)];
+  for (std::size_t i = 0; i < px.size(); ++i) {
+    const cv::Vec2f x = unit(px[i]);
+    label[i] = cv::norm(x - c1) < cv::norm(x - c0) ? 1 : 0;
+    ++count[label[i]];
+  }
   const int rod = count[1] > count[0] ? 1 : 0;
   for (std::size_t i = 0; i < px.size(); ++i) {
-    if (labels.at<int>(static_cast<int>(i)) == rod) out.at<std::uint8_t>(px[i]) = 255;
+    if (label[i] == rod) out.at<std::uint8_t>(px[i]) = 255;
   }
   rod_pixels = count[rod];
   double h = std::atan2(centres.at<float>(rod, 1), centres.at<float>(rod, 0)) * kHueBins / (2 * CV_PI);
@@ -127,7 +135,8 @@ Result<RodEstimate> estimate_rod(const RgbdFrame& frame, const Pose& T_world_cam
                            static_cast<float>(cam.y() - cfg.crop_half_width_m), static_cast<float>(cfg.crop_above_table_m));
   box.hi = Eigen::Vector3f(static_cast<float>(cam.x()), static_cast<float>(cam.y() + cfg.crop_half_width_m),
                            static_cast<float>(cam.z() + 0.5));
-  const WorldCloud cloud = world_cloud(frame, T_world_camera, box);
+  // every second pixel suffices for clusters of 4 mm voxels (6 px at 0.6 m)
+  const WorldCloud cloud = world_cloud(frame, T_world_camera, box, 2);
   if (cloud.points.size() < 100) {
     return make_error(ErrorCode::kNotVisible, "only " + std::to_string(cloud.points.size()) +
                                                   " depth points between the robot and the camera above the table; "
@@ -178,10 +187,7 @@ Result<RodEstimate> estimate_rod(const RgbdFrame& frame, const Pose& T_world_cam
     b.lo.array() -= pad;
     b.hi.array() += pad;
     // 3. pixels in the box, hue 2-means on the chroma-gated ones
-    region = cv::Mat::zeros(frame.depth.size(), CV_8UC1);
-    for (std::size_t i = 0; i < cloud.points.size(); ++i) {
-      if (b.contains(cloud.points[i])) region.data[cloud.pixels[i]] = 255;
-    }
+    region = box_mask(frame, T_world_camera, b);
     const cv::Mat gated = chroma_mask(hsv, cfg.gate, region);
     rod_class = rod_class_mask(hsv, gated, rod_pixels, rod_hue);
     if (rod_pixels >= 200) {
@@ -196,9 +202,15 @@ Result<RodEstimate> estimate_rod(const RgbdFrame& frame, const Pose& T_world_cam
                                                   "); expected a coloured rod");
   }
   // 4. close across the rope, main direction, inscribed rectangle
-  cv::Mat closed;
-  cv::morphologyEx(rod_class, closed, cv::MORPH_CLOSE,
-                   cv::getStructuringElement(cv::MORPH_ELLIPSE, {cfg.close_kernel_px, cfg.close_kernel_px}));
+  cv::Mat closed = cv::Mat::zeros(rod_class.size(), CV_8UC1);
+  {
+    const cv::Rect roi = (cv::boundingRect(rod_class) + cv::Size(2 * cfg.close_kernel_px, 2 * cfg.close_kernel_px)) -
+                         cv::Point(cfg.close_kernel_px, cfg.close_kernel_px);
+    const cv::Rect r = roi & cv::Rect(0, 0, rod_class.cols, rod_class.rows);
+    // a flat kernel bridges the rope where it crosses the rod; rectangles are separable, fast
+    cv::morphologyEx(rod_class(r), closed(r), cv::MORPH_CLOSE,
+                     cv::getStructuringElement(cv::MORPH_RECT, {cfg.close_kernel_px, 5}));
+  }
   closed = largest_component(closed);
   const cv::Moments mo = cv::moments(closed, true);
   const double angle = 0.5 * std::atan2(2 * mo.mu11, mo.mu20 - mo.mu02);
