@@ -5,6 +5,7 @@ project(ropewrap VERSION 0.1.0 DESCRIPTION "Robotic rope wrapping by perception-
 option(ROPEWRAP_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ROPEWRAP_BUILD_BENCH "Build the Google Benchmark binary" ON)
 option(ROPEWRAP_WITH_ROS "Build the ROS 1 backend (src/ros)" OFF)
+option(ROPEWRAP_BUILD_FUZZ "Build only core, perception and the libFuzzer target (needs clang)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -39,9 +40,19 @@ endfunction()
 add_compile_definitions(ROPEWRAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs calib3d aruco ximgproc)
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs calib3d aruco dnn ximgproc)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+
+if(ROPEWRAP_BUILD_FUZZ)
+  # everything the fuzzer reaches is instrumented; the rest of the project is not built
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+  add_subdirectory(src/core)
+  add_subdirectory(src/perception)
+  add_subdirectory(fuzz)
+  return()
+endif()
 
 add_subdirectory(src/core)
 add_subdirectory(src/perception)

@@ -6,12 +6,14 @@
 #   make test    build and run every test (CTest)
 #   make bench   build and run the Google Benchmark binary (JSON in out/bench/)
 #   make sweep   the physics acceptance sweep; rewrites its table in docs/simulation.md
+#   make fuzz    the frame loader + perception libFuzzer target for FUZZ_SECONDS (clang, build-fuzz/)
 
 BUILD ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
+FUZZ_SECONDS ?= 180
 
-.PHONY: all deps configure build test demo bench sweep clean
+.PHONY: all deps configure build test demo bench sweep fuzz clean
 
 all: build
 
@@ -30,7 +32,10 @@ test: build
 demo: build
 	$(BUILD)/bin/ropewrap sim-wrap --scenario scenarios/paper/rod1_rope1.yaml \
 	  --advance-mm 20 --radius-mm 21 --lprime-mm 60 --out out/demo
+	$(BUILD)/bin/ropewrap perceive --frame out/demo/after --reference out/demo/before \
+	  --debug out/demo/perception > out/demo/perception.json
 	@echo "demo: open out/demo/index.html (frames in out/demo/before, out/demo/after; truth in out/demo/truth.json)"
+	@echo "demo: perception of the after frame in out/demo/perception.json, its overlays in out/demo/perception/"
 
 bench: build
 	@mkdir -p out/bench
@@ -40,5 +45,14 @@ bench: build
 sweep: build
 	$(BUILD)/bin/ropewrap sim-sweep --out out/sweep --doc docs/simulation.md
 
+fuzz:
+	@bash scripts/install-deps.sh --fuzz
+	@CC=clang CXX=clang++ cmake -S . -B build-fuzz -DROPEWRAP_BUILD_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo > /dev/null
+	@cmake --build build-fuzz -j$(JOBS) --target frame_fuzzer
+	@mkdir -p out/fuzz/corpus
+	build-fuzz/bin/frame_fuzzer --make-seed out/fuzz/corpus
+	build-fuzz/bin/frame_fuzzer out/fuzz/corpus -max_total_time=$(FUZZ_SECONDS) -rss_limit_mb=4096 \
+	  -artifact_prefix=out/fuzz/
+
 clean:
-	rm -rf $(BUILD) out
+	rm -rf $(BUILD) build-fuzz out

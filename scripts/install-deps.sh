@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs every Debian 12 package ropewrap needs to build, test, benchmark and run.
+# Installs every Debian 12 package ropewrap needs to build, test, benchmark and run
+# (`--fuzz` adds clang and its libFuzzer runtime for `make fuzz`).
 # Idempotent: packages already present are left alone, and apt is not called at all when
 # nothing is missing. Run as root (or through sudo).
 set -euo pipefail
@@ -19,6 +20,7 @@ packages=(
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
 )
+if [ "${1:-}" = "--fuzz" ]; then packages+=(clang libclang-rt-dev); fi
 
 missing=()
 for p in "${packages[@]}"; do

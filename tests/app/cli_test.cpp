@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <opencv2/core.hpp>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "core/rgbd_frame.hpp"
 #include "testing/temp_dir.hpp"
@@ -96,6 +97,46 @@ TEST_F(Cli, SimFrameRendersTheVgaMode) {
   // the rod centre sits near the image centre, at the distance the scenario puts it
   const double z = f->depth_m(320, 240 + 8);
   EXPECT_NEAR(z, 0.6 - 0.021, 0.01);
+}
+
+TEST_F(Cli, PerceiveOnASimulatedFramePrintsTheEstimatesAndWritesOverlays) {
+  const auto s = write_scenario("rope: {preset: yarn_light}");
+  ASSERT_EQ(run("sim-frame --scenario " + s.string() + " --out " + (dir_ / "f").string()).code, 0);
+  const CliRun r = run("perceive --frame " + (dir_ / "f").string() + " --stage all --debug " + (dir_ / "dbg").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  EXPECT_NEAR(j["rod_estimate"]["radius_mm"].get<double>(), 21.0, 0.5);
+  EXPECT_NEAR(j["rod_estimate"]["length_mm"].get<double>(), 280.0, 5.0);
+  EXPECT_EQ(j["rod_estimate"]["center_m"].size(), 3u);
+  EXPECT_EQ(j["rod_estimate"]["axis"].size(), 3u);
+  EXPECT_NEAR(j["rope_estimate"]["diameter_mm"].get<double>(), 7.0, 1.0);
+  EXPECT_GT(j["rope_estimate"]["diameter_px"].get<double>(), 5.0);
+  EXPECT_EQ(j["rope_estimate"]["hue_range"].size(), 2u);
+  EXPECT_EQ(j["grasp"]["active"]["point_m"].size(), 3u);
+  EXPECT_TRUE(j["wrap_quality"].contains("q_a"));
+  EXPECT_EQ(j["camera"]["source"], "marker+depth");
+  for (const char* png : {"rod_overlay.png", "rope_overlay.png", "grasp_overlay.png", "wrap_overlay.png"}) {
+    EXPECT_TRUE(fs::exists(dir_ / "dbg" / png)) << png;
+  }
+}
+
+TEST_F(Cli, PerceiveRejectsACameraYamlWithNaNAsBadInput) {
+  const auto s = write_scenario("rope: {preset: paracord}");
+  ASSERT_EQ(run("sim-frame --scenario " + s.string() + " --out " + (dir_ / "f").string()).code, 0);
+  std::ifstream in(dir_ / "f" / "camera.yaml");
+  std::string yaml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  yaml.replace(yaml.find("fx: 920"), 7, "fx: .nan");
+  std::ofstream(dir_ / "f" / "camera.yaml") << yaml;
+  const CliRun r = run("perceive --frame " + (dir_ / "f").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("parse_error"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("fx"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, PerceiveOnAMissingFolderExitsWithBadInput) {
+  const CliRun r = run("perceive --frame " + (dir_ / "nothing").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("file_not_found"), std::string::npos) << r.output;
 }
 
 }  // namespace
