@@ -167,10 +167,14 @@ Result<CylinderFit> fit_cylinder(const std::vector<Eigen::Vector3d>& points, con
   CylinderResidual f;
   f.pts = &pts;
   f.sqrt_w = &sqrt_w;
-  f.viewer = p_viewer;
+  // The first rounds fit the geometric residual, which has no branch where a ray misses the
+  // cylinder: from a poor start the range residual can shrink r until the limb points drop
+  // out (seen at r = 10.6 for a 17 mm rod). The range residual then refines from there.
+  f.viewer = nullptr;
   Cylinder current = initial;
   int total_iterations = 0;
-  for (int round = 0; round < 3; ++round) {
+  for (int round = 0; round < 4; ++round) {
+    if (round == 2) f.viewer = p_viewer;
     f.c0 = current.point;
     f.u0 = current.axis.normalized();
     basis(f.u0, f.e1, f.e2);

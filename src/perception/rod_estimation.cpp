@@ -306,6 +306,34 @@ Result<RodEstimate> estimate_rod(const RgbdFrame& frame, const Pose& T_world_cam
                       "rod length " + mm(out.length_m) + " below the minimum " + mm(cfg.min_length_m));
   }
   out.outline_px = rod_outline(out, K, T_world_camera);
+  // The fitted cylinder must look as wide as the coloured mask it came from: a thin coloured
+  // thing (a rope, when the rod is grey) fits a cylinder far wider than its own image. The
+  // mask's width is its widest cross-section along the rectangle (parts may be occluded).
+  const cv::Point2f along = 0.5f * (rect[1] + rect[2]) - 0.5f * (rect[0] + rect[3]);
+  const cv::Point2f across = rect[3] - rect[0];
+  const cv::Point2f normal = across * (1.0f / std::max(1.0f, static_cast<float>(cv::norm(across))));
+  double mask_px = 0;
+  for (int k = 1; k < 10; ++k) {
+    const cv::Point2f mid = 0.5f * (rect[0] + rect[3]) + (k / 10.0f) * along;
+    int run = 0;
+    for (int dir : {-1, 1}) {
+      for (int t = dir > 0 ? 0 : 1;; ++t) {
+        const cv::Point p(cvRound(mid.x + dir * t * normal.x), cvRound(mid.y + dir * t * normal.y));
+        if (p.x < 0 || p.y < 0 || p.x >= closed.cols || p.y >= closed.rows || !closed.at<std::uint8_t>(p)) break;
+        ++run;
+      }
+    }
+    mask_px = std::max(mask_px, static_cast<double>(run));
+  }
+  const double outline_px = 0.5 * (cv::norm(out.outline_px[0] - out.outline_px[3]) +
+                                   cv::norm(out.outline_px[1] - out.outline_px[2]));
+  if (mask_px < 0.6 * outline_px || mask_px > 1.3 * outline_px) {
+    std::ostringstream m;
+    m.precision(3);
+    m << "the rod mask is " << mask_px << " px wide but the fitted cylinder (r " << m_to_mm(out.radius_m)
+      << " mm) would look " << outline_px << " px wide; expected 0.6-1.3 times: no rod in view";
+    return make_error(ErrorCode::kNotVisible, m.str());
+  }
   if (debug) {
     cv::Mat overlay = frame.color.clone();
     overlay.setTo(cv::Scalar(0, 255, 255), region & ~rod_class);

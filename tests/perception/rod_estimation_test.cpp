@@ -29,29 +29,41 @@ RodErrors errors(const RodEstimate& e, const RodSpec& truth, double length_m) {
 
 class RodAccuracy : public ::testing::TestWithParam<std::string> {};
 
+// Each frame is estimated twice: with the true extrinsics of camera.yaml, and with the camera
+// localised from the marker (what a real robot does), whose own error adds to the pose's.
 TEST_P(RodAccuracy, RadiusUnbiasedAndPoseWithinTolerancesOverTenSeeds) {
   const Scenario sc = testing::paper_scenario(GetParam());
   auto world = testing::settled_world(sc);
   ASSERT_TRUE(world);
   const Pose T_world_marker = testing::world_marker_pose();
-  std::vector<double> radius_err;
+  auto marker = load_fiducial_marker(data_path("robots/yumi/marker.yaml"));
+  ASSERT_TRUE(marker.ok());
+  std::vector<double> radius_err[2];
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     auto frame = world->capture(seed);
     ASSERT_TRUE(frame.ok()) << frame.error().brief();
-    auto rod = estimate_rod(frame.value(), *frame->T_world_camera, T_world_marker.translation(), RodEstimationConfig{});
-    ASSERT_TRUE(rod.ok()) << rod.error().brief();
-    const RodErrors e = errors(rod.value(), sc.rod, sc.rod.length_m);
-    radius_err.push_back(e.radius_m);
-    EXPECT_LT(e.position_m, 0.002) << "seed " << seed;
-    EXPECT_LT(e.direction_rad, deg_to_rad(1.0)) << "seed " << seed;
-    EXPECT_LT(std::abs(e.length_m), 0.005) << "seed " << seed;
-    EXPECT_LT(std::abs((rod->center_world - sc.rod.center_m).dot(sc.rod.axis())), 0.0025) << "seed " << seed;
+    auto localised = localise_camera(frame.value(), marker.value(), T_world_marker);
+    ASSERT_TRUE(localised.ok()) << localised.error().brief();
+    const Pose cameras[2] = {*frame->T_world_camera, localised->T_world_camera};
+    for (int k = 0; k < 2; ++k) {
+      const char* source = k == 0 ? "camera.yaml" : "marker";
+      auto rod = estimate_rod(frame.value(), cameras[k], T_world_marker.translation(), RodEstimationConfig{});
+      ASSERT_TRUE(rod.ok()) << rod.error().brief();
+      const RodErrors e = errors(rod.value(), sc.rod, sc.rod.length_m);
+      radius_err[k].push_back(e.radius_m);
+      EXPECT_LT(e.position_m, 0.002) << source << " seed " << seed;
+      EXPECT_LT(e.direction_rad, deg_to_rad(1.0)) << source << " seed " << seed;
+      EXPECT_LT(std::abs(e.length_m), 0.005) << source << " seed " << seed;
+      EXPECT_LT(std::abs((rod->center_world - sc.rod.center_m).dot(sc.rod.axis())), 0.0025) << source << " seed " << seed;
+    }
   }
-  double mean = 0, var = 0;
-  for (double r : radius_err) mean += r / radius_err.size();
-  for (double r : radius_err) var += (r - mean) * (r - mean) / (radius_err.size() - 1);
-  EXPECT_LT(std::abs(mean), 0.0005) << "mean radius error " << m_to_mm(mean) << " mm";
-  EXPECT_LT(std::sqrt(var), 0.0005) << "radius SD " << m_to_mm(std::sqrt(var)) << " mm";
+  for (const auto& errs : radius_err) {
+    double mean = 0, var = 0;
+    for (double r : errs) mean += r / errs.size();
+    for (double r : errs) var += (r - mean) * (r - mean) / (errs.size() - 1);
+    EXPECT_LT(std::abs(mean), 0.0005) << "mean radius error " << m_to_mm(mean) << " mm";
+    EXPECT_LT(std::sqrt(var), 0.0005) << "radius SD " << m_to_mm(std::sqrt(var)) << " mm";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(PaperRods, RodAccuracy, ::testing::Values("rod1_rope1", "rod2_rope1"));
