@@ -73,6 +73,8 @@ struct Tilted {
   Eigen::Vector3d rpy_deg;
 };
 
+void PrintTo(const Tilted& t, std::ostream* os) { *os << t.name; }
+
 class RodTilted : public ::testing::TestWithParam<Tilted> {};
 
 TEST_P(RodTilted, AxisFollowsARodNotParallelToTheImage) {

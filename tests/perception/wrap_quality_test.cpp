@@ -22,6 +22,8 @@ struct WrapCase {
   double advance_mm;
 };
 
+void PrintTo(const WrapCase& c, std::ostream* os) { *os << c.label; }
+
 class WrapQualityAccuracy : public ::testing::TestWithParam<WrapCase> {};
 
 TEST_P(WrapQualityAccuracy, HeightGapAndCrossingMatchTheTruth) {
