@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <nanoflann.hpp>
 #include <sstream>
 
 #include <Eigen/Geometry>
@@ -10,18 +9,14 @@
 #include <unsupported/Eigen/NumericalDiff>
 
 #include "core/units.hpp"
+#include "perception/detail/kd_tree.hpp"
+#include "perception/detail/least_squares.hpp"
 
 namespace ropewrap::perception {
 namespace {
 
-struct PointsAdaptor {
-  const std::vector<Eigen::Vector3d>& pts;
-  std::size_t kdtree_get_point_count() const { return pts.size(); }
-  double kdtree_get_pt(std::size_t i, std::size_t d) const { return pts[i][static_cast<int>(d)]; }
-  template <class B>
-  bool kdtree_get_bbox(B&) const { return false; }
-};
-using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointsAdaptor>, PointsAdaptor, 3>;
+using PointsAdaptor = detail::PointsAdaptor<Eigen::Vector3d>;
+using Tree = detail::KdTree<Eigen::Vector3d>;
 
 //! Two unit vectors completing `u` to a right-handed orthonormal basis.
 void basis(const Eigen::Vector3d& u, Eigen::Vector3d& e1, Eigen::Vector3d& e2) {
@@ -54,13 +49,7 @@ double range_residual(const Eigen::Vector3d& p, const Cylinder& c, const Eigen::
 }
 
 // LM functor: x = (t1, t2, a, b, r) around the start cylinder's frame.
-struct CylinderResidual {
-  using Scalar = double;
-  using InputType = Eigen::VectorXd;
-  using ValueType = Eigen::VectorXd;
-  using JacobianType = Eigen::MatrixXd;
-  enum { InputsAtCompileTime = Eigen::Dynamic, ValuesAtCompileTime = Eigen::Dynamic };
-
+struct CylinderResidual : detail::DynamicResidual {
   const std::vector<Eigen::Vector3d>* pts;
   const std::vector<double>* sqrt_w;
   Eigen::Vector3d c0, u0, e1, e2;

@@ -1,19 +1,12 @@
 #include "perception/dbscan.hpp"
 
-#include <nanoflann.hpp>
+#include "perception/detail/kd_tree.hpp"
 
 namespace ropewrap::perception {
 namespace {
 
-struct CloudAdaptor {
-  const std::vector<Eigen::Vector3f>& pts;
-  std::size_t kdtree_get_point_count() const { return pts.size(); }
-  float kdtree_get_pt(std::size_t i, std::size_t d) const { return pts[i][static_cast<int>(d)]; }
-  template <class B>
-  bool kdtree_get_bbox(B&) const { return false; }
-};
-
-using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, CloudAdaptor>, CloudAdaptor, 3>;
+using CloudAdaptor = detail::PointsAdaptor<Eigen::Vector3f>;
+using Tree = detail::KdTree<Eigen::Vector3f>;
 
 }  // namespace
 

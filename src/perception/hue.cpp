@@ -7,6 +7,8 @@
 #include <unsupported/Eigen/NonLinearOptimization>
 #include <unsupported/Eigen/NumericalDiff>
 
+#include "perception/detail/least_squares.hpp"
+
 namespace ropewrap::perception {
 
 cv::Mat chroma_mask(const cv::Mat& hsv, const ChromaGate& gate, const cv::Mat& roi_mask) {
@@ -72,12 +74,7 @@ int otsu_threshold(const HueHistogram& hist) {
 }
 
 namespace {
-struct GaussResidual {
-  using Scalar = double;
-  using InputType = Eigen::VectorXd;
-  using ValueType = Eigen::VectorXd;
-  using JacobianType = Eigen::MatrixXd;
-  enum { InputsAtCompileTime = Eigen::Dynamic, ValuesAtCompileTime = Eigen::Dynamic };
+struct GaussResidual : detail::DynamicResidual {
   std::vector<double> x, y;
   int inputs() const { return 3; }
   int values() const { return static_cast<int>(x.size()); }

@@ -16,27 +16,21 @@
 namespace ropewrap::perception {
 namespace {
 
-class GraspAccuracy : public ::testing::TestWithParam<std::string> {};
+class GraspAccuracy : public testing::PaperDrapeTest {};
 
 TEST_P(GraspAccuracy, ActivePointWithinFiveMillimetresOfTheTrueRopeAtLgp) {
-  const Scenario sc = testing::paper_scenario(GetParam());
-  auto world = testing::settled_world(sc);
-  ASSERT_TRUE(world);
-  auto frame = world->capture(sc.seed);
-  ASSERT_TRUE(frame.ok());
-  const RgbdFrame& f = frame.value();
-  auto rod = estimate_rod(f, *f.T_world_camera, testing::world_marker_pose().translation(), RodEstimationConfig{});
-  ASSERT_TRUE(rod.ok()) << rod.error().brief();
-  auto rope = estimate_rope(f, rod.value(), RopeEstimationConfig{});
-  ASSERT_TRUE(rope.ok()) << rope.error().brief();
-  const HueSegmenter segmenter(rope->hue, RopeEstimationConfig{}.gate);
+  const Scenario& sc = sc_;
+  const RgbdFrame& f = drape_.frame;
+  const RodEstimate& rod = rod_;
+  const RopeEstimate& rope = rope_;
+  const HueSegmenter segmenter(rope.hue, RopeEstimationConfig{}.gate);
   // 150 mm lies in the image; 250 mm (L = 2 pi 1.5 r + 60 mm on the 21 mm rod is 258) below it
   for (double l : {0.05, 0.15, 0.25}) {
     GraspRequest request;
     request.l_gp_active_m = l;
-    auto g = select_grasp(f, rod.value(), rope.value(), request, GraspSelectionConfig{}, segmenter);
+    auto g = select_grasp(f, rod, rope, request, GraspSelectionConfig{}, segmenter);
     ASSERT_TRUE(g.ok()) << g.error().brief();
-    const Eigen::Vector3d truth = testing::true_point_below_rod(world->rope_centreline(), sc.rod, l);
+    const Eigen::Vector3d truth = testing::true_point_below_rod(drape_.world->rope_centreline(), sc.rod, l);
     EXPECT_LT((g->active.point_world - truth).norm(), 0.005)
         << "l_gp " << m_to_mm(l) << " mm: " << g->active.point_world.transpose() << " vs " << truth.transpose()
         << (g->active.extrapolated ? " (extrapolated)" : "");
@@ -51,20 +45,17 @@ INSTANTIATE_TEST_SUITE_P(Presets, GraspAccuracy, ::testing::Values("rod1_rope1",
 
 TEST(GraspSelection, NoRopeBelowTheRodIsNotVisible) {
   const Scenario sc = testing::paper_scenario("rod1_rope1");
-  auto world = testing::settled_world(sc);
-  ASSERT_TRUE(world);
-  auto frame = world->capture(1);
-  ASSERT_TRUE(frame.ok());
-  RgbdFrame f = frame.value();
-  auto rod = estimate_rod(f, *f.T_world_camera, testing::world_marker_pose().translation(), RodEstimationConfig{});
-  ASSERT_TRUE(rod.ok());
-  auto rope = estimate_rope(f, rod.value(), RopeEstimationConfig{});
-  ASSERT_TRUE(rope.ok());
+  auto drape = testing::drape_frame(sc, 1);
+  ASSERT_TRUE(drape.world);
+  RgbdFrame f = drape.frame;
+  const auto estimates = testing::rod_and_rope(f);
+  ASSERT_TRUE(estimates);
+  const auto& [rod, rope] = *estimates;
   // grey out everything below the rod: no section hangs there
-  const int below = static_cast<int>(std::max(rod->outline_px[2].y, rod->outline_px[3].y)) + 2;
+  const int below = static_cast<int>(std::max(rod.outline_px[2].y, rod.outline_px[3].y)) + 2;
   f.color(cv::Range(below, f.color.rows), cv::Range::all()).setTo(cv::Scalar(128, 128, 128));
-  const HueSegmenter segmenter(rope->hue, RopeEstimationConfig{}.gate);
-  auto g = select_grasp(f, rod.value(), rope.value(), GraspRequest{}, GraspSelectionConfig{}, segmenter);
+  const HueSegmenter segmenter(rope.hue, RopeEstimationConfig{}.gate);
+  auto g = select_grasp(f, rod, rope, GraspRequest{}, GraspSelectionConfig{}, segmenter);
   ASSERT_FALSE(g.ok());
   EXPECT_EQ(g.error().code, ErrorCode::kNotVisible);
   EXPECT_NE(g.error().message.find("no rope line"), std::string::npos) << g.error().brief();

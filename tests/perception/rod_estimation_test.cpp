@@ -42,12 +42,13 @@ TEST_P(RodAccuracy, RadiusUnbiasedAndPoseWithinTolerancesOverTenSeeds) {
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     auto frame = world->capture(seed);
     ASSERT_TRUE(frame.ok()) << frame.error().brief();
-    auto localised = localise_camera(frame.value(), marker.value(), T_world_marker);
+    const RgbdFrame& f = frame.value();
+    auto localised = localise_camera(f, marker.value(), T_world_marker);
     ASSERT_TRUE(localised.ok()) << localised.error().brief();
-    const Pose cameras[2] = {*frame->T_world_camera, localised->T_world_camera};
+    const Pose cameras[2] = {*f.T_world_camera, localised->T_world_camera};
     for (int k = 0; k < 2; ++k) {
       const char* source = k == 0 ? "camera.yaml" : "marker";
-      auto rod = estimate_rod(frame.value(), cameras[k], T_world_marker.translation(), RodEstimationConfig{});
+      auto rod = estimate_rod(f, cameras[k], T_world_marker.translation(), RodEstimationConfig{});
       ASSERT_TRUE(rod.ok()) << rod.error().brief();
       const RodErrors e = errors(rod.value(), sc.rod, sc.rod.length_m);
       radius_err[k].push_back(e.radius_m);
@@ -80,12 +81,10 @@ class RodTilted : public ::testing::TestWithParam<Tilted> {};
 TEST_P(RodTilted, AxisFollowsARodNotParallelToTheImage) {
   Scenario sc = testing::paper_scenario("rod1_rope1");
   sc.rod.rpy_rad = GetParam().rpy_deg * kPi / 180;
-  auto world = testing::settled_world(sc);
-  ASSERT_TRUE(world);
-  auto frame = world->capture(3);
-  ASSERT_TRUE(frame.ok());
-  auto rod = estimate_rod(frame.value(), *frame->T_world_camera, testing::world_marker_pose().translation(),
-                          RodEstimationConfig{});
+  auto drape = testing::drape_frame(sc, 3);
+  ASSERT_TRUE(drape.world);
+  const RgbdFrame& f = drape.frame;
+  auto rod = testing::estimate_rod_default(f);
   ASSERT_TRUE(rod.ok()) << rod.error().brief();
   const RodErrors e = errors(rod.value(), sc.rod, sc.rod.length_m);
   EXPECT_LT(std::abs(e.radius_m), 0.0005);
@@ -107,9 +106,10 @@ TEST(CameraLocalisation, MarkerAndDepthPlaceTheCameraWithinTwoMillimetres) {
   for (std::uint64_t seed : {1, 2, 3}) {
     auto frame = world->capture(seed);
     ASSERT_TRUE(frame.ok());
-    auto cam = localise_camera(frame.value(), marker.value(), testing::world_marker_pose());
+    const RgbdFrame& f = frame.value();
+    auto cam = localise_camera(f, marker.value(), testing::world_marker_pose());
     ASSERT_TRUE(cam.ok()) << cam.error().brief();
-    const Pose& truth = *frame->T_world_camera;
+    const Pose& truth = *f.T_world_camera;
     EXPECT_LT((cam->T_world_camera.translation() - truth.translation()).norm(), 0.002);
     const Eigen::AngleAxisd dR(truth.linear().transpose() * cam->T_world_camera.linear());
     EXPECT_LT(dR.angle(), deg_to_rad(0.3));
@@ -120,11 +120,9 @@ TEST(CameraLocalisation, MarkerAndDepthPlaceTheCameraWithinTwoMillimetres) {
 
 TEST(CameraLocalisation, MissingMarkerIsNotVisibleAndNamesTheIdsSeen) {
   const Scenario sc = testing::paper_scenario("rod1_rope1");
-  auto world = testing::settled_world(sc);
-  ASSERT_TRUE(world);
-  auto frame = world->capture(1);
-  ASSERT_TRUE(frame.ok());
-  RgbdFrame f = frame.value();
+  auto drape = testing::drape_frame(sc, 1);
+  ASSERT_TRUE(drape.world);
+  RgbdFrame f = drape.frame;
   FiducialMarker m;
   m.id = 7;  // not the one on the robot
   auto cam = localise_camera(f, m, testing::world_marker_pose());
@@ -135,13 +133,11 @@ TEST(CameraLocalisation, MissingMarkerIsNotVisibleAndNamesTheIdsSeen) {
 
 TEST(RodEstimation, AllInvalidDepthIsRejected) {
   const Scenario sc = testing::paper_scenario("rod1_rope1");
-  auto world = testing::settled_world(sc);
-  ASSERT_TRUE(world);
-  auto frame = world->capture(1);
-  ASSERT_TRUE(frame.ok());
-  RgbdFrame f = frame.value();
+  auto drape = testing::drape_frame(sc, 1);
+  ASSERT_TRUE(drape.world);
+  RgbdFrame f = drape.frame;
   f.depth.setTo(0);
-  auto rod = estimate_rod(f, *f.T_world_camera, testing::world_marker_pose().translation(), RodEstimationConfig{});
+  auto rod = testing::estimate_rod_default(f);
   ASSERT_FALSE(rod.ok());
   EXPECT_EQ(rod.error().code, ErrorCode::kInvalidArgument);
   EXPECT_NE(rod.error().message.find("no valid pixel"), std::string::npos) << rod.error().message;
@@ -151,12 +147,10 @@ TEST(RodEstimation, GreyRodIsNotTakenForARod) {
   const Scenario base = testing::paper_scenario("rod1_rope1");
   Scenario sc = base;
   sc.rod.color_rgb = {150, 150, 152};
-  auto world = testing::settled_world(sc);
-  ASSERT_TRUE(world);
-  auto frame = world->capture(1);
-  ASSERT_TRUE(frame.ok());
-  auto rod = estimate_rod(frame.value(), *frame->T_world_camera, testing::world_marker_pose().translation(),
-                          RodEstimationConfig{});
+  auto drape = testing::drape_frame(sc, 1);
+  ASSERT_TRUE(drape.world);
+  const RgbdFrame& f = drape.frame;
+  auto rod = testing::estimate_rod_default(f);
   // the red rope alone is not a rod: either no coloured cluster, or no rectangle / fit
   ASSERT_FALSE(rod.ok());
   EXPECT_EQ(rod.error().code, ErrorCode::kNotVisible) << rod.error().brief();

@@ -26,34 +26,27 @@ double fraction_in_range(const cv::Mat& hsv, const cv::Mat& mask, const HueRange
   return all ? static_cast<double>(in) / all : -1;
 }
 
-class RopeAccuracy : public ::testing::TestWithParam<std::string> {};
+class RopeAccuracy : public testing::PaperDrapeTest {};
 
 TEST_P(RopeAccuracy, DiameterWithinOneMillimetreAndHueRangeSeparatesRopeFromRod) {
-  const Scenario sc = testing::paper_scenario(GetParam());
-  auto world = testing::settled_world(sc);
-  ASSERT_TRUE(world);
-  auto frame = world->capture(sc.seed);
-  ASSERT_TRUE(frame.ok());
-  const RgbdFrame& f = frame.value();
-  auto rod = estimate_rod(f, *f.T_world_camera, testing::world_marker_pose().translation(), RodEstimationConfig{});
-  ASSERT_TRUE(rod.ok()) << rod.error().brief();
-  auto rope = estimate_rope(f, rod.value(), RopeEstimationConfig{});
-  ASSERT_TRUE(rope.ok()) << rope.error().brief();
+  const Scenario& sc = sc_;
+  const RgbdFrame& f = drape_.frame;
+  const RopeEstimate& rope = rope_;
   const double d = sc.rope.properties.diameter_m;
-  EXPECT_NEAR(rope->diameter_m, d, 0.001) << rope->diameter_source;
+  EXPECT_NEAR(rope.diameter_m, d, 0.001) << rope.diameter_source;
 
   cv::Mat hsv;
   cv::cvtColor(f.color, hsv, cv::COLOR_BGR2HSV);
-  const cv::Mat rope_px = testing::true_rope_pixels(world->rope_centreline(), d, f, *f.T_world_camera);
+  const cv::Mat rope_px = testing::true_rope_pixels(drape_.world->rope_centreline(), d, f, *f.T_world_camera);
   ASSERT_GT(cv::countNonZero(rope_px), 500);
-  EXPECT_GE(fraction_in_range(hsv, rope_px, rope->hue), 0.95);
+  EXPECT_GE(fraction_in_range(hsv, rope_px, rope.hue), 0.95);
   // rod pixels: where the frame's depth is the true rod surface's, away from the rope
   cv::Mat rod_px = testing::true_rod_pixels(sc.rod, f, *f.T_world_camera);
   cv::Mat near_rope;
   cv::dilate(rope_px, near_rope, cv::getStructuringElement(cv::MORPH_ELLIPSE, {25, 25}));
   rod_px.setTo(0, near_rope);
   ASSERT_GT(cv::countNonZero(rod_px), 10000);
-  EXPECT_LE(fraction_in_range(hsv, rod_px, rope->hue), 0.01);
+  EXPECT_LE(fraction_in_range(hsv, rod_px, rope.hue), 0.01);
 }
 
 INSTANTIATE_TEST_SUITE_P(Presets, RopeAccuracy, ::testing::Values("rod1_rope1", "rod1_rope2", "rod2_rope3"));
@@ -61,14 +54,12 @@ INSTANTIATE_TEST_SUITE_P(Presets, RopeAccuracy, ::testing::Values("rod1_rope1", 
 TEST(RopeEstimation, RopeOfTheRodsColourIsReportedAsNoSecondColour) {
   Scenario sc = testing::paper_scenario("rod1_rope1");
   sc.rope.properties.color_rgb = sc.rod.color_rgb;
-  auto world = testing::settled_world(sc);
-  ASSERT_TRUE(world);
-  auto frame = world->capture(1);
-  ASSERT_TRUE(frame.ok());
-  auto rod = estimate_rod(frame.value(), *frame->T_world_camera, testing::world_marker_pose().translation(),
-                          RodEstimationConfig{});
+  auto drape = testing::drape_frame(sc, 1);
+  ASSERT_TRUE(drape.world);
+  const RgbdFrame& f = drape.frame;
+  auto rod = testing::estimate_rod_default(f);
   ASSERT_TRUE(rod.ok()) << rod.error().brief();
-  auto rope = estimate_rope(frame.value(), rod.value(), RopeEstimationConfig{});
+  auto rope = estimate_rope(f, rod.value(), RopeEstimationConfig{});
   ASSERT_FALSE(rope.ok());
   EXPECT_EQ(rope.error().code, ErrorCode::kNotVisible) << rope.error().brief();
   EXPECT_NE(rope.error().message.find("another colour than the rod"), std::string::npos) << rope.error().brief();
@@ -76,12 +67,10 @@ TEST(RopeEstimation, RopeOfTheRodsColourIsReportedAsNoSecondColour) {
 
 TEST(RopeEstimation, NoRopeOnTheRodIsNotVisible) {
   const Scenario sc = testing::paper_scenario("rod1_rope1");
-  auto world = testing::settled_world(sc);
-  ASSERT_TRUE(world);
-  auto frame = world->capture(1);
-  ASSERT_TRUE(frame.ok());
-  RgbdFrame f = frame.value();
-  auto rod = estimate_rod(f, *f.T_world_camera, testing::world_marker_pose().translation(), RodEstimationConfig{});
+  auto drape = testing::drape_frame(sc, 1);
+  ASSERT_TRUE(drape.world);
+  RgbdFrame f = drape.frame;
+  auto rod = testing::estimate_rod_default(f);
   ASSERT_TRUE(rod.ok());
   // paint the rope's pixels with the rod's colour: a rod with no rope on it
   cv::Mat hsv;

@@ -7,12 +7,16 @@
 
 #include <cmath>
 #include <memory>
+#include <optional>
+#include <utility>
 #include <opencv2/imgproc.hpp>
 #include <string>
 
 #include "core/data_paths.hpp"
 #include "core/fiducial_marker.hpp"
 #include "core/scenario.hpp"
+#include "perception/rod_estimation.hpp"
+#include "perception/rope_estimation.hpp"
 #include "sim/sim_world.hpp"
 
 namespace ropewrap::testing {
@@ -41,6 +45,28 @@ inline Pose world_marker_pose() {
   auto marker = load_fiducial_marker(data_path("robots/yumi/marker.yaml"));
   auto link = fixed_link_pose(data_path("robots/yumi/yumi.urdf"), marker.value().parent_link);
   return link.value() * marker.value().T_parent_marker;
+}
+
+//! A settled drape and one frame of it.
+struct DrapeFrame {
+  std::unique_ptr<sim::SimWorld> world;
+  RgbdFrame frame;
+};
+
+inline DrapeFrame drape_frame(const Scenario& sc, std::uint64_t seed) {
+  DrapeFrame out;
+  out.world = settled_world(sc);
+  if (!out.world) return out;
+  auto f = out.world->capture(seed);
+  EXPECT_TRUE(f.ok()) << f.error().brief();
+  if (f.ok()) out.frame = std::move(f).value();
+  return out;
+}
+
+//! Rod estimation with the frame's true extrinsics and default configuration.
+inline Result<perception::RodEstimate> estimate_rod_default(const RgbdFrame& f) {
+  return perception::estimate_rod(f, *f.T_world_camera, world_marker_pose().translation(),
+                                  perception::RodEstimationConfig{});
 }
 
 //! Pixels inside the visible rope, from the true centreline: discs of radius (d/2 - 1.5 px)
@@ -109,5 +135,36 @@ inline Eigen::Vector3d true_point_below_rod(const std::vector<Eigen::Vector3d>& 
   }
   return p;
 }
+
+//! Rod and rope estimated with defaults; empty (and a failed expectation naming the error)
+//! when either stage fails.
+inline std::optional<std::pair<perception::RodEstimate, perception::RopeEstimate>> rod_and_rope(const RgbdFrame& f) {
+  auto rod = estimate_rod_default(f);
+  EXPECT_TRUE(rod.ok()) << rod.error().brief();
+  if (!rod.ok()) return std::nullopt;
+  auto rope = perception::estimate_rope(f, rod.value(), perception::RopeEstimationConfig{});
+  EXPECT_TRUE(rope.ok()) << rope.error().brief();
+  if (!rope.ok()) return std::nullopt;
+  return std::make_pair(rod.value(), rope.value());
+}
+
+//! Fixture: the settled drape of the paper scenario named by the parameter, one frame of it
+//! (noise seed = the scenario's) and its default rod and rope estimates.
+class PaperDrapeTest : public ::testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override {
+    sc_ = paper_scenario(GetParam());
+    drape_ = drape_frame(sc_, sc_.seed);
+    ASSERT_TRUE(drape_.world);
+    auto e = rod_and_rope(drape_.frame);
+    ASSERT_TRUE(e);
+    rod_ = e->first;
+    rope_ = e->second;
+  }
+  Scenario sc_;
+  DrapeFrame drape_;
+  perception::RodEstimate rod_;
+  perception::RopeEstimate rope_;
+};
 
 }  // namespace ropewrap::testing

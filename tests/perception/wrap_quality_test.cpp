@@ -44,12 +44,10 @@ TEST_P(WrapQualityAccuracy, HeightGapAndCrossingMatchTheTruth) {
   ASSERT_TRUE(after.ok());
   const sim::WrapMetrics& truth = outcome->metrics;
 
-  const RgbdFrame& f0 = before.value();
-  auto rod = estimate_rod(f0, *f0.T_world_camera, testing::world_marker_pose().translation(), RodEstimationConfig{});
-  ASSERT_TRUE(rod.ok()) << rod.error().brief();
-  auto rope = estimate_rope(f0, rod.value(), RopeEstimationConfig{});
-  ASSERT_TRUE(rope.ok()) << rope.error().brief();
-  auto q = check_wrap(after.value(), rod.value(), rope.value(), WrapQualityConfig{});
+  const auto estimates = testing::rod_and_rope(before.value());
+  ASSERT_TRUE(estimates);
+  const auto& [rod, rope] = *estimates;
+  auto q = check_wrap(after.value(), rod, rope, WrapQualityConfig{});
   ASSERT_TRUE(q.ok()) << q.error().brief();
 
   const double d = sc.rope.properties.diameter_m;
