@@ -84,6 +84,7 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, c
   int rope_rows = 0;
   std::vector<std::vector<Run>> face_runs;
   std::vector<int> face_rows;
+  cv::Mat face_paint = debug ? cv::Mat::zeros(mask.size(), CV_8UC3) : cv::Mat();  // S_r blue, S_g red
   for (int v = std::max(0, face_lo); v <= std::min(H - 1, face_hi); ++v) {
     const auto runs = runs_right_to_left(mask, v, u_left, u_right);
     face_runs.push_back(runs);
@@ -100,6 +101,12 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, c
     }
     if (runs.size() < 2) continue;  // the background reaches the rod's end: no previous wrap in this row
     const double gap = std::max(0.0, last.centre() - runs[1].centre() - d);
+    if (debug) {
+      face_paint(cv::Range(v, v + 1), cv::Range(last.start, last.end)).setTo(cv::Scalar(255, 0, 0));
+      if (runs[1].end < last.start) {
+        face_paint(cv::Range(v, v + 1), cv::Range(runs[1].end, last.start)).setTo(cv::Scalar(0, 0, 255));
+      }
+    }
     out.gap_area_px += gap;
     gap_sum_px += gap;
     ++out.gap_rows;
@@ -249,6 +256,10 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, c
     cv::invertAffineTransform(M, Minv);
     cv::warpAffine(kept, kept_back, Minv, frame.color.size(), cv::INTER_NEAREST);
     overlay.setTo(cv::Scalar(255, 0, 0), kept_back);
+    cv::Mat paint_back, painted;
+    cv::warpAffine(face_paint, paint_back, Minv, frame.color.size(), cv::INTER_NEAREST);
+    cv::cvtColor(paint_back, painted, cv::COLOR_BGR2GRAY);
+    paint_back.copyTo(overlay, painted > 0);
     cv::line(overlay, rod.outline_px[3], rod.outline_px[2], cv::Scalar(0, 0, 255), 1);
     if (out.last_wrap_found) cv::circle(overlay, out.valley_px, 4, cv::Scalar(0, 255, 0), 2);
     debug->write("wrap_overlay", overlay);
