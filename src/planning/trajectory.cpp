@@ -1,0 +1,104 @@
+#include "planning/trajectory.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include <unsupported/Eigen/Splines>
+
+namespace ropewrap::planning {
+namespace {
+
+using Spline1 = Eigen::Spline<double, 1, 3>;
+
+struct PathSplines {
+  std::vector<Spline1> joints;
+  // q, q' and q'' (with respect to s) at s
+  void eval(double s, Eigen::VectorXd& q, Eigen::VectorXd& dq, Eigen::VectorXd& ddq) const {
+    for (std::size_t j = 0; j < joints.size(); ++j) {
+      const auto d = joints[j].derivatives(s, 2);
+      q[j] = d(0, 0);
+      dq[j] = d(0, 1);
+      ddq[j] = d(0, 2);
+    }
+  }
+};
+
+// quintic time scaling and its derivatives with respect to τ
+double s_of(double t) { return t * t * t * (10 - 15 * t + 6 * t * t); }
+double ds_of(double t) { return 30 * t * t * (1 - 2 * t + t * t); }
+double dds_of(double t) { return 60 * t - 180 * t * t + 120 * t * t * t; }
+
+}  // namespace
+
+Result<JointTrajectory> time_parameterise(const std::vector<std::string>& names, const std::vector<Eigen::VectorXd>& knots,
+                                          const Eigen::VectorXd& vmax, const TimingOptions& o) {
+  const int n = static_cast<int>(names.size());
+  if (knots.size() < 2) return make_error(ErrorCode::kInvalidArgument, "a trajectory needs at least 2 knots");
+  if (vmax.size() != n || !(vmax.array() > 0).all()) {
+    return make_error(ErrorCode::kInvalidArgument, "velocity limits: expected " + std::to_string(n) + " positive values");
+  }
+  if (!(o.speed_scale > 0 && o.speed_scale <= 1) || !(o.max_acceleration_rad_s2 > 0) || !(o.sample_dt_s > 0)) {
+    return make_error(ErrorCode::kInvalidArgument, "timing: expected 0 < speed_scale <= 1, positive acceleration and dt");
+  }
+  for (std::size_t k = 0; k < knots.size(); ++k) {
+    if (knots[k].size() != n || !knots[k].allFinite()) {
+      return make_error(ErrorCode::kInvalidArgument, "knot " + std::to_string(k) + " has not " + std::to_string(n) +
+                                                         " finite joint values");
+    }
+  }
+  // chord-length parameter; repeated knots are merged
+  std::vector<Eigen::VectorXd> pts{knots.front()};
+  std::vector<double> s{0};
+  for (std::size_t k = 1; k < knots.size(); ++k) {
+    const double step = (knots[k] - pts.back()).norm();
+    if (step < 1e-9) continue;
+    s.push_back(s.back() + step);
+    pts.push_back(knots[k]);
+  }
+  JointTrajectory out;
+  out.joint_names = names;
+  if (pts.size() == 1) {  // no motion
+    out.points.push_back({0.0, pts[0], Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n)});
+    return out;
+  }
+  const double total = s.back();
+  Eigen::RowVectorXd u(static_cast<int>(s.size()));
+  for (std::size_t k = 0; k < s.size(); ++k) u[static_cast<int>(k)] = s[k] / total;
+  PathSplines path;
+  const int degree = std::min<int>(3, static_cast<int>(pts.size()) - 1);
+  for (int j = 0; j < n; ++j) {
+    Eigen::RowVectorXd v(static_cast<int>(pts.size()));
+    for (std::size_t k = 0; k < pts.size(); ++k) v[static_cast<int>(k)] = pts[k][j];
+    path.joints.push_back(Eigen::SplineFitting<Spline1>::Interpolate(v, degree, u));
+  }
+  // shortest T: with T = 1, q̇ = q' ṡ and q̈ = q'' ṡ² + q' s̈; then scale
+  const Eigen::VectorXd vlim = o.speed_scale * vmax;
+  const double alim = o.speed_scale * o.max_acceleration_rad_s2;
+  Eigen::VectorXd q(n), dq(n), ddq(n);
+  double T = 1e-3;
+  for (int i = 0; i <= o.check_samples; ++i) {
+    const double tau = static_cast<double>(i) / o.check_samples;
+    path.eval(s_of(tau), q, dq, ddq);
+    const double sd = ds_of(tau), sdd = dds_of(tau);
+    for (int j = 0; j < n; ++j) {
+      T = std::max(T, std::abs(dq[j] * sd) / vlim[j]);
+      T = std::max(T, std::sqrt(std::abs(ddq[j] * sd * sd + dq[j] * sdd) / alim));
+    }
+  }
+  T *= 1.01;  // peaks between the checked samples
+  const int steps = std::max(1, static_cast<int>(std::ceil(T / o.sample_dt_s)));
+  for (int i = 0; i <= steps; ++i) {
+    const double t = std::min(T, i * o.sample_dt_s);
+    const double tau = t / T;
+    path.eval(s_of(tau), q, dq, ddq);
+    const double sd = ds_of(tau) / T, sdd = dds_of(tau) / (T * T);
+    out.points.push_back({t, q, dq * sd, ddq * sd * sd + dq * sdd});
+  }
+  // the ends are the knots exactly
+  out.points.front().q = knots.front();
+  out.points.back().q = knots.back();
+  return out;
+}
+
+}  // namespace ropewrap::planning

@@ -1,0 +1,47 @@
+#pragma once
+// Time parameterisation (issue: smooth joint trajectories through the IK knots, velocities and
+// accelerations inside the limits, no step at the start, positions, velocities and times in
+// every point).
+//
+// The knots are joined by a C2 cubic interpolating spline per joint (Eigen's Splines module)
+// over a chord-length path parameter s ∈ [0, 1]; s(t) is the quintic 10τ³ − 15τ⁴ + 6τ⁵,
+// τ = t / T, so velocity and acceleration are zero at both ends. The duration T is the
+// shortest for which every joint stays within speed_scale × its URDF velocity limit and
+// speed_scale × max_acceleration at every sample (exact: q̇ scales with 1/T, q̈ with 1/T²).
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/result.hpp"
+
+namespace ropewrap::planning {
+
+struct TrajectoryPoint {
+  double time_s{0};
+  Eigen::VectorXd q;    //!< [rad]
+  Eigen::VectorXd qd;   //!< [rad/s]
+  Eigen::VectorXd qdd;  //!< [rad/s²]
+};
+
+struct JointTrajectory {
+  std::vector<std::string> joint_names;
+  std::vector<TrajectoryPoint> points;
+  double duration_s() const { return points.empty() ? 0.0 : points.back().time_s; }
+};
+
+struct TimingOptions {
+  double speed_scale{0.5};              //!< fraction of the velocity and acceleration limits
+  double max_acceleration_rad_s2{6.0};  //!< per joint (URDF has none) [rad/s²]
+  double sample_dt_s{0.02};             //!< spacing of the output points [s]
+  int check_samples{2000};              //!< where the limits are checked along s
+};
+
+//! Errors: kInvalidArgument (fewer than 2 knots, sizes that disagree with the names or limits,
+//! non-finite knots, a speed scale outside (0, 1], non-positive limits).
+Result<JointTrajectory> time_parameterise(const std::vector<std::string>& joint_names,
+                                          const std::vector<Eigen::VectorXd>& knots,
+                                          const Eigen::VectorXd& max_velocity, const TimingOptions& options = {});
+
+}  // namespace ropewrap::planning

@@ -1,0 +1,74 @@
+// Time parameterisation through IK knots: limits, smooth start and end, exact end points.
+
+#include "planning/trajectory.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace ropewrap::planning {
+namespace {
+
+const std::vector<std::string> kNames{"a", "b", "c"};
+
+std::vector<Eigen::VectorXd> wiggly_knots() {
+  std::vector<Eigen::VectorXd> k;
+  for (int i = 0; i < 30; ++i) {
+    Eigen::VectorXd q(3);
+    q << std::sin(0.3 * i), 0.5 * std::cos(0.2 * i), 0.05 * i;
+    k.push_back(q);
+  }
+  return k;
+}
+
+TEST(Trajectory, VelocityAndAccelerationStayInsideTheScaledLimits) {
+  const Eigen::Vector3d vmax(3.14, 3.14, 6.98);
+  TimingOptions o;
+  o.speed_scale = 0.5;
+  o.max_acceleration_rad_s2 = 6;
+  auto t = time_parameterise(kNames, wiggly_knots(), vmax, o);
+  ASSERT_TRUE(t.ok()) << t.error().brief();
+  for (const auto& p : t->points) {
+    EXPECT_TRUE((p.qd.array().abs() <= 0.5 * vmax.array() + 1e-6).all()) << p.time_s;
+    EXPECT_TRUE((p.qdd.array().abs() <= 3.0 + 1e-6).all()) << p.time_s;
+  }
+  // and the limit is reached somewhere: the duration is the shortest
+  double peak = 0;
+  for (const auto& p : t->points) {
+    peak = std::max(peak, (p.qd.array().abs() / (0.5 * vmax.array())).maxCoeff());
+    peak = std::max(peak, p.qdd.cwiseAbs().maxCoeff() / 3.0);
+  }
+  EXPECT_GT(peak, 0.97);
+}
+
+TEST(Trajectory, StartsAndEndsAtRestOnTheKnotsWithIncreasingTimes) {
+  const auto knots = wiggly_knots();
+  auto t = time_parameterise(kNames, knots, Eigen::Vector3d(1, 1, 1));
+  ASSERT_TRUE(t.ok());
+  EXPECT_EQ(t->points.front().time_s, 0.0);
+  EXPECT_EQ(t->points.front().q, knots.front());
+  EXPECT_EQ(t->points.back().q, knots.back());
+  EXPECT_LT(t->points.front().qd.norm(), 1e-12);  // no step at the start
+  EXPECT_LT(t->points.back().qd.norm(), 1e-9);
+  for (std::size_t i = 1; i < t->points.size(); ++i) EXPECT_GT(t->points[i].time_s, t->points[i - 1].time_s);
+  // every knot lies on the trajectory (within the spacing of its points)
+  for (const auto& k : knots) {
+    double nearest = 1e9;
+    for (const auto& p : t->points) nearest = std::min(nearest, (p.q - k).norm());
+    EXPECT_LT(nearest, 0.02);
+  }
+}
+
+TEST(Trajectory, BadInputIsRejected) {
+  EXPECT_FALSE(time_parameterise(kNames, {Eigen::Vector3d::Zero()}, Eigen::Vector3d::Ones()).ok());
+  EXPECT_FALSE(time_parameterise(kNames, wiggly_knots(), Eigen::Vector3d(1, 0, 1)).ok());
+  auto k = wiggly_knots();
+  k[3][1] = std::nan("");
+  EXPECT_FALSE(time_parameterise(kNames, k, Eigen::Vector3d::Ones()).ok());
+  TimingOptions o;
+  o.speed_scale = 1.5;
+  EXPECT_FALSE(time_parameterise(kNames, wiggly_knots(), Eigen::Vector3d::Ones(), o).ok());
+}
+
+}  // namespace
+}  // namespace ropewrap::planning
