@@ -3,7 +3,7 @@ find_package(NLopt REQUIRED CONFIG PATHS /usr/lib/x86_64-linux-gnu/cmake/nlopt N
 find_package(urdfdom REQUIRED)
 
 ropewrap_stage(planning
-  SOURCES arm_model.cpp ik_solver.cpp spiral_path.cpp trajectory.cpp wrap_path.cpp
+  SOURCES arm_model.cpp ik_solver.cpp robot_tree.cpp spiral_path.cpp trajectory.cpp wrap_path.cpp
   PUBLIC_LINKS ropewrap::core
   PRIVATE_LINKS ${orocos_kdl_LIBRARIES} NLopt::nlopt urdfdom::urdfdom_model)
 target_include_directories(ropewrap_planning PRIVATE ${orocos_kdl_INCLUDE_DIRS})

@@ -20,7 +20,7 @@
 #include "sim/detail/rope_layout.hpp"
 #include "sim/detail/rope_mechanics.hpp"
 #include "sim/detail/scene_xml.hpp"
-#include "sim/detail/urdf_scene.hpp"
+#include "planning/robot_tree.hpp"
 
 namespace ropewrap::sim {
 namespace {
@@ -79,7 +79,7 @@ struct SimWorld::Impl {
   std::vector<int> pad_geoms;
   int fixed_index{0};
   Eigen::Vector3d fixed_initial{0, 0, 0};
-  std::optional<detail::UrdfScene> robot;
+  std::optional<planning::RobotTree> robot;
   std::map<std::string, double> joints;
   std::map<std::string, int> link_mocap;  // robot link -> mocap index
 
@@ -100,7 +100,7 @@ Result<std::unique_ptr<SimWorld>> SimWorld::create(const Scenario& scenario, con
   impl->scenario = scenario;
   impl->options = options;
   const auto urdf_path = data_path("robots/yumi/yumi.urdf");
-  auto robot = detail::UrdfScene::load(urdf_path.string());
+  auto robot = planning::RobotTree::load(urdf_path.string());
   if (!robot) return robot.error();
   const auto link_poses = robot->link_poses(home_joints());
   auto marker = load_marker(link_poses);

@@ -159,16 +159,16 @@ std::string scene_xml(const SceneXmlInput& in) {
   x << "    </body>\n";
 
   // robot links: kinematic mocap bodies posed by forward kinematics
-  for (const UrdfLink& link : in.robot->links()) {
+  for (const planning::RobotLink& link : in.robot->links()) {
     const auto it = in.robot_link_poses.find(link.name);
     if (it == in.robot_link_poses.end()) continue;
     x << "    <body name=\"" << robot_body_name(link.name) << "\" mocap=\"true\" " << pose_attrs(it->second) << ">\n";
     int n = 0;
-    for (const UrdfPrimitive& p : link.primitives) {
+    for (const planning::CollisionPrimitive& p : link.primitives) {
       x << "      <geom name=\"" << robot_body_name(link.name) << "_" << n++ << "\" " << pose_attrs(p.T_link_geom);
-      if (p.shape == UrdfPrimitive::Shape::kBox) {
+      if (p.shape == planning::CollisionPrimitive::Shape::kBox) {
         x << " type=\"box\" size=\"" << vec(0.5 * p.size) << "\"";
-      } else if (p.shape == UrdfPrimitive::Shape::kCylinder) {
+      } else if (p.shape == planning::CollisionPrimitive::Shape::kCylinder) {
         x << " type=\"cylinder\" size=\"" << p.size.x() << " " << 0.5 * p.size.y() << "\"";
       } else {
         x << " type=\"sphere\" size=\"" << p.size.x() << "\"";

@@ -8,7 +8,7 @@
 
 #include "core/scenario.hpp"
 #include "sim/detail/rope_layout.hpp"
-#include "sim/detail/urdf_scene.hpp"
+#include "planning/robot_tree.hpp"
 #include "sim/sim_options.hpp"
 
 namespace ropewrap::sim::detail {
@@ -24,7 +24,7 @@ struct SceneXmlInput {
   const Scenario* scenario{nullptr};
   const SimOptions* options{nullptr};
   const RopeLayout* rope{nullptr};
-  const UrdfScene* robot{nullptr};
+  const planning::RobotTree* robot{nullptr};
   std::map<std::string, Pose> robot_link_poses;  //!< world poses at the commanded joints
   MarkerSpec marker;
   Pose T_world_left_gripper{Pose::Identity()};

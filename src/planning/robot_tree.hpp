@@ -1,8 +1,8 @@
 #pragma once
-// The robot as the simulator draws it (private to src/sim): every URDF link with collision
-// primitives becomes one MuJoCo mocap body, posed by forward kinematics of commanded joint
-// positions. Kinematic on purpose: YuMi is position-controlled, so the arm moves exactly as
-// commanded and the rope still reacts to it (DESIGN §2, "robot in sim").
+// The whole URDF tree for posing every link and its collision primitives (boxes, cylinders,
+// spheres): forward kinematics of joint values by name, fixed joints included. The collision
+// checker of this stage and the simulator's kinematic YuMi (each link a mocap body, DESIGN §2)
+// both pose links through it, so planning and simulation share one forward kinematics.
 
 #include <map>
 #include <string>
@@ -11,33 +11,39 @@
 #include "core/pose.hpp"
 #include "core/result.hpp"
 
-namespace ropewrap::sim::detail {
+namespace ropewrap::planning {
 
-struct UrdfPrimitive {
+struct CollisionPrimitive {
   enum class Shape { kBox, kCylinder, kSphere } shape{Shape::kBox};
   Eigen::Vector3d size{0, 0, 0};  //!< box full sizes; cylinder (radius, length, 0); sphere (r)
   Pose T_link_geom{Pose::Identity()};
 };
 
-struct UrdfLink {
+struct RobotLink {
   std::string name;
-  std::vector<UrdfPrimitive> primitives;
+  std::vector<CollisionPrimitive> primitives;
 };
 
 //! A URDF tree for posing links: joint values by name, fixed joints included.
-class UrdfScene {
+class RobotTree {
  public:
   //! Parses the file with urdfdom. Errors: kFileNotFound, kParseError.
-  static Result<UrdfScene> load(const std::string& path);
+  static Result<RobotTree> load(const std::string& path);
 
   //! Links that carry collision primitives (the ones the simulator draws).
-  const std::vector<UrdfLink>& links() const { return links_; }
+  const std::vector<RobotLink>& links() const { return links_; }
 
   //! World pose of every link for the given joint values [rad or m]; joints not named stay 0.
   std::map<std::string, Pose> link_poses(const std::map<std::string, double>& q) const;
 
   //! Names of the movable joints in the URDF.
   std::vector<std::string> joint_names() const;
+
+  //! Links whose pose depends on any of `joints` (everything below them in the tree).
+  std::vector<std::string> links_moved_by(const std::vector<std::string>& joints) const;
+
+  //! The link a link hangs from ("" for the root).
+  std::string parent_link(const std::string& link) const;
 
  private:
   struct Joint {
@@ -48,7 +54,7 @@ class UrdfScene {
   };
   std::string root_;
   std::vector<Joint> joints_;  // in tree order (parents before children)
-  std::vector<UrdfLink> links_;
+  std::vector<RobotLink> links_;
 };
 
-}  // namespace ropewrap::sim::detail
+}  // namespace ropewrap::planning

@@ -1,14 +1,15 @@
-#include "sim/detail/urdf_scene.hpp"
+#include "planning/robot_tree.hpp"
 
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
 #include <deque>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
-namespace ropewrap::sim::detail {
+namespace ropewrap::planning {
 namespace {
 
 Pose to_pose(const urdf::Pose& p) {
@@ -22,7 +23,7 @@ Pose to_pose(const urdf::Pose& p) {
 
 }  // namespace
 
-Result<UrdfScene> UrdfScene::load(const std::string& path) {
+Result<RobotTree> RobotTree::load(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) {
     return make_error(ErrorCode::kFileNotFound, "robot model '" + path + "' does not exist");
   }
@@ -31,28 +32,28 @@ Result<UrdfScene> UrdfScene::load(const std::string& path) {
   text << in.rdbuf();
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text.str());
   if (!model) return make_error(ErrorCode::kParseError, "robot model '" + path + "' is not valid URDF");
-  UrdfScene scene;
+  RobotTree scene;
   scene.root_ = model->getRoot()->name;
   // breadth-first so that a joint's parent link is posed before its child
   std::deque<urdf::LinkConstSharedPtr> queue{model->getRoot()};
   while (!queue.empty()) {
     const urdf::LinkConstSharedPtr link = queue.front();
     queue.pop_front();
-    UrdfLink out{link->name, {}};
+    RobotLink out{link->name, {}};
     for (const auto& c : link->collision_array) {
       if (!c || !c->geometry) continue;
-      UrdfPrimitive prim;
+      CollisionPrimitive prim;
       prim.T_link_geom = to_pose(c->origin);
       if (c->geometry->type == urdf::Geometry::BOX) {
         const auto& b = static_cast<const urdf::Box&>(*c->geometry);
-        prim.shape = UrdfPrimitive::Shape::kBox;
+        prim.shape = CollisionPrimitive::Shape::kBox;
         prim.size = Eigen::Vector3d(b.dim.x, b.dim.y, b.dim.z);
       } else if (c->geometry->type == urdf::Geometry::CYLINDER) {
         const auto& cy = static_cast<const urdf::Cylinder&>(*c->geometry);
-        prim.shape = UrdfPrimitive::Shape::kCylinder;
+        prim.shape = CollisionPrimitive::Shape::kCylinder;
         prim.size = Eigen::Vector3d(cy.radius, cy.length, 0);
       } else if (c->geometry->type == urdf::Geometry::SPHERE) {
-        prim.shape = UrdfPrimitive::Shape::kSphere;
+        prim.shape = CollisionPrimitive::Shape::kSphere;
         prim.size = Eigen::Vector3d(static_cast<const urdf::Sphere&>(*c->geometry).radius, 0, 0);
       } else {
         continue;  // meshes are not drawn; the project's URDF uses primitives only
@@ -77,7 +78,7 @@ Result<UrdfScene> UrdfScene::load(const std::string& path) {
   return scene;
 }
 
-std::map<std::string, Pose> UrdfScene::link_poses(const std::map<std::string, double>& q) const {
+std::map<std::string, Pose> RobotTree::link_poses(const std::map<std::string, double>& q) const {
   std::map<std::string, Pose> poses{{root_, Pose::Identity()}};
   for (const Joint& j : joints_) {
     Pose motion = Pose::Identity();
@@ -90,7 +91,7 @@ std::map<std::string, Pose> UrdfScene::link_poses(const std::map<std::string, do
   return poses;
 }
 
-std::vector<std::string> UrdfScene::joint_names() const {
+std::vector<std::string> RobotTree::joint_names() const {
   std::vector<std::string> names;
   for (const Joint& j : joints_) {
     if (j.type != Joint::Type::kFixed) names.push_back(j.name);
@@ -98,4 +99,22 @@ std::vector<std::string> UrdfScene::joint_names() const {
   return names;
 }
 
-}  // namespace ropewrap::sim::detail
+std::vector<std::string> RobotTree::links_moved_by(const std::vector<std::string>& joints) const {
+  std::vector<std::string> moved;
+  const auto contains = [](const std::vector<std::string>& v, const std::string& x) {
+    return std::find(v.begin(), v.end(), x) != v.end();
+  };
+  for (const Joint& j : joints_) {  // tree order: a parent's verdict comes first
+    if (contains(joints, j.name) || contains(moved, j.parent)) moved.push_back(j.child);
+  }
+  return moved;
+}
+
+std::string RobotTree::parent_link(const std::string& link) const {
+  for (const Joint& j : joints_) {
+    if (j.child == link) return j.parent;
+  }
+  return "";
+}
+
+}  // namespace ropewrap::planning
