@@ -1,9 +1,10 @@
 find_package(orocos_kdl REQUIRED)
 find_package(NLopt REQUIRED CONFIG PATHS /usr/lib/x86_64-linux-gnu/cmake/nlopt NO_DEFAULT_PATH)
 find_package(urdfdom REQUIRED)
+find_package(fcl REQUIRED)
 
 ropewrap_stage(planning
-  SOURCES arm_model.cpp ik_solver.cpp robot_tree.cpp spiral_path.cpp trajectory.cpp wrap_path.cpp
+  SOURCES arm_model.cpp collision_checker.cpp ik_solver.cpp robot_tree.cpp feasibility_search.cpp spiral_path.cpp trajectory.cpp wrap_path.cpp
   PUBLIC_LINKS ropewrap::core
-  PRIVATE_LINKS ${orocos_kdl_LIBRARIES} NLopt::nlopt urdfdom::urdfdom_model)
+  PRIVATE_LINKS ${orocos_kdl_LIBRARIES} NLopt::nlopt urdfdom::urdfdom_model fcl)
 target_include_directories(ropewrap_planning PRIVATE ${orocos_kdl_INCLUDE_DIRS})

@@ -1,0 +1,61 @@
+#pragma once
+// Collision checking of one moving arm against the rest of the robot and the scene, with FCL
+// 0.7 on the URDF's primitive collision geometry (boxes, cylinders, spheres) and environment
+// primitives (the rod, the table). The moving arm's links are tested against every static body
+// through FCL's dynamic AABB tree; the arm's own links are not tested against each other (the
+// URDF's primitives of neighbouring links overlap by design). Pairs that touch in nearly every
+// configuration (a shoulder link and the body it is mounted on) are allowed: at creation 200
+// seeded random configurations within the arm's limits are checked, and a (link, body) pair in
+// contact in >= 95 % of them is not reported (MoveIt's "always in collision" rule). Shapes are
+// grown by `padding_m`.
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/result.hpp"
+#include "planning/arm_model.hpp"
+#include "planning/robot_tree.hpp"
+
+namespace ropewrap::planning {
+
+struct EnvironmentBody {
+  std::string name;               //!< e.g. "rod", "table"
+  CollisionPrimitive primitive;   //!< T_link_geom is its pose in the world
+};
+
+//! A cylinder body of radius r along the rod frame's y axis (the rod frame of wrap_path.hpp).
+EnvironmentBody rod_body(const Pose& T_world_rod, double radius_m, double length_m);
+//! The tabletop: a 2 x 2 m slab under z = 0.
+EnvironmentBody table_body();
+
+class CollisionChecker {
+ public:
+  //! The planned arm's joints move (chain order); every other joint stays at its value in
+  //! `fixed_joints` (0 when absent). Errors: kInvalidArgument (an arm joint not in the tree,
+  //! a padding outside [0, 0.05] m).
+  static Result<CollisionChecker> create(const RobotTree& tree, const ArmModel& arm,
+                                         const std::map<std::string, double>& fixed_joints,
+                                         const std::vector<EnvironmentBody>& environment, double padding_m = 0.003);
+  ~CollisionChecker();
+  CollisionChecker(CollisionChecker&&) noexcept;
+  CollisionChecker& operator=(CollisionChecker&&) noexcept;
+
+  //! The first contact at the arm's joint values `q` ("yumi_link_5_l touches rod"), or
+  //! nothing when the arm is free. Precondition: q.size() == arm.dof().
+  std::optional<std::string> first_contact(const Eigen::VectorXd& q) const;
+
+  //! The (link, body) pairs found always in contact and therefore not reported.
+  std::vector<std::pair<std::string, std::string>> allowed_pairs() const;
+
+ private:
+  CollisionChecker();
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace ropewrap::planning

@@ -1,0 +1,67 @@
+#include "planning/feasibility_search.hpp"
+
+#include <sstream>
+
+#include "core/units.hpp"
+
+namespace ropewrap::planning {
+
+Result<FeasibleSpiral> find_feasible_spiral(const IkSolver& ik, const CollisionChecker& collisions,
+                                            const Pose& T_world_rod, double rod_radius_m, const SpiralParams& start,
+                                            const Eigen::VectorXd& seed, const FeasibilityOptions& o) {
+  if (!(rod_radius_m > 0) || !(o.lprime_min_m > 0) || o.lprime_max_m < o.lprime_min_m || !(o.lprime_step_m > 0) ||
+      !(o.radius_step_m > 0)) {
+    return make_error(ErrorCode::kInvalidArgument,
+                      "feasibility search: expected a rod radius > 0 and 0 < L'min <= L'max with positive steps");
+  }
+  FeasibleSpiral out;
+  const auto label = [](double R, double lp) {
+    std::ostringstream s;
+    s.precision(3);
+    s << "R " << m_to_mm(R) << " mm, L' " << m_to_mm(lp) << " mm: ";
+    return s.str();
+  };
+  for (double R = start.radius_m; R >= rod_radius_m - 1e-9; R -= o.radius_step_m) {
+    for (double lp = o.lprime_max_m; lp >= o.lprime_min_m - 1e-9; lp -= o.lprime_step_m) {
+      SpiralParams s = start;
+      s.radius_m = R;
+      s.lprime_m = lp;
+      auto path = plan_spiral(ik, T_world_rod, s, seed, o.path);
+      if (!path) {
+        out.rejected.push_back(label(R, lp) + path.error().message);
+        continue;
+      }
+      auto traj = time_parameterise(ik.arm().joint_names(), path->q, ik.arm().max_velocity(), o.timing);
+      if (!traj) {
+        out.rejected.push_back(label(R, lp) + traj.error().message);
+        continue;
+      }
+      std::optional<std::string> contact;
+      double when = 0;
+      for (const auto& p : traj->points) {
+        contact = collisions.first_contact(p.q);
+        if (contact) {
+          when = p.time_s;
+          break;
+        }
+      }
+      if (contact) {
+        std::ostringstream m;
+        m.precision(3);
+        m << *contact << " at t = " << when << " s of " << traj->duration_s() << " s";
+        out.rejected.push_back(label(R, lp) + m.str());
+        continue;
+      }
+      out.spiral = s;
+      out.path = std::move(path).value();
+      out.trajectory = std::move(traj).value();
+      return out;
+    }
+  }
+  std::string all;
+  for (const auto& r : out.rejected) all += "\n  " + r;
+  return make_error(ErrorCode::kUnreachable, "no feasible spiral for this rod (R from " +
+                                                 std::to_string(m_to_mm(start.radius_m)) + " mm down to r):" + all);
+}
+
+}  // namespace ropewrap::planning

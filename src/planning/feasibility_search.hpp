@@ -1,0 +1,42 @@
+#pragma once
+// The paper's L′/R feasibility search (§V: L′ ∈ [20, 60] mm, then R − 5 mm), stricter than
+// the paper: a spiral counts only if every waypoint solves on one branch (wrap_path.hpp), the
+// timed joint trajectory stays within the velocity and acceleration limits (trajectory.hpp),
+// and every trajectory point is collision-free (collision_checker.hpp). For each R from the
+// requested one down by `radius_step_m` (never below the rod's radius), L′ runs from
+// `lprime_max_m` down to `lprime_min_m` by `lprime_step_m`; the first feasible pair wins.
+// Every rejected pair is reported with its reason.
+
+#include <string>
+#include <vector>
+
+#include "core/result.hpp"
+#include "planning/collision_checker.hpp"
+#include "planning/trajectory.hpp"
+#include "planning/wrap_path.hpp"
+
+namespace ropewrap::planning {
+
+struct FeasibilityOptions {
+  double lprime_max_m{0.06};
+  double lprime_min_m{0.02};
+  double lprime_step_m{0.01};
+  double radius_step_m{0.005};
+  WrapPathOptions path;
+  TimingOptions timing;
+};
+
+struct FeasibleSpiral {
+  SpiralParams spiral;               //!< the chosen R and L′ (a and the axial origin as asked)
+  JointPath path;
+  JointTrajectory trajectory;
+  std::vector<std::string> rejected;  //!< "R 31.5 mm, L' 60 mm: yumi_link_4_l touches rod at t = ..."
+};
+
+//! Errors: kInvalidArgument (a rod radius <= 0, an empty L′ range), kUnreachable when no pair
+//! is feasible: the message lists every pair tried and why it failed.
+Result<FeasibleSpiral> find_feasible_spiral(const IkSolver& ik, const CollisionChecker& collisions,
+                                            const Pose& T_world_rod, double rod_radius_m, const SpiralParams& start,
+                                            const Eigen::VectorXd& seed, const FeasibilityOptions& options = {});
+
+}  // namespace ropewrap::planning

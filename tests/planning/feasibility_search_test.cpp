@@ -1,0 +1,93 @@
+// The L'/R search with IK, limits and collisions on the YuMi left arm.
+
+#include "planning/feasibility_search.hpp"
+
+#include <gtest/gtest.h>
+
+#include "core/data_paths.hpp"
+#include "core/units.hpp"
+
+namespace ropewrap::planning {
+namespace {
+
+struct LeftArmScene {
+  ArmModel arm = ArmModel::load(data_path("robots/yumi/yumi.urdf"), {"world", "gripper_l_rope"}).value();
+  RobotTree tree = RobotTree::load(data_path("robots/yumi/yumi.urdf").string()).value();
+  IkSolver ik{arm};
+  Eigen::VectorXd home = (Eigen::VectorXd(7) << -1.4069, -2.0969, 0.7069, 0.2969, 0, 0, 0).finished();
+
+  std::map<std::string, double> right_arm_home() const {
+    std::map<std::string, double> q;
+    const char* names[] = {"1", "2", "7", "3", "4", "5", "6"};
+    const double right[] = {1.4069, -2.0969, -0.7069, 0.2969, 0, 0, 0};
+    for (int i = 0; i < 7; ++i) q[std::string("yumi_joint_") + names[i] + "_r"] = right[i];
+    return q;
+  }
+};
+
+SpiralParams paper_start(double axial_origin) {
+  SpiralParams s;
+  s.radius_m = 1.5 * 0.021;
+  s.lprime_m = 0.06;
+  s.advance_m = 0.02;
+  s.axial_origin_m = axial_origin;
+  return s;
+}
+
+TEST(FeasibilitySearch, FindsACollisionFreeTimedSpiralWhenTheWristClearsTheRodsEnd) {
+  LeftArmScene s;
+  // a 120 mm rod whose +y end lies 10 mm beyond the wrap: the wrist passes beyond it
+  const Pose rod = rod_frame({0.45, -0.04, 0.40}, Eigen::Vector3d::UnitY());
+  auto cc = CollisionChecker::create(s.tree, s.arm, s.right_arm_home(), {rod_body(rod, 0.021, 0.12), table_body()});
+  ASSERT_TRUE(cc.ok()) << cc.error().brief();
+  auto f = find_feasible_spiral(s.ik, cc.value(), rod, 0.021, paper_start(0.03), s.home);
+  ASSERT_TRUE(f.ok()) << f.error().brief();
+  EXPECT_LE(f->spiral.radius_m, 0.0315 + 1e-9);
+  EXPECT_GE(f->spiral.radius_m, 0.021 - 1e-9);
+  EXPECT_GE(f->spiral.lprime_m, 0.02 - 1e-9);
+  for (const auto& p : f->trajectory.points) {
+    EXPECT_FALSE(cc->first_contact(p.q).has_value()) << p.time_s;
+    EXPECT_TRUE(s.arm.within_limits(p.q, 1e-6)) << p.time_s;
+  }
+  EXPECT_EQ(f->trajectory.joint_names.front(), "yumi_joint_1_l");
+}
+
+// At the paper scenarios' placement the forearm (yumi_link_4_l) crosses the 280 mm rod in the
+// last quarter of every spiral of the search: the search says so, pair by pair.
+TEST(FeasibilitySearch, ReportsEveryRejectedPairWithItsContact) {
+  LeftArmScene s;
+  const Pose rod = rod_frame({0.45, 0.02, 0.40}, Eigen::Vector3d::UnitY());
+  auto cc = CollisionChecker::create(s.tree, s.arm, s.right_arm_home(), {rod_body(rod, 0.021, 0.28), table_body()});
+  ASSERT_TRUE(cc.ok());
+  auto f = find_feasible_spiral(s.ik, cc.value(), rod, 0.021, paper_start(-0.02), s.home);
+  ASSERT_FALSE(f.ok());
+  EXPECT_EQ(f.error().code, ErrorCode::kUnreachable);
+  EXPECT_NE(f.error().message.find("R 31.5 mm, L' 60 mm: yumi_link_4_l touches rod"), std::string::npos)
+      << f.error().message;
+  EXPECT_NE(f.error().message.find("R 21.5 mm, L' 20 mm:"), std::string::npos) << f.error().message;
+}
+
+TEST(CollisionChecker, HomeIsFreeAndTheShoulderMountIsAllowed) {
+  LeftArmScene s;
+  auto cc = CollisionChecker::create(s.tree, s.arm, s.right_arm_home(), {table_body()});
+  ASSERT_TRUE(cc.ok());
+  EXPECT_FALSE(cc->first_contact(s.home).has_value());
+  const auto allowed = cc->allowed_pairs();
+  EXPECT_NE(std::find(allowed.begin(), allowed.end(), std::make_pair(std::string("yumi_link_1_l"), std::string("yumi_body"))),
+            allowed.end());
+}
+
+TEST(CollisionChecker, GripperInTheRodIsAContact) {
+  LeftArmScene s;
+  // put a rod exactly where the gripper is at home
+  const Pose T = s.arm.fk(s.home);
+  const Pose rod = rod_frame(T.translation(), Eigen::Vector3d::UnitY());
+  auto cc = CollisionChecker::create(s.tree, s.arm, s.right_arm_home(), {rod_body(rod, 0.02, 0.2)});
+  ASSERT_TRUE(cc.ok());
+  const auto c = cc->first_contact(s.home);
+  ASSERT_TRUE(c.has_value());
+  EXPECT_NE(c->find("touches rod"), std::string::npos) << *c;
+}
+
+}  // namespace
+}  // namespace ropewrap::planning
