@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include "perceive.hpp"
+#include "plan.hpp"
 #include "sim_commands.hpp"
 
 int main(int argc, char** argv) {
@@ -12,6 +13,7 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   ropewrap::app::add_sim_commands(app, exit_code);
   ropewrap::app::add_perceive_command(app, exit_code);
+  ropewrap::app::add_plan_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -133,6 +133,38 @@ TEST_F(Cli, PerceiveRejectsACameraYamlWithNaNAsBadInput) {
   EXPECT_NE(r.output.find("fx"), std::string::npos) << r.output;
 }
 
+TEST_F(Cli, PlanWritesTheLeftArmTrajectoryAndAPlotForAFeasibleRod) {
+  // a 120 mm rod whose +y end lies beyond the wrap, so that the wrist clears it
+  const auto s = write_scenario("rope: {preset: yarn_light}", "[0.45, -0.04, 0.40]");
+  std::string yaml;
+  {
+    std::ifstream in(s);
+    yaml.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  yaml.replace(yaml.find("length_mm: 280"), 14, "length_mm: 120");
+  std::ofstream(s) << yaml;
+  const CliRun r = run("plan --scenario " + s.string() + " --start-y-mm 30 --out " + (dir_ / "p").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream in(dir_ / "p" / "left_arm.json");
+  const auto j = nlohmann::json::parse(in);
+  const std::vector<std::string> order{"yumi_joint_1_l", "yumi_joint_2_l", "yumi_joint_7_l", "yumi_joint_3_l",
+                                       "yumi_joint_4_l", "yumi_joint_5_l", "yumi_joint_6_l"};
+  EXPECT_EQ(j["joint_names"].get<std::vector<std::string>>(), order);
+  ASSERT_GT(j["points"].size(), 100u);
+  EXPECT_EQ(j["points"][0]["time_s"].get<double>(), 0.0);
+  for (double v : j["points"][0]["velocities"].get<std::vector<double>>()) EXPECT_EQ(v, 0.0);
+  EXPECT_TRUE(fs::exists(dir_ / "p" / "gripper_path.png"));
+}
+
+TEST_F(Cli, PlanForTheRodTheArmCannotClearSaysWhyAndWritesNothing) {
+  const auto s = write_scenario("rope: {preset: yarn_light}");
+  const CliRun r = run("plan --scenario " + s.string() + " --out " + (dir_ / "p").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("no feasible spiral"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("touches rod"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "p"));
+}
+
 TEST_F(Cli, PerceiveOnAMissingFolderExitsWithBadInput) {
   const CliRun r = run("perceive --frame " + (dir_ / "nothing").string());
   EXPECT_EQ(r.code, 2);

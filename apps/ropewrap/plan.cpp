@@ -1,0 +1,163 @@
+#include "plan.hpp"
+
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/atomic_file.hpp"
+#include "core/data_paths.hpp"
+#include "core/scenario.hpp"
+#include "core/units.hpp"
+#include "exit_codes.hpp"
+#include "planning/feasibility_search.hpp"
+
+namespace ropewrap::app {
+namespace fs = std::filesystem;
+namespace {
+
+struct PlanArgs {
+  std::string scenario;
+  std::string rod_estimate;
+  std::string out;
+  double advance_mm{20};
+  double radius_mm{0};  // 0: 1.5 r
+  double start_y_mm{0};
+};
+
+struct RodInput {
+  Eigen::Vector3d center, axis;
+  double radius_m, length_m;
+};
+
+Result<RodInput> rod_from_estimate(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return make_error(ErrorCode::kFileNotFound, "rod estimate " + path + " cannot be opened");
+  try {
+    nlohmann::json j = nlohmann::json::parse(in);
+    if (j.contains("rod_estimate")) j = j["rod_estimate"];
+    RodInput r;
+    const auto c = j.at("center_m").get<std::vector<double>>();
+    const auto a = j.at("axis").get<std::vector<double>>();
+    r.radius_m = mm_to_m(j.at("radius_mm").get<double>());
+    r.length_m = mm_to_m(j.at("length_mm").get<double>());
+    if (c.size() != 3 || a.size() != 3) throw std::runtime_error("center_m and axis need 3 numbers");
+    r.center = Eigen::Vector3d(c[0], c[1], c[2]);
+    r.axis = Eigen::Vector3d(a[0], a[1], a[2]);
+    if (!r.center.allFinite() || !(r.axis.norm() > 0.5) || !(r.radius_m > 0) || !(r.length_m > 0)) {
+      throw std::runtime_error("expected a finite centre, a unit axis, radius_mm > 0 and length_mm > 0");
+    }
+    return r;
+  } catch (const std::exception& e) {
+    return make_error(ErrorCode::kParseError, "rod estimate " + path + ": " + e.what() +
+                                                  " (expected perceive's rod_estimate: center_m, axis, radius_mm, length_mm)");
+  }
+}
+
+//! Cross-section (rod frame x-z) plot of the planned rope-point path around the rod.
+cv::Mat path_plot(const planning::FeasibleSpiral& f, const Pose& T_world_rod, double rod_radius_m) {
+  const int size = 640;
+  cv::Mat img(size, size, CV_8UC3, cv::Scalar(255, 255, 255));
+  const double extent = 1.2 * (f.spiral.rope_length_to_grasp_m() + f.spiral.radius_m);
+  const double scale = 0.5 * size / extent;
+  const auto px = [&](const Eigen::Vector3d& p_world) {
+    const Eigen::Vector3d p = T_world_rod.inverse() * p_world;
+    return cv::Point(cvRound(0.5 * size + p.x() * scale), cvRound(0.5 * size - p.z() * scale));
+  };
+  cv::circle(img, {size / 2, size / 2}, cvRound(rod_radius_m * scale), cv::Scalar(200, 70, 40), cv::FILLED);
+  for (std::size_t k = 0; k + 1 < f.path.T_world_tip.size(); ++k) {
+    cv::line(img, px(f.path.T_world_tip[k].translation()), px(f.path.T_world_tip[k + 1].translation()),
+             cv::Scalar(30, 30, 200), 2, cv::LINE_AA);
+  }
+  for (const auto& T : f.path.T_world_tip) cv::circle(img, px(T.translation()), 2, cv::Scalar(0, 0, 0), cv::FILLED);
+  std::ostringstream title;
+  title.precision(3);
+  title << "R " << m_to_mm(f.spiral.radius_m) << " mm  L' " << m_to_mm(f.spiral.lprime_m) << " mm  a "
+        << m_to_mm(f.spiral.advance_m) << " mm  (rod frame: x front, z up)";
+  cv::putText(img, title.str(), {10, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  return img;
+}
+
+int run_plan(const PlanArgs& a) {
+  auto sc = load_scenario(a.scenario);
+  if (!sc) return report_failure(sc.error());
+  RodInput rod{sc->rod.center_m, sc->rod.axis(), sc->rod.radius_m, sc->rod.length_m};
+  if (!a.rod_estimate.empty()) {
+    auto r = rod_from_estimate(a.rod_estimate);
+    if (!r) return report_failure(r.error());
+    rod = r.value();
+  }
+  const fs::path urdf = data_path("robots/yumi/yumi.urdf");
+  auto arm = planning::ArmModel::load(urdf, {"world", "gripper_l_rope"});
+  if (!arm) return report_failure(arm.error());
+  auto tree = planning::RobotTree::load(urdf.string());
+  if (!tree) return report_failure(tree.error());
+  const Pose T_world_rod = planning::rod_frame(rod.center, rod.axis);
+  std::map<std::string, double> right;  // the right arm at its home configuration
+  const char* names[] = {"1", "2", "7", "3", "4", "5", "6"};
+  const double q_right[] = {1.4069, -2.0969, -0.7069, 0.2969, 0, 0, 0};
+  for (int i = 0; i < 7; ++i) right[std::string("yumi_joint_") + names[i] + "_r"] = q_right[i];
+  auto cc = planning::CollisionChecker::create(tree.value(), arm.value(), right,
+                                               {planning::rod_body(T_world_rod, rod.radius_m, rod.length_m),
+                                                planning::table_body()});
+  if (!cc) return report_failure(cc.error());
+  planning::SpiralParams start;
+  start.radius_m = a.radius_mm > 0 ? mm_to_m(a.radius_mm) : 1.5 * rod.radius_m;
+  start.lprime_m = 0.06;
+  start.advance_m = mm_to_m(a.advance_mm);
+  start.axial_origin_m = mm_to_m(a.start_y_mm);
+  Eigen::VectorXd home(7);
+  home << -1.4069, -2.0969, 0.7069, 0.2969, 0, 0, 0;
+  planning::IkOptions ik_options;
+  ik_options.timeout_s = 0.02;  // planning is not a control loop; the first waypoint starts far from home
+  const planning::IkSolver ik(arm.value(), ik_options);
+  auto f = planning::find_feasible_spiral(ik, cc.value(), T_world_rod, rod.radius_m, start, home);
+  if (!f) return report_failure(f.error());
+  nlohmann::json j;
+  j["arm"] = "left";
+  j["tip_link"] = "gripper_l_rope";
+  j["joint_names"] = f->trajectory.joint_names;
+  j["spiral"] = {{"R_mm", m_to_mm(f->spiral.radius_m)},
+                 {"Lprime_mm", m_to_mm(f->spiral.lprime_m)},
+                 {"advance_mm", m_to_mm(f->spiral.advance_m)},
+                 {"start_y_mm", a.start_y_mm}};
+  j["rejected"] = f->rejected;
+  j["duration_s"] = f->trajectory.duration_s();
+  for (const auto& p : f->trajectory.points) {
+    j["points"].push_back({{"time_s", p.time_s},
+                           {"positions", std::vector<double>(p.q.data(), p.q.data() + p.q.size())},
+                           {"velocities", std::vector<double>(p.qd.data(), p.qd.data() + p.qd.size())}});
+  }
+  const cv::Mat plot = path_plot(f.value(), T_world_rod, rod.radius_m);
+  Status s = write_folder_atomically(a.out, [&](const fs::path& tmp) -> Status {
+    std::ofstream(tmp / "left_arm.json") << j.dump(1) << "\n";
+    if (!cv::imwrite((tmp / "gripper_path.png").string(), plot)) {
+      return make_error(ErrorCode::kIoError, "cannot write " + (tmp / "gripper_path.png").string());
+    }
+    return Status{};
+  });
+  if (!s) return report_failure(s.error());
+  std::cout << "plan: R " << m_to_mm(f->spiral.radius_m) << " mm, L' " << m_to_mm(f->spiral.lprime_m) << " mm, "
+            << f->path.q.size() << " waypoints, " << f->trajectory.duration_s() << " s -> " << a.out << "\n";
+  return 0;
+}
+
+}  // namespace
+
+void add_plan_command(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<PlanArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "plan", "The left arm's wrapping spiral for a rod: L'/R search with IK, limits and collisions; JSON + PNG");
+  cmd->add_option("--scenario", args->scenario, "scenario YAML (the rod, unless --rod-estimate)")->required();
+  cmd->add_option("--rod-estimate", args->rod_estimate, "perceive's JSON (its rod_estimate is used)");
+  cmd->add_option("--out", args->out, "output folder")->required();
+  cmd->add_option("--advance-mm", args->advance_mm, "advance a per wrap [mm]")->capture_default_str();
+  cmd->add_option("--radius-mm", args->radius_mm, "first R of the search [mm] (default 1.5 r_rod)");
+  cmd->add_option("--start-y-mm", args->start_y_mm, "rod-frame axial position of the departure point B [mm]")
+      ->capture_default_str();
+  cmd->callback([args, &exit_code] { exit_code = run_plan(*args); });
+}
+
+}  // namespace ropewrap::app

@@ -1,0 +1,54 @@
+// Motion generation for one wrap (DESIGN §3.4, BM_MotionGeneration): the L'/R feasibility search
+// with the spiral's IK (71 waypoints, 6-joint mode), time parameterisation and collision checks
+// of every trajectory point, from the paper's first guess R0 = 1.5 r, L' = 60 mm. The rod is
+// 120 mm long with its +y end beyond the wrap so that a spiral is feasible (at the paper
+// scenarios' 280 mm rod the forearm crosses the rod: docs/planning.md). Not included yet: the
+// pick, release and alignment motions (not built). The paper's figure is 2.30 s.
+
+#include <benchmark/benchmark.h>
+
+#include "core/data_paths.hpp"
+#include "planning/feasibility_search.hpp"
+
+namespace ropewrap::planning {
+namespace {
+
+void BM_MotionGeneration(benchmark::State& state) {
+  const auto urdf = data_path("robots/yumi/yumi.urdf");
+  auto arm = ArmModel::load(urdf, {"world", "gripper_l_rope"});
+  auto tree = RobotTree::load(urdf.string());
+  if (!arm || !tree) {
+    state.SkipWithError("cannot load the robot model");
+    return;
+  }
+  const IkSolver ik(arm.value());
+  std::map<std::string, double> right;
+  const char* names[] = {"1", "2", "7", "3", "4", "5", "6"};
+  const double q_right[] = {1.4069, -2.0969, -0.7069, 0.2969, 0, 0, 0};
+  for (int i = 0; i < 7; ++i) right[std::string("yumi_joint_") + names[i] + "_r"] = q_right[i];
+  const Pose rod = rod_frame({0.45, -0.04, 0.40}, Eigen::Vector3d::UnitY());
+  auto cc = CollisionChecker::create(tree.value(), arm.value(), right, {rod_body(rod, 0.021, 0.12), table_body()});
+  Eigen::VectorXd home(7);
+  home << -1.4069, -2.0969, 0.7069, 0.2969, 0, 0, 0;
+  SpiralParams start;
+  start.radius_m = 0.0315;
+  start.lprime_m = 0.06;
+  start.advance_m = 0.02;
+  start.axial_origin_m = 0.03;
+  int pairs = 0;
+  for (auto _ : state) {
+    auto f = find_feasible_spiral(ik, cc.value(), rod, 0.021, start, home);
+    if (!f) {
+      state.SkipWithError(f.error().brief().c_str());
+      return;
+    }
+    pairs = static_cast<int>(f->rejected.size()) + 1;
+    benchmark::DoNotOptimize(f);
+  }
+  state.counters["pairs_tried"] = pairs;
+  state.counters["paper_ms"] = 2300;
+}
+BENCHMARK(BM_MotionGeneration)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+
+}  // namespace
+}  // namespace ropewrap::planning
