@@ -44,29 +44,41 @@ Targets targets(const std::string& side) {
   return t;
 }
 
+//! Runs `solve(k)` (true when solved; it times itself through `clock`) on every target and
+//! sets the counters.
+template <class Solve>
+void measure(benchmark::State& state, Solve solve) {
+  int solved = 0;
+  double total_ms = 0;
+  for (auto _ : state) {
+    solved = 0;
+    total_ms = 0;
+    for (int k = 0; k < kQueries; ++k) {
+      double ms = 0;
+      solved += solve(k, ms);
+      total_ms += ms;
+    }
+  }
+  state.counters["solve_rate"] = static_cast<double>(solved) / kQueries;
+  state.counters["mean_ms"] = total_ms / kQueries;
+}
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
 void BM_IK(benchmark::State& state, const char* side, int joints) {
   const Targets t = targets(side);
   const IkSolver ik(t.arm);
   const Eigen::VectorXd mid = 0.5 * (t.arm.lower() + t.arm.upper());
-  int solved = 0, queries = 0;
-  double total_ms = 0;
-  for (auto _ : state) {
-    solved = 0;
-    queries = 0;
-    total_ms = 0;
-    for (int k = 0; k < kQueries; ++k) {
-      Eigen::VectorXd seed = mid;
-      std::optional<FixedJoint> fixed;
-      if (joints == 6) fixed = FixedJoint{6, t.truth[k][6]};
-      const auto t0 = std::chrono::steady_clock::now();
-      auto s = ik.solve(t.poses[k], seed, fixed);
-      total_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-      solved += s.ok();
-      ++queries;
-    }
-  }
-  state.counters["solve_rate"] = static_cast<double>(solved) / queries;
-  state.counters["mean_ms"] = total_ms / queries;
+  measure(state, [&](int k, double& ms) {
+    std::optional<FixedJoint> fixed;
+    if (joints == 6) fixed = FixedJoint{6, t.truth[k][6]};
+    const auto t0 = std::chrono::steady_clock::now();
+    const bool ok = ik.solve(t.poses[k], mid, fixed).ok();
+    ms = ms_since(t0);
+    return ok;
+  });
 }
 
 void BM_IK_KDL(benchmark::State& state, const char* side, int joints) {
@@ -75,30 +87,18 @@ void BM_IK_KDL(benchmark::State& state, const char* side, int joints) {
   KDL::ChainFkSolverPos_recursive fk(chain);
   KDL::ChainIkSolverVel_pinv vel(chain);
   const Eigen::VectorXd mid = 0.5 * (t.arm.lower() + t.arm.upper());
-  int solved = 0, queries = 0;
-  double total_ms = 0;
-  for (auto _ : state) {
-    solved = 0;
-    queries = 0;
-    total_ms = 0;
-    for (int k = 0; k < kQueries; ++k) {
-      KDL::JntArray lo(t.arm.dof()), hi(t.arm.dof()), seed(t.arm.dof()), out(t.arm.dof());
-      lo.data = t.arm.lower();
-      hi.data = t.arm.upper();
-      seed.data = mid;
-      if (joints == 6) {
-        lo(6) = hi(6) = seed(6) = t.truth[k][6];
-      }
-      KDL::ChainIkSolverPos_NR_JL solver(chain, lo, hi, fk, vel, 100, 1e-5);
-      const auto t0 = std::chrono::steady_clock::now();
-      const int rc = solver.CartToJnt(seed, detail::to_kdl(t.poses[k]), out);
-      total_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-      solved += rc >= 0;
-      ++queries;
-    }
-  }
-  state.counters["solve_rate"] = static_cast<double>(solved) / queries;
-  state.counters["mean_ms"] = total_ms / queries;
+  measure(state, [&](int k, double& ms) {
+    KDL::JntArray lo(t.arm.dof()), hi(t.arm.dof()), seed(t.arm.dof()), out(t.arm.dof());
+    lo.data = t.arm.lower();
+    hi.data = t.arm.upper();
+    seed.data = mid;
+    if (joints == 6) lo(6) = hi(6) = seed(6) = t.truth[k][6];
+    KDL::ChainIkSolverPos_NR_JL solver(chain, lo, hi, fk, vel, 100, 1e-5);
+    const auto t0 = std::chrono::steady_clock::now();
+    const bool ok = solver.CartToJnt(seed, detail::to_kdl(t.poses[k]), out) >= 0;
+    ms = ms_since(t0);
+    return ok;
+  });
 }
 
 BENCHMARK_CAPTURE(BM_IK, left/7, "l", 7)->Unit(benchmark::kSecond)->Iterations(1);

@@ -2,9 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <fstream>
-#include <sstream>
-#include <urdf_parser/urdf_parser.h>
+#include "core/urdf_file.hpp"
 
 #include "core/units.hpp"
 
@@ -50,12 +48,9 @@ Result<FiducialMarker> load_fiducial_marker(const std::filesystem::path& path) {
 }
 
 Result<Pose> fixed_link_pose(const std::filesystem::path& urdf_path, const std::string& link) {
-  std::ifstream in(urdf_path);
-  if (!in) return make_error(ErrorCode::kFileNotFound, "robot model " + urdf_path.string() + " cannot be opened");
-  std::stringstream text;
-  text << in.rdbuf();
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text.str());
-  if (!model) return make_error(ErrorCode::kParseError, urdf_path.string() + " is not a valid URDF");
+  auto loaded = load_urdf(urdf_path);
+  if (!loaded) return loaded.error();
+  const std::shared_ptr<urdf::ModelInterface> model = loaded.value();
   urdf::LinkConstSharedPtr l = model->getLink(link);
   if (!l) return make_error(ErrorCode::kInvalidArgument, urdf_path.string() + " has no link '" + link + "'");
   Pose T_root_link = Pose::Identity();

@@ -1,10 +1,8 @@
 #include "planning/arm_model.hpp"
 
-#include <fstream>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
-#include <sstream>
-#include <urdf_parser/urdf_parser.h>
+#include "core/urdf_file.hpp"
 
 #include "core/check.hpp"
 #include "planning/detail/kdl_chain.hpp"
@@ -28,12 +26,9 @@ KDL::Frame to_kdl(const urdf::Pose& p) {
 }  // namespace
 
 Result<ArmModel> ArmModel::load(const std::filesystem::path& urdf_path, const ArmSpec& spec) {
-  std::ifstream in(urdf_path);
-  if (!in) return make_error(ErrorCode::kFileNotFound, "robot model " + urdf_path.string() + " cannot be opened");
-  std::stringstream text;
-  text << in.rdbuf();
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text.str());
-  if (!model) return make_error(ErrorCode::kParseError, urdf_path.string() + " is not a valid URDF");
+  auto loaded = load_urdf(urdf_path);
+  if (!loaded) return loaded.error();
+  const std::shared_ptr<urdf::ModelInterface> model = loaded.value();
   for (const std::string* l : {&spec.base_link, &spec.tip_link}) {
     if (!model->getLink(*l)) {
       return make_error(ErrorCode::kInvalidArgument, urdf_path.string() + " has no link '" + *l + "'");

@@ -1,13 +1,11 @@
 #include "planning/robot_tree.hpp"
 
 #include <urdf_model/model.h>
-#include <urdf_parser/urdf_parser.h>
+#include "core/urdf_file.hpp"
 
 #include <algorithm>
 #include <deque>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 namespace ropewrap::planning {
 namespace {
@@ -24,14 +22,9 @@ Pose to_pose(const urdf::Pose& p) {
 }  // namespace
 
 Result<RobotTree> RobotTree::load(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) {
-    return make_error(ErrorCode::kFileNotFound, "robot model '" + path + "' does not exist");
-  }
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text.str());
-  if (!model) return make_error(ErrorCode::kParseError, "robot model '" + path + "' is not valid URDF");
+  auto loaded = load_urdf(path);
+  if (!loaded) return loaded.error();
+  const std::shared_ptr<urdf::ModelInterface> model = loaded.value();
   RobotTree scene;
   scene.root_ = model->getRoot()->name;
   // breadth-first so that a joint's parent link is posed before its child
