@@ -1,14 +1,14 @@
 // Motion generation for one wrap (DESIGN §3.4, BM_MotionGeneration): the L'/R feasibility search
-// with the spiral's IK (71 waypoints, 6-joint mode), time parameterisation and collision checks
-// of every trajectory point, from the paper's first guess R0 = 1.5 r, L' = 60 mm. The rod is
-// 120 mm long with its +y end beyond the wrap so that a spiral is feasible (at the paper
-// scenarios' 280 mm rod the forearm crosses the rod: docs/planning.md). Not included yet: the
-// pick, release and alignment motions (not built). The paper's figure is 2.30 s.
+// from the paper's first guess R0 = 1.5 r, L' = 60 mm, each candidate with the spiral's IK (71
+// waypoints, 6-joint mode), the approach, pick, connection, release, withdrawal and alignment
+// motions, time parameterisation and collision checks of every trajectory point. The rod is
+// 120 mm long with its +y end beyond the wrap so that a wrap is feasible (at the paper
+// scenarios' 280 mm rod the forearm crosses the rod: docs/planning.md). The paper: 2.30 s.
 
 #include <benchmark/benchmark.h>
 
 #include "core/data_paths.hpp"
-#include "planning/feasibility_search.hpp"
+#include "planning/wrap_motion.hpp"
 
 namespace ropewrap::planning {
 namespace {
@@ -35,14 +35,15 @@ void BM_MotionGeneration(benchmark::State& state) {
   start.lprime_m = 0.06;
   start.advance_m = 0.02;
   start.axial_origin_m = 0.03;
+  const auto grasp_at = [&](const SpiralParams& s) { return geometric_grasp_point(rod, 0.021, 0.007, s); };
   int pairs = 0;
   for (auto _ : state) {
-    auto f = find_feasible_spiral(ik, cc.value(), rod, 0.021, start, home);
+    auto f = plan_wrap_motion(ik, cc.value(), rod, 0.021, start, home, grasp_at);
     if (!f) {
       state.SkipWithError(f.error().brief().c_str());
       return;
     }
-    pairs = static_cast<int>(f->rejected.size()) + 1;
+    pairs = static_cast<int>(f->spiral.rejected.size()) + 1;
     benchmark::DoNotOptimize(f);
   }
   state.counters["pairs_tried"] = pairs;

@@ -31,12 +31,18 @@ Result<FeasibleSpiral> find_feasible_spiral(const IkSolver& ik, const CollisionC
         out.rejected.push_back(label(R, lp) + path.error().message);
         continue;
       }
+      // the knots first: most contacts show there, before the trajectory is timed
+      std::optional<std::string> contact;
+      for (std::size_t k = 0; k < path->q.size() && !contact; ++k) contact = collisions.first_contact(path->q[k]);
+      if (contact) {
+        out.rejected.push_back(label(R, lp) + *contact + " at the spiral's waypoint");
+        continue;
+      }
       auto traj = time_parameterise(ik.arm().joint_names(), path->q, ik.arm().max_velocity(), o.timing);
       if (!traj) {
         out.rejected.push_back(label(R, lp) + traj.error().message);
         continue;
       }
-      std::optional<std::string> contact;
       double when = 0;
       for (const auto& p : traj->points) {
         contact = collisions.first_contact(p.q);
@@ -55,6 +61,12 @@ Result<FeasibleSpiral> find_feasible_spiral(const IkSolver& ik, const CollisionC
       out.spiral = s;
       out.path = std::move(path).value();
       out.trajectory = std::move(traj).value();
+      if (o.accept) {
+        if (auto reason = o.accept(out)) {
+          out.rejected.push_back(label(R, lp) + *reason);
+          continue;
+        }
+      }
       return out;
     }
   }

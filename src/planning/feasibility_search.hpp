@@ -7,6 +7,8 @@
 // `lprime_max_m` down to `lprime_min_m` by `lprime_step_m`; the first feasible pair wins.
 // Every rejected pair is reported with its reason.
 
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +19,8 @@
 
 namespace ropewrap::planning {
 
+struct FeasibleSpiral;
+
 struct FeasibilityOptions {
   double lprime_max_m{0.06};
   double lprime_min_m{0.02};
@@ -24,6 +28,9 @@ struct FeasibilityOptions {
   double radius_step_m{0.005};
   WrapPathOptions path;
   TimingOptions timing;
+  //! Further test of a candidate that passed (e.g. the pick and release motions around it):
+  //! the reason it is rejected, or nothing to accept it.
+  std::function<std::optional<std::string>(const FeasibleSpiral&)> accept;
 };
 
 struct FeasibleSpiral {

@@ -77,8 +77,17 @@ Result<JointTrajectory> time_parameterise(const std::vector<std::string>& names,
   const double alim = o.speed_scale * o.max_acceleration_rad_s2;
   Eigen::VectorXd q(n), dq(n), ddq(n);
   double T = 1e-3;
-  for (int i = 0; i <= o.check_samples; ++i) {
-    const double tau = static_cast<double>(i) / o.check_samples;
+  // checked at even τ and exactly at the spline's knots, where its q'' has its kinks
+  const int checks = std::max(120, o.check_samples_per_knot * static_cast<int>(pts.size()));
+  std::vector<double> taus;
+  for (int i = 0; i <= checks; ++i) taus.push_back(static_cast<double>(i) / checks);
+  const auto knots_s = path.joints.front().knots();  // the B-spline's knots (all joints share them)
+  for (int k = 0; k < knots_s.size(); ++k) {
+    double lo = 0, hi = 1;  // s_of is increasing: bisect s_of(τ) = knot
+    for (int it = 0; it < 40; ++it) (s_of(0.5 * (lo + hi)) < knots_s[k] ? lo : hi) = 0.5 * (lo + hi);
+    taus.push_back(0.5 * (lo + hi));
+  }
+  for (const double tau : taus) {
     path.eval(s_of(tau), q, dq, ddq);
     const double sd = ds_of(tau), sdd = dds_of(tau);
     for (int j = 0; j < n; ++j) {
@@ -86,7 +95,7 @@ Result<JointTrajectory> time_parameterise(const std::vector<std::string>& names,
       T = std::max(T, std::sqrt(std::abs(ddq[j] * sd * sd + dq[j] * sdd) / alim));
     }
   }
-  T *= 1.01;  // peaks between the checked samples
+  T *= 1.02;  // peaks between the checked samples
   const int steps = std::max(1, static_cast<int>(std::ceil(T / o.sample_dt_s)));
   for (int i = 0; i <= steps; ++i) {
     const double t = std::min(T, i * o.sample_dt_s);

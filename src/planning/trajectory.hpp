@@ -35,7 +35,7 @@ struct TimingOptions {
   double speed_scale{0.5};              //!< fraction of the velocity and acceleration limits
   double max_acceleration_rad_s2{6.0};  //!< per joint (URDF has none) [rad/s²]
   double sample_dt_s{0.02};             //!< spacing of the output points [s]
-  int check_samples{2000};              //!< where the limits are checked along s
+  int check_samples_per_knot{12};       //!< where the limits are checked along s (at least 120)
 };
 
 //! Errors: kInvalidArgument (fewer than 2 knots, sizes that disagree with the names or limits,

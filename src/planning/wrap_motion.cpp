@@ -1,0 +1,166 @@
+#include "planning/wrap_motion.hpp"
+
+#include <algorithm>
+#include <functional>
+#include <optional>
+#include <sstream>
+
+#include "core/units.hpp"
+
+namespace ropewrap::planning {
+namespace {
+
+//! IK of a pose sequence (spiral rope frames), seeded waypoint to waypoint; `wrist(i)` gives
+//! the prescribed axis 6 or nothing (all 7 joints solved). The seed is the first knot.
+Result<std::vector<Eigen::VectorXd>> solve_poses(const IkSolver& ik, const std::string& name,
+                                                 const std::vector<Pose>& poses, const Eigen::VectorXd& seed,
+                                                 const std::function<std::optional<double>(std::size_t)>& wrist,
+                                                 int wrist_index, double max_step_rad) {
+  const Pose to_tip = spiral_to_tip();
+  std::vector<Eigen::VectorXd> knots{seed};
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    std::optional<FixedJoint> fixed;
+    if (const auto w = wrist(i)) fixed = FixedJoint{wrist_index, *w};
+    auto s = ik.solve(poses[i] * to_tip, knots.back(), fixed);
+    if (!s) {
+      return make_error(ErrorCode::kUnreachable, name + " waypoint " + std::to_string(i + 1) + " of " +
+                                                     std::to_string(poses.size()) + ": " + s.error().message);
+    }
+    Eigen::Index joint;
+    const double step = (s->q - knots.back()).cwiseAbs().maxCoeff(&joint);
+    if (knots.size() > 1 && step > max_step_rad) {
+      std::ostringstream m;
+      m.precision(3);
+      m << name << " waypoint " << i + 1 << ": branch jump, joint " << ik.arm().joint_names()[joint] << " moves "
+        << rad_to_deg(step) << " deg in one step";
+      return make_error(ErrorCode::kUnreachable, m.str());
+    }
+    knots.push_back(s->q);
+  }
+  return knots;
+}
+
+//! Times `knots` and checks every point for contacts.
+Result<JointTrajectory> timed_free(const IkSolver& ik, const CollisionChecker& collisions, const std::string& name,
+                                   const std::vector<Eigen::VectorXd>& knots, const TimingOptions& timing) {
+  auto t = time_parameterise(ik.arm().joint_names(), knots, ik.arm().max_velocity(), timing);
+  if (!t) return make_error(t.error().code, name + ": " + t.error().message);
+  for (const auto& p : t->points) {
+    if (auto c = collisions.first_contact(p.q)) {
+      std::ostringstream m;
+      m.precision(3);
+      m << name << ": " << *c << " at t = " << p.time_s << " s of " << t->duration_s() << " s";
+      return make_error(ErrorCode::kUnreachable, m.str());
+    }
+  }
+  return t;
+}
+
+}  // namespace
+
+double WrapMotion::duration_s() const {
+  double d = 0;
+  for (const auto& s : segments) d += s.trajectory.duration_s();
+  return d;
+}
+
+Eigen::Vector3d geometric_grasp_point(const Pose& T_world_rod, double r, double d, const SpiralParams& spiral) {
+  return T_world_rod * Eigen::Vector3d(r + 0.5 * d, spiral.axial_origin_m, -r - spiral.rope_length_to_grasp_m());
+}
+
+Result<WrapMotion> plan_aux_motions(const IkSolver& ik, const CollisionChecker& collisions, const Pose& T_world_rod,
+                                    double rod_radius_m, const FeasibleSpiral& spiral, const Eigen::VectorXd& q_start,
+                                    const Eigen::Vector3d& p_world_grasp, const FeasibilityOptions& o,
+                                    const AuxOptions& aux) {
+  if (!p_world_grasp.allFinite()) return make_error(ErrorCode::kInvalidArgument, "the grasp point is not finite");
+  if (q_start.size() != ik.arm().dof()) {
+    return make_error(ErrorCode::kInvalidArgument, "the start configuration has " + std::to_string(q_start.size()) +
+                                                       " joints, expected " + std::to_string(ik.arm().dof()));
+  }
+  const WrapPathOptions& wp = o.path;
+  const int wi = wp.wrist_index;
+  const double w_last = wp.wrist_start_rad + (wp.wrist_end_rad - wp.wrist_start_rad) * (wp.samples - 1) / wp.samples;
+  const auto fixed_at = [](double w) { return [w](std::size_t) { return std::optional<double>(w); }; };
+  WrapMotion out;
+  out.spiral = spiral;
+  const auto add = [&](const std::string& name, const std::vector<Eigen::VectorXd>& knots,
+                       GripperCommand after) -> Status {
+    auto t = timed_free(ik, collisions, name, knots, o.timing);
+    if (!t) return t.error();
+    out.segments.push_back({name, std::move(t).value(), after});
+    return Status{};
+  };
+  const PickPoses pick = pick_poses(T_world_rod, spiral.spiral, wp.samples, p_world_grasp, aux);
+  // Pick and connection are solved backwards from the spiral's first configuration so that
+  // the three share one branch, axis 6 following the gripper's turn about the rod axis as in
+  // the spiral (216° at the θ = 0 orientation of entry and grasp, turning to the spiral's first
+  // value along the connection): connection (spiral start -> grasp), then pick (grasp -> entry).
+  const double w_first = spiral.path.q.front()[wi];
+  const auto backwards = [&](const std::string& name, std::vector<Pose> poses, const Eigen::VectorXd& from,
+                             double w_from, double w_to) -> Result<std::vector<Eigen::VectorXd>> {
+    std::reverse(poses.begin(), poses.end());
+    const double n = static_cast<double>(std::max<std::size_t>(1, poses.size() - 1));
+    auto knots = solve_poses(
+        ik, name, poses, from, [&](std::size_t i) { return std::optional<double>(w_to + (w_from - w_to) * i / n); },
+        wi, wp.max_joint_step_rad);
+    if (!knots) return knots.error();
+    std::reverse(knots->begin(), knots->end());
+    return knots;
+  };
+  auto connect = backwards("connect", straight_line(pick.grasp, pick.connection, aux.step_m), spiral.path.q.front(),
+                           wp.wrist_start_rad, w_first);
+  if (!connect) return connect.error();
+  connect->pop_back();                       // the seed, re-added exactly:
+  connect->back() = spiral.path.q.front();   // the connection pose's own solution is the spiral's start
+  auto grasp = backwards("pick", straight_line(pick.entry, pick.grasp, aux.step_m), connect->front(),
+                         wp.wrist_start_rad, wp.wrist_start_rad);
+  if (!grasp) return grasp.error();
+  grasp->pop_back();
+  if (Status s = add("approach", {q_start, grasp->front()}, GripperCommand::kNone); !s) return s.error();
+  if (Status s = add("pick", grasp.value(), GripperCommand::kClose); !s) return s.error();
+  if (Status s = add("connect", connect.value(), GripperCommand::kNone); !s) return s.error();
+  out.segments.push_back({"spiral", spiral.trajectory, GripperCommand::kNone});
+  // release: slide down the rope from the last waypoint, open
+  auto slide = solve_poses(ik, "release", release_line(spiral.path.T_world_tip.back() * spiral_to_tip().inverse(), aux),
+                           spiral.path.q.back(), fixed_at(w_last), wi, wp.max_joint_step_rad);
+  if (!slide) return slide.error();
+  if (Status s = add("release", slide.value(), GripperCommand::kOpen); !s) return s.error();
+  // withdraw, then the alignment push, axis 6 held (7-joint solutions drift along the arm's
+  // redundancy from one waypoint to the next)
+  const Pose after_slide = release_line(spiral.path.T_world_tip.back() * spiral_to_tip().inverse(), aux).back();
+  auto away = solve_poses(ik, "withdraw", straight_line(after_slide, withdraw_pose(after_slide, aux), aux.step_m),
+                          slide->back(), fixed_at(w_last), wi, wp.max_joint_step_rad);
+  if (!away) return away.error();
+  if (Status s = add("withdraw", away.value(), GripperCommand::kNone); !s) return s.error();
+  const auto align = alignment_poses(T_world_rod, withdraw_pose(after_slide, aux), rod_radius_m,
+                                     spiral.spiral.axial_origin_m, aux);
+  std::vector<Pose> align_path{align[0]};
+  for (const auto& seg : {straight_line(align[0], align[1], aux.step_m), straight_line(align[1], align[2], aux.step_m)}) {
+    align_path.insert(align_path.end(), seg.begin() + 1, seg.end());
+  }
+  auto push = solve_poses(ik, "align", align_path, away->back(), fixed_at(w_last), wi, wp.max_joint_step_rad);
+  if (!push) return push.error();
+  if (Status s = add("align", push.value(), GripperCommand::kNone); !s) return s.error();
+  return out;
+}
+
+Result<WrapMotion> plan_wrap_motion(const IkSolver& ik, const CollisionChecker& collisions, const Pose& T_world_rod,
+                                    double rod_radius_m, const SpiralParams& start, const Eigen::VectorXd& q_start,
+                                    const std::function<Eigen::Vector3d(const SpiralParams&)>& grasp_point,
+                                    const FeasibilityOptions& options, const AuxOptions& aux) {
+  std::optional<WrapMotion> motion;
+  FeasibilityOptions o = options;
+  o.accept = [&](const FeasibleSpiral& candidate) -> std::optional<std::string> {
+    auto m = plan_aux_motions(ik, collisions, T_world_rod, rod_radius_m, candidate, q_start,
+                              grasp_point(candidate.spiral), options, aux);
+    if (!m) return m.error().message;
+    motion = std::move(m).value();
+    return std::nullopt;
+  };
+  auto f = find_feasible_spiral(ik, collisions, T_world_rod, rod_radius_m, start, q_start, o);
+  if (!f) return f.error();
+  motion->spiral = std::move(f).value();
+  return std::move(*motion);
+}
+
+}  // namespace ropewrap::planning
