@@ -12,7 +12,7 @@
 #include "core/scenario.hpp"
 #include "core/units.hpp"
 #include "exit_codes.hpp"
-#include "planning/feasibility_search.hpp"
+#include "planning/wrap_motion.hpp"
 
 namespace ropewrap::app {
 namespace fs = std::filesystem;
@@ -57,7 +57,8 @@ Result<RodInput> rod_from_estimate(const std::string& path) {
 }
 
 //! Cross-section (rod frame x-z) plot of the planned rope-point path around the rod.
-cv::Mat path_plot(const planning::FeasibleSpiral& f, const Pose& T_world_rod, double rod_radius_m) {
+cv::Mat path_plot(const planning::FeasibleSpiral& f, const planning::WrapMotion& motion, const planning::ArmModel& arm,
+                  const Pose& T_world_rod, double rod_radius_m) {
   const int size = 640;
   cv::Mat img(size, size, CV_8UC3, cv::Scalar(255, 255, 255));
   const double extent = 1.2 * (f.spiral.rope_length_to_grasp_m() + f.spiral.radius_m);
@@ -72,6 +73,14 @@ cv::Mat path_plot(const planning::FeasibleSpiral& f, const Pose& T_world_rod, do
              cv::Scalar(30, 30, 200), 2, cv::LINE_AA);
   }
   for (const auto& T : f.path.T_world_tip) cv::circle(img, px(T.translation()), 2, cv::Scalar(0, 0, 0), cv::FILLED);
+  // the auxiliary segments, thin and grey
+  for (const auto& seg : motion.segments) {
+    if (seg.name == "spiral") continue;
+    for (std::size_t i = 0; i + 1 < seg.trajectory.points.size(); ++i) {
+      cv::line(img, px(arm.fk(seg.trajectory.points[i].q).translation()),
+               px(arm.fk(seg.trajectory.points[i + 1].q).translation()), cv::Scalar(140, 140, 140), 1, cv::LINE_AA);
+    }
+  }
   std::ostringstream title;
   title.precision(3);
   title << "R " << m_to_mm(f.spiral.radius_m) << " mm  L' " << m_to_mm(f.spiral.lprime_m) << " mm  a "
@@ -113,8 +122,13 @@ int run_plan(const PlanArgs& a) {
   planning::IkOptions ik_options;
   ik_options.timeout_s = 0.02;  // planning is not a control loop; the first waypoint starts far from home
   const planning::IkSolver ik(arm.value(), ik_options);
-  auto f = planning::find_feasible_spiral(ik, cc.value(), T_world_rod, rod.radius_m, start, home);
-  if (!f) return report_failure(f.error());
+  const double rope_d = sc->rope.properties.diameter_m;
+  const auto grasp_at = [&](const planning::SpiralParams& s) {
+    return planning::geometric_grasp_point(T_world_rod, rod.radius_m, rope_d, s);
+  };
+  auto motion = planning::plan_wrap_motion(ik, cc.value(), T_world_rod, rod.radius_m, start, home, grasp_at);
+  if (!motion) return report_failure(motion.error());
+  const planning::FeasibleSpiral* f = &motion->spiral;
   nlohmann::json j;
   j["arm"] = "left";
   j["tip_link"] = "gripper_l_rope";
@@ -124,13 +138,22 @@ int run_plan(const PlanArgs& a) {
                  {"advance_mm", m_to_mm(f->spiral.advance_m)},
                  {"start_y_mm", a.start_y_mm}};
   j["rejected"] = f->rejected;
-  j["duration_s"] = f->trajectory.duration_s();
-  for (const auto& p : f->trajectory.points) {
-    j["points"].push_back({{"time_s", p.time_s},
-                           {"positions", std::vector<double>(p.q.data(), p.q.data() + p.q.size())},
-                           {"velocities", std::vector<double>(p.qd.data(), p.qd.data() + p.qd.size())}});
+  j["duration_s"] = motion->duration_s();
+  j["grasp_point_m"] = {grasp_at(f->spiral).x(), grasp_at(f->spiral).y(), grasp_at(f->spiral).z()};
+  for (const auto& seg : motion->segments) {
+    nlohmann::json js;
+    js["name"] = seg.name;
+    js["gripper_after"] = seg.after == planning::GripperCommand::kClose  ? "close"
+                          : seg.after == planning::GripperCommand::kOpen ? "open"
+                                                                         : "none";
+    for (const auto& p : seg.trajectory.points) {
+      js["points"].push_back({{"time_s", p.time_s},
+                              {"positions", std::vector<double>(p.q.data(), p.q.data() + p.q.size())},
+                              {"velocities", std::vector<double>(p.qd.data(), p.qd.data() + p.qd.size())}});
+    }
+    j["segments"].push_back(js);
   }
-  const cv::Mat plot = path_plot(f.value(), T_world_rod, rod.radius_m);
+  const cv::Mat plot = path_plot(*f, motion.value(), arm.value(), T_world_rod, rod.radius_m);
   Status s = write_folder_atomically(a.out, [&](const fs::path& tmp) -> Status {
     std::ofstream(tmp / "left_arm.json") << j.dump(1) << "\n";
     if (!cv::imwrite((tmp / "gripper_path.png").string(), plot)) {
@@ -140,7 +163,8 @@ int run_plan(const PlanArgs& a) {
   });
   if (!s) return report_failure(s.error());
   std::cout << "plan: R " << m_to_mm(f->spiral.radius_m) << " mm, L' " << m_to_mm(f->spiral.lprime_m) << " mm, "
-            << f->path.q.size() << " waypoints, " << f->trajectory.duration_s() << " s -> " << a.out << "\n";
+            << motion->segments.size() << " segments, " << f->path.q.size() << " spiral waypoints, "
+            << motion->duration_s() << " s -> " << a.out << "\n";
   return 0;
 }
 
@@ -149,7 +173,8 @@ int run_plan(const PlanArgs& a) {
 void add_plan_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<PlanArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "plan", "The left arm's wrapping spiral for a rod: L'/R search with IK, limits and collisions; JSON + PNG");
+      "plan", "The left arm's motion for one wrap (L'/R search, spiral, pick, release, align) with IK, limits and "
+              "collisions; JSON + PNG");
   cmd->add_option("--scenario", args->scenario, "scenario YAML (the rod, unless --rod-estimate)")->required();
   cmd->add_option("--rod-estimate", args->rod_estimate, "perceive's JSON (its rod_estimate is used)");
   cmd->add_option("--out", args->out, "output folder")->required();

@@ -150,9 +150,14 @@ TEST_F(Cli, PlanWritesTheLeftArmTrajectoryAndAPlotForAFeasibleRod) {
   const std::vector<std::string> order{"yumi_joint_1_l", "yumi_joint_2_l", "yumi_joint_7_l", "yumi_joint_3_l",
                                        "yumi_joint_4_l", "yumi_joint_5_l", "yumi_joint_6_l"};
   EXPECT_EQ(j["joint_names"].get<std::vector<std::string>>(), order);
-  ASSERT_GT(j["points"].size(), 100u);
-  EXPECT_EQ(j["points"][0]["time_s"].get<double>(), 0.0);
-  for (double v : j["points"][0]["velocities"].get<std::vector<double>>()) EXPECT_EQ(v, 0.0);
+  ASSERT_EQ(j["segments"].size(), 7u);
+  EXPECT_EQ(j["segments"][3]["name"], "spiral");
+  EXPECT_EQ(j["segments"][1]["gripper_after"], "close");
+  EXPECT_EQ(j["segments"][4]["gripper_after"], "open");
+  const auto& spiral = j["segments"][3]["points"];
+  ASSERT_GT(spiral.size(), 100u);
+  EXPECT_EQ(spiral[0]["time_s"].get<double>(), 0.0);
+  for (double v : spiral[0]["velocities"].get<std::vector<double>>()) EXPECT_EQ(v, 0.0);
   EXPECT_TRUE(fs::exists(dir_ / "p" / "gripper_path.png"));
 }
 
