@@ -8,6 +8,7 @@
 #include <benchmark/benchmark.h>
 
 #include "core/data_paths.hpp"
+#include "core/joint_values.hpp"
 #include "planning/wrap_motion.hpp"
 
 namespace ropewrap::planning {
@@ -22,14 +23,10 @@ void BM_MotionGeneration(benchmark::State& state) {
     return;
   }
   const IkSolver ik(arm.value());
-  std::map<std::string, double> right;
-  const char* names[] = {"1", "2", "7", "3", "4", "5", "6"};
-  const double q_right[] = {1.4069, -2.0969, -0.7069, 0.2969, 0, 0, 0};
-  for (int i = 0; i < 7; ++i) right[std::string("yumi_joint_") + names[i] + "_r"] = q_right[i];
+  const auto home_joints = load_joint_values(data_path("robots/yumi/home.yaml")).value();
+  const Eigen::VectorXd home = select_joints(home_joints, arm->joint_names()).value();
   const Pose rod = rod_frame({0.45, -0.04, 0.40}, Eigen::Vector3d::UnitY());
-  auto cc = CollisionChecker::create(tree.value(), arm.value(), right, {rod_body(rod, 0.021, 0.12), table_body()});
-  Eigen::VectorXd home(7);
-  home << -1.4069, -2.0969, 0.7069, 0.2969, 0, 0, 0;
+  auto cc = CollisionChecker::create(tree.value(), arm.value(), home_joints, {rod_body(rod, 0.021, 0.12), table_body()});
   SpiralParams start;
   start.radius_m = 0.0315;
   start.lprime_m = 0.06;

@@ -9,6 +9,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/data_paths.hpp"
+#include "core/joint_values.hpp"
 #include "core/scenario.hpp"
 #include "core/units.hpp"
 #include "exit_codes.hpp"
@@ -104,11 +105,11 @@ int run_plan(const PlanArgs& a) {
   auto tree = planning::RobotTree::load(urdf.string());
   if (!tree) return report_failure(tree.error());
   const Pose T_world_rod = planning::rod_frame(rod.center, rod.axis);
-  std::map<std::string, double> right;  // the right arm at its home configuration
-  const char* names[] = {"1", "2", "7", "3", "4", "5", "6"};
-  const double q_right[] = {1.4069, -2.0969, -0.7069, 0.2969, 0, 0, 0};
-  for (int i = 0; i < 7; ++i) right[std::string("yumi_joint_") + names[i] + "_r"] = q_right[i];
-  auto cc = planning::CollisionChecker::create(tree.value(), arm.value(), right,
+  auto home_joints = load_joint_values(data_path("robots/yumi/home.yaml"));  // the right arm stays there
+  if (!home_joints) return report_failure(home_joints.error());
+  auto home = select_joints(home_joints.value(), arm->joint_names());
+  if (!home) return report_failure(home.error());
+  auto cc = planning::CollisionChecker::create(tree.value(), arm.value(), home_joints.value(),
                                                {planning::rod_body(T_world_rod, rod.radius_m, rod.length_m),
                                                 planning::table_body()});
   if (!cc) return report_failure(cc.error());
@@ -117,8 +118,6 @@ int run_plan(const PlanArgs& a) {
   start.lprime_m = 0.06;
   start.advance_m = mm_to_m(a.advance_mm);
   start.axial_origin_m = mm_to_m(a.start_y_mm);
-  Eigen::VectorXd home(7);
-  home << -1.4069, -2.0969, 0.7069, 0.2969, 0, 0, 0;
   planning::IkOptions ik_options;
   ik_options.timeout_s = 0.02;  // planning is not a control loop; the first waypoint starts far from home
   const planning::IkSolver ik(arm.value(), ik_options);
@@ -126,7 +125,7 @@ int run_plan(const PlanArgs& a) {
   const auto grasp_at = [&](const planning::SpiralParams& s) {
     return planning::geometric_grasp_point(T_world_rod, rod.radius_m, rope_d, s);
   };
-  auto motion = planning::plan_wrap_motion(ik, cc.value(), T_world_rod, rod.radius_m, start, home, grasp_at);
+  auto motion = planning::plan_wrap_motion(ik, cc.value(), T_world_rod, rod.radius_m, start, home.value(), grasp_at);
   if (!motion) return report_failure(motion.error());
   const planning::FeasibleSpiral* f = &motion->spiral;
   nlohmann::json j;

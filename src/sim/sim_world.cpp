@@ -14,6 +14,7 @@
 
 #include "core/data_paths.hpp"
 #include "core/fiducial_marker.hpp"
+#include "core/joint_values.hpp"
 #include "core/units.hpp"
 #include "planning/spiral_path.hpp"
 #include "sim/detail/offscreen_renderer.hpp"
@@ -27,17 +28,6 @@ namespace {
 
 // The arms' parking pose (the paper author's robot_default_l and its mirror), chain order
 // joints 1, 2, 7, 3, 4, 5, 6: out of the rope's way, grippers low at the sides.
-std::map<std::string, double> home_joints() {
-  const char* names[] = {"1", "2", "7", "3", "4", "5", "6"};
-  const double left[] = {-1.4069, -2.0969, 0.7069, 0.2969, 0, 0, 0};
-  std::map<std::string, double> q;
-  for (int i = 0; i < 7; ++i) {
-    q[std::string("yumi_joint_") + names[i] + "_l"] = left[i];
-    q[std::string("yumi_joint_") + names[i] + "_r"] = (i == 0 || i == 2) ? -left[i] : left[i];
-  }
-  return q;
-}
-
 Result<detail::MarkerSpec> load_marker(const std::map<std::string, Pose>& link_poses) {
   const auto path = data_path("robots/yumi/marker.yaml");
   auto spec = load_fiducial_marker(path);
@@ -102,7 +92,9 @@ Result<std::unique_ptr<SimWorld>> SimWorld::create(const Scenario& scenario, con
   const auto urdf_path = data_path("robots/yumi/yumi.urdf");
   auto robot = planning::RobotTree::load(urdf_path.string());
   if (!robot) return robot.error();
-  const auto link_poses = robot->link_poses(home_joints());
+  auto home = load_joint_values(data_path("robots/yumi/home.yaml"));
+  if (!home) return home.error();
+  const auto link_poses = robot->link_poses(home.value());
   auto marker = load_marker(link_poses);
   if (!marker) return marker.error();
   impl->marker = marker.value();
@@ -195,7 +187,7 @@ Result<std::unique_ptr<SimWorld>> SimWorld::create(const Scenario& scenario, con
   mj_forward(impl->m, impl->d);
 
   impl->robot = robot.value();
-  impl->joints = home_joints();
+  impl->joints = home.value();
   for (const auto& link : impl->robot->links()) {
     const int body = mj_name2id(impl->m, mjOBJ_BODY, detail::robot_body_name(link.name).c_str());
     if (body >= 0) impl->link_mocap[link.name] = impl->m->body_mocapid[body];

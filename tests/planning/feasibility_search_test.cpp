@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "core/data_paths.hpp"
+#include "core/joint_values.hpp"
 #include "core/units.hpp"
 
 namespace ropewrap::planning {
@@ -14,15 +15,10 @@ struct LeftArmScene {
   ArmModel arm = ArmModel::load(data_path("robots/yumi/yumi.urdf"), {"world", "gripper_l_rope"}).value();
   RobotTree tree = RobotTree::load(data_path("robots/yumi/yumi.urdf").string()).value();
   IkSolver ik{arm};
-  Eigen::VectorXd home = (Eigen::VectorXd(7) << -1.4069, -2.0969, 0.7069, 0.2969, 0, 0, 0).finished();
+  JointValues home_joints = load_joint_values(data_path("robots/yumi/home.yaml")).value();
+  Eigen::VectorXd home = select_joints(home_joints, arm.joint_names()).value();
 
-  std::map<std::string, double> right_arm_home() const {
-    std::map<std::string, double> q;
-    const char* names[] = {"1", "2", "7", "3", "4", "5", "6"};
-    const double right[] = {1.4069, -2.0969, -0.7069, 0.2969, 0, 0, 0};
-    for (int i = 0; i < 7; ++i) q[std::string("yumi_joint_") + names[i] + "_r"] = right[i];
-    return q;
-  }
+  const JointValues& right_arm_home() const { return home_joints; }
 };
 
 SpiralParams paper_start(double axial_origin) {

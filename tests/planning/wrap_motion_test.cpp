@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "core/data_paths.hpp"
+#include "core/joint_values.hpp"
 
 namespace ropewrap::planning {
 namespace {
@@ -17,14 +18,10 @@ TEST(WrapMotion, SegmentsJoinUpAreCollisionFreeAndCommandTheGripper) {
   io.timeout_s = 0.02;
   const IkSolver ik(arm, io);
   const Pose rod = rod_frame({0.45, -0.04, 0.40}, Eigen::Vector3d::UnitY());  // wrist clears the rod's end
-  std::map<std::string, double> right;  // the right arm at its home, clear of the left
-  const char* names[] = {"1", "2", "7", "3", "4", "5", "6"};
-  const double q_right[] = {1.4069, -2.0969, -0.7069, 0.2969, 0, 0, 0};
-  for (int i = 0; i < 7; ++i) right[std::string("yumi_joint_") + names[i] + "_r"] = q_right[i];
-  auto cc = CollisionChecker::create(tree, arm, right, {rod_body(rod, 0.021, 0.12), table_body()});
+  const auto home_joints = load_joint_values(data_path("robots/yumi/home.yaml")).value();  // right arm stays
+  auto cc = CollisionChecker::create(tree, arm, home_joints, {rod_body(rod, 0.021, 0.12), table_body()});
   ASSERT_TRUE(cc.ok());
-  Eigen::VectorXd home(7);
-  home << -1.4069, -2.0969, 0.7069, 0.2969, 0, 0, 0;
+  const Eigen::VectorXd home = select_joints(home_joints, arm.joint_names()).value();
   SpiralParams start;
   start.radius_m = 0.0315;
   start.advance_m = 0.02;
