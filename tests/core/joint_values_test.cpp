@@ -20,8 +20,8 @@ TEST_F(JointValuesFile, YumiHomeHasBothArmsAndSelectsInChainOrder) {
   EXPECT_EQ(v->size(), 14u);
   auto q = select_joints(v.value(), {"yumi_joint_1_l", "yumi_joint_7_l"});
   ASSERT_TRUE(q.ok());
-  EXPECT_DOUBLE_EQ((*q)[0], -1.4069);
-  EXPECT_DOUBLE_EQ((*q)[1], 0.7069);
+  EXPECT_DOUBLE_EQ(q.value()[0], -1.4069);
+  EXPECT_DOUBLE_EQ(q.value()[1], 0.7069);
 }
 
 TEST_F(JointValuesFile, MissingJointAndBadValuesAreNamed) {
