@@ -26,18 +26,14 @@ Result<FeasibleSpiral> find_feasible_spiral(const IkSolver& ik, const CollisionC
       SpiralParams s = start;
       s.radius_m = R;
       s.lprime_m = lp;
-      auto path = plan_spiral(ik, T_world_rod, s, seed, o.path);
+      WrapPathOptions path_options = o.path;
+      path_options.check_waypoint = [&](const Eigen::VectorXd& q) { return collisions.first_contact(q); };
+      auto path = plan_spiral(ik, T_world_rod, s, seed, path_options);
       if (!path) {
         out.rejected.push_back(label(R, lp) + path.error().message);
         continue;
       }
-      // the knots first: most contacts show there, before the trajectory is timed
-      std::optional<std::string> contact;
-      for (std::size_t k = 0; k < path->q.size() && !contact; ++k) contact = collisions.first_contact(path->q[k]);
-      if (contact) {
-        out.rejected.push_back(label(R, lp) + *contact + " at the spiral's waypoint");
-        continue;
-      }
+      std::optional<std::string> contact;  // the knots were checked as they were solved
       auto traj = time_parameterise(ik.arm().joint_names(), path->q, ik.arm().max_velocity(), o.timing);
       if (!traj) {
         out.rejected.push_back(label(R, lp) + traj.error().message);

@@ -66,6 +66,14 @@ Result<JointPath> plan_spiral(const IkSolver& ik, const Pose& T_world_rod, const
         return make_error(ErrorCode::kUnreachable, m.str());
       }
     }
+    if (o.check_waypoint) {
+      if (auto reason = o.check_waypoint(s->q)) {
+        std::ostringstream m;
+        m.precision(4);
+        m << *reason << " at spiral waypoint " << k << " (theta " << rad_to_deg(theta) << " deg)";
+        return make_error(ErrorCode::kUnreachable, m.str());
+      }
+    }
     previous = s->q;
     path.theta_rad.push_back(theta);
     path.T_world_tip.push_back(target);

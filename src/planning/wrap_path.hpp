@@ -10,6 +10,8 @@
 // the spiral's rope frame has x along the rope and y toward the gripper base, so
 // T_world_tip = T_world_rod * spiral_pose_in_rod(θ) * kSpiralToTip.
 
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +29,9 @@ struct WrapPathOptions {
   double wrist_start_rad{3.7699111843}; //!< axis 6 at θ = 0 (216°)
   double wrist_end_rad{-2.5132741229};  //!< axis 6 at θ = 2π (−144°)
   int wrist_index{6};                   //!< axis 6 in chain order (YuMi: 1,2,7,3,4,5,6)
+  //! Optional test of each solved waypoint (e.g. a collision check): a reason stops the path
+  //! there, so a rejected spiral costs only the waypoints up to its first failure.
+  std::function<std::optional<std::string>(const Eigen::VectorXd&)> check_waypoint;
   double max_joint_step_rad{0.8};       //!< larger steps between waypoints are a branch jump (a flip
                                         //!< moves a joint by 90° or more; the spiral's start moves
                                         //!< joint 7 by up to 24° per 5° of θ)
