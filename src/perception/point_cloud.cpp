@@ -6,16 +6,16 @@
 
 namespace ropewrap::perception {
 
-WorldCloud world_cloud(const RgbdFrame& frame, const Pose& T_world_camera, const WorldBox& box, int stride) {
-  WorldCloud out;
+std::vector<Eigen::Vector3f> world_cloud(const RgbdFrame& frame, const Pose& T_world_camera, const WorldBox& box,
+                                         int stride) {
+  std::vector<Eigen::Vector3f> out;
   const auto& K = frame.intrinsics;
   const Eigen::Matrix3f R = T_world_camera.linear().cast<float>();
   const Eigen::Vector3f t = T_world_camera.translation().cast<float>();
   const float scale = static_cast<float>(frame.depth_scale_m);
   const float ifx = static_cast<float>(1.0 / K.fx), ify = static_cast<float>(1.0 / K.fy);
   const float cx = static_cast<float>(K.cx), cy = static_cast<float>(K.cy);
-  out.points.reserve(frame.depth.total() / 2);
-  out.pixels.reserve(frame.depth.total() / 2);
+  out.reserve(frame.depth.total() / (2 * stride * stride));
   for (int v = 0; v < frame.depth.rows; v += stride) {
     const auto* row = frame.depth.ptr<std::uint16_t>(v);
     for (int u = 0; u < frame.depth.cols; u += stride) {
@@ -23,8 +23,7 @@ WorldCloud world_cloud(const RgbdFrame& frame, const Pose& T_world_camera, const
       const float z = row[u] * scale;
       const Eigen::Vector3f p = R * Eigen::Vector3f((u - cx) * ifx * z, (v - cy) * ify * z, z) + t;
       if (!box.contains(p)) continue;
-      out.points.push_back(p);
-      out.pixels.push_back(v * frame.depth.cols + u);
+      out.push_back(p);
     }
   }
   return out;
@@ -49,7 +48,6 @@ cv::Mat box_mask(const RgbdFrame& frame, const Pose& T_world_camera, const World
     roi &= cv::Rect(cv::Point(static_cast<int>(std::floor(u0)) - 1, static_cast<int>(std::floor(v0)) - 1),
                     cv::Point(static_cast<int>(std::ceil(u1)) + 2, static_cast<int>(std::ceil(v1)) + 2));
   }
-  WorldCloud cloud;
   const auto& K = frame.intrinsics;
   const Eigen::Matrix3f R = T_world_camera.linear().cast<float>();
   const Eigen::Vector3f t = T_world_camera.translation().cast<float>();

@@ -1,6 +1,6 @@
 #pragma once
-// The frame's depth as a world-frame point cloud that remembers its pixels (the paper's
-// (p, q) pairs of §III-A), and the two reductions rod estimation runs on it.
+// The frame's depth as a world-frame point cloud, the pixel mask of a 3-D box (the paper's
+// P -> Q correspondence of §III-A) and the voxel grid rod estimation runs on.
 //
 // Crop and voxel grid are written here (a few lines each, 3-5x faster than PCL or Open3D on
 // this data, notes/perception-findings.md §3); Eigen types, no templates in the interface.
@@ -13,11 +13,6 @@
 
 namespace ropewrap::perception {
 
-struct WorldCloud {
-  std::vector<Eigen::Vector3f> points;  //!< world frame [m]
-  std::vector<int> pixels;              //!< v * width + u of each point
-};
-
 //! Axis-aligned box in the world frame.
 struct WorldBox {
   Eigen::Vector3f lo{-1e9f, -1e9f, -1e9f};
@@ -28,8 +23,8 @@ struct WorldBox {
 };
 
 //! Every `stride`-th valid depth pixel (in u and v) inside `box`, back-projected and moved to
-//! the world frame.
-WorldCloud world_cloud(const RgbdFrame& frame, const Pose& T_world_camera, const WorldBox& box = {}, int stride = 1);
+//! the world frame [m].
+std::vector<Eigen::Vector3f> world_cloud(const RgbdFrame& frame, const Pose& T_world_camera, const WorldBox& box = {}, int stride = 1);
 
 //! CV_8UC1 mask of the pixels whose depth point lies inside `box` (every pixel, searched only
 //! within the image rectangle the box projects to).

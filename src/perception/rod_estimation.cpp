@@ -136,14 +136,14 @@ Result<RodEstimate> estimate_rod(const RgbdFrame& frame, const Pose& T_world_cam
   box.hi = Eigen::Vector3f(static_cast<float>(cam.x()), static_cast<float>(cam.y() + cfg.crop_half_width_m),
                            static_cast<float>(cam.z() + 0.5));
   // every second pixel suffices for clusters of 4 mm voxels (6 px at 0.6 m)
-  const WorldCloud cloud = world_cloud(frame, T_world_camera, box, 2);
-  if (cloud.points.size() < 100) {
-    return make_error(ErrorCode::kNotVisible, "only " + std::to_string(cloud.points.size()) +
+  const std::vector<Eigen::Vector3f> cloud = world_cloud(frame, T_world_camera, box, 2);
+  if (cloud.size() < 100) {
+    return make_error(ErrorCode::kNotVisible, "only " + std::to_string(cloud.size()) +
                                                   " depth points between the robot and the camera above the table; "
                                                   "expected a rod there (at least 100)");
   }
   // 2. voxel grid + DBSCAN, nearest large cluster
-  const auto voxels = voxel_downsample(cloud.points, cfg.voxel_m);
+  const auto voxels = voxel_downsample(cloud, cfg.voxel_m);
   const auto labels = dbscan(voxels, cfg.dbscan_eps_m, cfg.dbscan_min_points);
   const int n_clusters = labels.empty() ? 0 : *std::max_element(labels.begin(), labels.end()) + 1;
   std::vector<int> size(n_clusters, 0);
