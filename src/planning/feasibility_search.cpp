@@ -40,10 +40,10 @@ Result<FeasibleSpiral> find_feasible_spiral(const IkSolver& ik, const CollisionC
         continue;
       }
       double when = 0;
-      for (const auto& p : traj->points) {
-        contact = collisions.first_contact(p.q);
+      for (std::size_t i : points_to_check(traj.value(), o.collision_step_rad)) {
+        contact = collisions.first_contact(traj->points[i].q);
         if (contact) {
-          when = p.time_s;
+          when = traj->points[i].time_s;
           break;
         }
       }

@@ -28,6 +28,7 @@ struct FeasibilityOptions {
   double radius_step_m{0.005};
   WrapPathOptions path;
   TimingOptions timing;
+  double collision_step_rad{0.03};  //!< trajectories are collision-checked at least this densely
   //! Further test of a candidate that passed (e.g. the pick and release motions around it):
   //! the reason it is rejected, or nothing to accept it.
   std::function<std::optional<std::string>(const FeasibleSpiral&)> accept;

@@ -31,6 +31,17 @@ double dds_of(double t) { return 60 * t - 180 * t * t + 120 * t * t * t; }
 
 }  // namespace
 
+std::vector<std::size_t> points_to_check(const JointTrajectory& t, double max_step_rad) {
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < t.points.size(); ++i) {
+    if (out.empty() || i + 1 == t.points.size() ||
+        (t.points[i].q - t.points[out.back()].q).cwiseAbs().maxCoeff() > max_step_rad) {
+      out.push_back(i);
+    }
+  }
+  return out;
+}
+
 Result<JointTrajectory> time_parameterise(const std::vector<std::string>& names, const std::vector<Eigen::VectorXd>& knots,
                                           const Eigen::VectorXd& vmax, const TimingOptions& o) {
   const int n = static_cast<int>(names.size());
@@ -62,11 +73,27 @@ Result<JointTrajectory> time_parameterise(const std::vector<std::string>& names,
     out.points.push_back({0.0, pts[0], Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n)});
     return out;
   }
+  // a cubic needs 4 points: a shorter path is resampled along its polyline (Eigen's degree-1
+  // and -2 splines return zero higher derivatives, which would time the path at ~0 s)
+  if (pts.size() < 4) {
+    std::vector<Eigen::VectorXd> dense;
+    std::vector<double> ds;
+    for (int i = 0; i < 4; ++i) {
+      const double target = s.back() * i / 3.0;
+      std::size_t k = 1;
+      while (k + 1 < s.size() && s[k] < target) ++k;
+      const double f = (target - s[k - 1]) / (s[k] - s[k - 1]);
+      dense.push_back(pts[k - 1] + std::clamp(f, 0.0, 1.0) * (pts[k] - pts[k - 1]));
+      ds.push_back(target);
+    }
+    pts = std::move(dense);
+    s = std::move(ds);
+  }
   const double total = s.back();
   Eigen::RowVectorXd u(static_cast<int>(s.size()));
   for (std::size_t k = 0; k < s.size(); ++k) u[static_cast<int>(k)] = s[k] / total;
   PathSplines path;
-  const int degree = std::min<int>(3, static_cast<int>(pts.size()) - 1);
+  const int degree = 3;
   for (int j = 0; j < n; ++j) {
     Eigen::RowVectorXd v(static_cast<int>(pts.size()));
     for (std::size_t k = 0; k < pts.size(); ++k) v[static_cast<int>(k)] = pts[k][j];

@@ -38,6 +38,10 @@ struct TimingOptions {
   int check_samples_per_knot{12};       //!< where the limits are checked along s (at least 120)
 };
 
+//! Indices of the points to test along a trajectory (collisions, say): the first, the last, and
+//! every point where some joint has moved more than `max_step_rad` since the last one picked.
+std::vector<std::size_t> points_to_check(const JointTrajectory& trajectory, double max_step_rad);
+
 //! Errors: kInvalidArgument (fewer than 2 knots, sizes that disagree with the names or limits,
 //! non-finite knots, a speed scale outside (0, 1], non-positive limits).
 Result<JointTrajectory> time_parameterise(const std::vector<std::string>& joint_names,

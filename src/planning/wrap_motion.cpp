@@ -42,10 +42,11 @@ Result<std::vector<Eigen::VectorXd>> solve_poses(const IkSolver& ik, const std::
 
 //! Times `knots` and checks every point for contacts.
 Result<JointTrajectory> timed_free(const IkSolver& ik, const CollisionChecker& collisions, const std::string& name,
-                                   const std::vector<Eigen::VectorXd>& knots, const TimingOptions& timing) {
-  auto t = time_parameterise(ik.arm().joint_names(), knots, ik.arm().max_velocity(), timing);
+                                   const std::vector<Eigen::VectorXd>& knots, const FeasibilityOptions& o) {
+  auto t = time_parameterise(ik.arm().joint_names(), knots, ik.arm().max_velocity(), o.timing);
   if (!t) return make_error(t.error().code, name + ": " + t.error().message);
-  for (const auto& p : t->points) {
+  for (std::size_t i : points_to_check(t.value(), o.collision_step_rad)) {
+    const TrajectoryPoint& p = t->points[i];
     if (auto c = collisions.first_contact(p.q)) {
       std::ostringstream m;
       m.precision(3);
@@ -85,7 +86,7 @@ Result<WrapMotion> plan_aux_motions(const IkSolver& ik, const CollisionChecker& 
   out.spiral = spiral;
   const auto add = [&](const std::string& name, const std::vector<Eigen::VectorXd>& knots,
                        GripperCommand after) -> Status {
-    auto t = timed_free(ik, collisions, name, knots, o.timing);
+    auto t = timed_free(ik, collisions, name, knots, o);
     if (!t) return t.error();
     out.segments.push_back({name, std::move(t).value(), after});
     return Status{};

@@ -59,6 +59,34 @@ TEST(Trajectory, StartsAndEndsAtRestOnTheKnotsWithIncreasingTimes) {
   }
 }
 
+TEST(Trajectory, TwoKnotsMoveAtTheLimitNotInstantly) {
+  const Eigen::Vector3d a(0, 0, 0), b(1.0, -0.5, 0.2);
+  TimingOptions o;
+  o.speed_scale = 0.5;
+  auto t = time_parameterise(kNames, {a, b}, Eigen::Vector3d(1, 1, 1), o);
+  ASSERT_TRUE(t.ok());
+  // quintic time scaling peaks at 1.875 / T of the 1 rad move: T >= 1.875 / 0.5
+  EXPECT_GT(t->duration_s(), 1.875 / 0.5 * 0.99);
+  EXPECT_LT(t->duration_s(), 1.875 / 0.5 * 1.1);
+  const auto& mid = t->points[t->points.size() / 2];
+  EXPECT_NEAR((mid.q - 0.5 * (a + b)).norm(), 0, 0.02);  // a straight line in joint space
+}
+
+TEST(Trajectory, CheckedPointsAreNoFartherApartThanTheStep) {
+  auto t = time_parameterise(kNames, wiggly_knots(), Eigen::Vector3d(1, 1, 1));
+  ASSERT_TRUE(t.ok());
+  const auto idx = points_to_check(t.value(), 0.05);
+  ASSERT_GE(idx.size(), 2u);
+  EXPECT_EQ(idx.front(), 0u);
+  EXPECT_EQ(idx.back(), t->points.size() - 1);
+  EXPECT_LT(idx.size(), t->points.size());
+  for (std::size_t k = 1; k < idx.size(); ++k) {
+    // the picked point is the first beyond the step, so the previous one was within it
+    const auto& before = t->points[idx[k] - 1].q;
+    EXPECT_LE((before - t->points[idx[k - 1]].q).cwiseAbs().maxCoeff(), 0.05 + 1e-12);
+  }
+}
+
 TEST(Trajectory, BadInputIsRejected) {
   EXPECT_FALSE(time_parameterise(kNames, {Eigen::Vector3d::Zero()}, Eigen::Vector3d::Ones()).ok());
   EXPECT_FALSE(time_parameterise(kNames, wiggly_knots(), Eigen::Vector3d(1, 0, 1)).ok());
