@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <random>
 #include <set>
+#include <sstream>
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/cylinder.h>
@@ -196,6 +197,19 @@ std::optional<std::string> CollisionChecker::first_contact(const Eigen::VectorXd
     return contact.has_value();
   });
   return contact;
+}
+
+std::optional<std::string> first_contact_along(const CollisionChecker& collisions, const JointTrajectory& t,
+                                               double max_step_rad) {
+  for (std::size_t i : points_to_check(t, max_step_rad)) {
+    if (auto c = collisions.first_contact(t.points[i].q)) {
+      std::ostringstream m;
+      m.precision(3);
+      m << *c << " at t = " << t.points[i].time_s << " s of " << t.duration_s() << " s";
+      return m.str();
+    }
+  }
+  return std::nullopt;
 }
 
 }  // namespace ropewrap::planning

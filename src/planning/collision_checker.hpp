@@ -20,6 +20,7 @@
 #include "core/result.hpp"
 #include "planning/arm_model.hpp"
 #include "planning/robot_tree.hpp"
+#include "planning/trajectory.hpp"
 
 namespace ropewrap::planning {
 
@@ -57,5 +58,10 @@ class CollisionChecker {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+//! The first contact along a timed trajectory ("yumi_link_4_l touches rod at t = 5.14 s of
+//! 7.36 s"), tested at points_to_check(trajectory, max_step_rad); nothing when it is free.
+std::optional<std::string> first_contact_along(const CollisionChecker& collisions, const JointTrajectory& trajectory,
+                                               double max_step_rad);
 
 }  // namespace ropewrap::planning

@@ -33,25 +33,14 @@ Result<FeasibleSpiral> find_feasible_spiral(const IkSolver& ik, const CollisionC
         out.rejected.push_back(label(R, lp) + path.error().message);
         continue;
       }
-      std::optional<std::string> contact;  // the knots were checked as they were solved
       auto traj = time_parameterise(ik.arm().joint_names(), path->q, ik.arm().max_velocity(), o.timing);
       if (!traj) {
         out.rejected.push_back(label(R, lp) + traj.error().message);
         continue;
       }
-      double when = 0;
-      for (std::size_t i : points_to_check(traj.value(), o.collision_step_rad)) {
-        contact = collisions.first_contact(traj->points[i].q);
-        if (contact) {
-          when = traj->points[i].time_s;
-          break;
-        }
-      }
-      if (contact) {
-        std::ostringstream m;
-        m.precision(3);
-        m << *contact << " at t = " << when << " s of " << traj->duration_s() << " s";
-        out.rejected.push_back(label(R, lp) + m.str());
+      // the knots were checked as they were solved; now the points between them
+      if (auto contact = first_contact_along(collisions, traj.value(), o.collision_step_rad)) {
+        out.rejected.push_back(label(R, lp) + *contact);
         continue;
       }
       out.spiral = s;

@@ -40,19 +40,13 @@ Result<std::vector<Eigen::VectorXd>> solve_poses(const IkSolver& ik, const std::
   return knots;
 }
 
-//! Times `knots` and checks every point for contacts.
+//! Times `knots` and checks the trajectory for contacts.
 Result<JointTrajectory> timed_free(const IkSolver& ik, const CollisionChecker& collisions, const std::string& name,
                                    const std::vector<Eigen::VectorXd>& knots, const FeasibilityOptions& o) {
   auto t = time_parameterise(ik.arm().joint_names(), knots, ik.arm().max_velocity(), o.timing);
   if (!t) return make_error(t.error().code, name + ": " + t.error().message);
-  for (std::size_t i : points_to_check(t.value(), o.collision_step_rad)) {
-    const TrajectoryPoint& p = t->points[i];
-    if (auto c = collisions.first_contact(p.q)) {
-      std::ostringstream m;
-      m.precision(3);
-      m << name << ": " << *c << " at t = " << p.time_s << " s of " << t->duration_s() << " s";
-      return make_error(ErrorCode::kUnreachable, m.str());
-    }
+  if (auto c = first_contact_along(collisions, t.value(), o.collision_step_rad)) {
+    return make_error(ErrorCode::kUnreachable, name + ": " + *c);
   }
   return t;
 }
@@ -122,13 +116,14 @@ Result<WrapMotion> plan_aux_motions(const IkSolver& ik, const CollisionChecker& 
   if (Status s = add("connect", connect.value(), GripperCommand::kNone); !s) return s.error();
   out.segments.push_back({"spiral", spiral.trajectory, GripperCommand::kNone});
   // release: slide down the rope from the last waypoint, open
-  auto slide = solve_poses(ik, "release", release_line(spiral.path.T_world_tip.back() * spiral_to_tip().inverse(), aux),
+  const std::vector<Pose> slide_line = release_line(spiral.path.T_world_tip.back() * spiral_to_tip().inverse(), aux);
+  auto slide = solve_poses(ik, "release", slide_line,
                            spiral.path.q.back(), fixed_at(w_last), wi, wp.max_joint_step_rad);
   if (!slide) return slide.error();
   if (Status s = add("release", slide.value(), GripperCommand::kOpen); !s) return s.error();
   // withdraw, then the alignment push, axis 6 held (7-joint solutions drift along the arm's
   // redundancy from one waypoint to the next)
-  const Pose after_slide = release_line(spiral.path.T_world_tip.back() * spiral_to_tip().inverse(), aux).back();
+  const Pose& after_slide = slide_line.back();
   auto away = solve_poses(ik, "withdraw", straight_line(after_slide, withdraw_pose(after_slide, aux), aux.step_m),
                           slide->back(), fixed_at(w_last), wi, wp.max_joint_step_rad);
   if (!away) return away.error();
