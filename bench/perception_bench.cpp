@@ -44,9 +44,14 @@ const Frames* frames(std::string& error) {
       error = failure;
       return nullptr;
     }
-    auto link = fixed_link_pose(data_path("robots/yumi/yumi.urdf"), marker->parent_link);
+    auto marker_pose = marker_world_pose(marker.value(), data_path("robots/yumi/yumi.urdf"));
+    if (!marker_pose) {
+      failure = marker_pose.error().brief();
+      error = failure;
+      return nullptr;
+    }
     Frames out;
-    out.p_world_marker = (link.value() * marker->T_parent_marker).translation();
+    out.p_world_marker = marker_pose->translation();
     planning::SpiralParams spiral;
     spiral.radius_m = sc->rod.radius_m;
     spiral.lprime_m = 0.06;

@@ -51,9 +51,9 @@ int run_perceive(const PerceiveArgs& a) {
   if (!frame) return fail(frame.error());
   auto marker = load_fiducial_marker(data_path("robots/yumi/marker.yaml"));
   if (!marker) return fail(marker.error());
-  auto T_world_link = fixed_link_pose(data_path("robots/yumi/yumi.urdf"), marker->parent_link);
-  if (!T_world_link) return fail(T_world_link.error());
-  const Pose T_world_marker = T_world_link.value() * marker->T_parent_marker;
+  auto marker_pose = marker_world_pose(marker.value(), data_path("robots/yumi/yumi.urdf"));
+  if (!marker_pose) return fail(marker_pose.error());
+  const Pose T_world_marker = marker_pose.value();
 
   std::unique_ptr<perception::DebugWriter> debug;
   if (!a.debug_dir.empty()) debug = std::make_unique<perception::DebugWriter>(a.debug_dir);

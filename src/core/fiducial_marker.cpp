@@ -70,4 +70,10 @@ Result<Pose> fixed_link_pose(const std::filesystem::path& urdf_path, const std::
   return T_root_link;
 }
 
+Result<Pose> marker_world_pose(const FiducialMarker& marker, const std::filesystem::path& urdf_path) {
+  auto T_world_link = fixed_link_pose(urdf_path, marker.parent_link);
+  if (!T_world_link) return T_world_link.error();
+  return Pose(T_world_link.value() * marker.T_parent_marker);
+}
+
 }  // namespace ropewrap

@@ -32,4 +32,8 @@ Result<FiducialMarker> load_fiducial_marker(const std::filesystem::path& path);
 //! kInvalidArgument (no such link, or a movable joint on the way from the root, named).
 Result<Pose> fixed_link_pose(const std::filesystem::path& urdf_path, const std::string& link);
 
+//! The marker's pose in the world for a robot whose marker link is fixed to the URDF's root:
+//! fixed_link_pose(parent_link) * T_parent_marker. Errors: fixed_link_pose's.
+Result<Pose> marker_world_pose(const FiducialMarker& marker, const std::filesystem::path& urdf_path);
+
 }  // namespace ropewrap

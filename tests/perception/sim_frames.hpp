@@ -43,8 +43,7 @@ inline std::unique_ptr<sim::SimWorld> settled_world(const Scenario& sc) {
 //! World pose of the robot's marker, as the CLI computes it from robots/yumi.
 inline Pose world_marker_pose() {
   auto marker = load_fiducial_marker(data_path("robots/yumi/marker.yaml"));
-  auto link = fixed_link_pose(data_path("robots/yumi/yumi.urdf"), marker.value().parent_link);
-  return link.value() * marker.value().T_parent_marker;
+  return marker_world_pose(marker.value(), data_path("robots/yumi/yumi.urdf")).value();
 }
 
 //! A settled drape and one frame of it.
