@@ -308,11 +308,13 @@ Result<RodEstimate> estimate_rod(const RgbdFrame& frame, const Pose& T_world_cam
   out.outline_px = rod_outline(out, K, T_world_camera);
   // The fitted cylinder must look as wide as the coloured mask it came from: a thin coloured
   // thing (a rope, when the rod is grey) fits a cylinder far wider than its own image. The
-  // mask's width is its widest cross-section along the rectangle (parts may be occluded).
+  // mask's width is the third widest of nine cross-sections along the rectangle: parts may be
+  // occluded (narrower), and a same-coloured strand hanging from the rod makes one or two of
+  // them run down the strand (wider).
   const cv::Point2f along = 0.5f * (rect[1] + rect[2]) - 0.5f * (rect[0] + rect[3]);
   const cv::Point2f across = rect[3] - rect[0];
   const cv::Point2f normal = across * (1.0f / std::max(1.0f, static_cast<float>(cv::norm(across))));
-  double mask_px = 0;
+  std::vector<double> runs;
   for (int k = 1; k < 10; ++k) {
     const cv::Point2f mid = 0.5f * (rect[0] + rect[3]) + (k / 10.0f) * along;
     int run = 0;
@@ -323,8 +325,10 @@ Result<RodEstimate> estimate_rod(const RgbdFrame& frame, const Pose& T_world_cam
         ++run;
       }
     }
-    mask_px = std::max(mask_px, static_cast<double>(run));
+    runs.push_back(run);
   }
+  std::sort(runs.begin(), runs.end());
+  const double mask_px = runs[runs.size() - 3];
   const double outline_px = 0.5 * (cv::norm(out.outline_px[0] - out.outline_px[3]) +
                                    cv::norm(out.outline_px[1] - out.outline_px[2]));
   if (mask_px < 0.6 * outline_px || mask_px > 1.3 * outline_px) {

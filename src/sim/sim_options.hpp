@@ -19,7 +19,9 @@ struct SimOptions {
   double drag_coefficient{1.2};       //!< air drag C_d on the rope's normal velocity
   double air_density{1.2};            //!< [kg/m³]
   double fixed_below_rod_m{0.013};    //!< l_gp of the fixed section below the rod [m]
-  double axial_start_m{-0.02};        //!< rod-frame y where the rope first meets the rod [m]
+  //! Where the rope first meets the rod, measured from the rod's free (+y) end [m]: the left
+  //! wrist must pass beyond that end during the spiral (docs/design-notes.md).
+  double start_from_free_end_m{0.065};
   bool render{true};                  //!< create the offscreen renderer (needed by capture())
   double max_penetration_m{0.001};    //!< rope inside the rod beyond this is a simulation error
 };

@@ -110,7 +110,8 @@ Result<std::unique_ptr<SimWorld>> SimWorld::create(const Scenario& scenario, con
   li.segment_length_m = options.segment_length_m;
   li.prewraps = scenario.rope.prewraps;
   li.fixed_below_rod_m = options.fixed_below_rod_m;
-  li.axial_start_m = options.axial_start_m;
+  const double axial_start_m = 0.5 * scenario.rod.length_m - options.start_from_free_end_m;
+  li.axial_start_m = axial_start_m;
   planning::SpiralParams spiral;
   spiral.radius_m = grasp.grasped ? grasp.radius_m : scenario.rod.radius_m + r;
   spiral.lprime_m = grasp.lprime_m;
@@ -202,7 +203,7 @@ Result<std::unique_ptr<SimWorld>> SimWorld::create(const Scenario& scenario, con
   }
   // the fixed section's reference point: the node nearest the back tangent point A
   {
-    const Eigen::Vector3d a = T_wr * Eigen::Vector3d(-(scenario.rod.radius_m + r), options.axial_start_m, 0);
+    const Eigen::Vector3d a = T_wr * Eigen::Vector3d(-(scenario.rod.radius_m + r), axial_start_m, 0);
     double best = 1e9;
     for (int i = 0; i <= n; ++i) {
       const double dist = (impl->layout.nodes[i] - a).norm();

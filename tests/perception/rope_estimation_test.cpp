@@ -1,5 +1,6 @@
 // Rope estimation on simulated frames of the three presets (issue: diameter within 1 mm; the
-// hue range holds >= 95 % of the rope's pixels and <= 1 % of the rod's).
+// hue range holds >= 95 % of the rope's pixels and <= 1 % of the rod's, both through the chroma
+// gate perception applies to every hue).
 
 #include "perception/rope_estimation.hpp"
 
@@ -14,16 +15,13 @@
 namespace ropewrap::perception {
 namespace {
 
+//! Fraction of the pixels of `mask` that the rope's hue threshold (with perception's chroma
+//! gate: grey and dark pixels have no meaningful hue) classifies as rope.
 double fraction_in_range(const cv::Mat& hsv, const cv::Mat& mask, const HueRange& range) {
-  int in = 0, all = 0;
-  for (int v = 0; v < mask.rows; ++v) {
-    for (int u = 0; u < mask.cols; ++u) {
-      if (!mask.at<std::uint8_t>(v, u)) continue;
-      ++all;
-      in += range.contains(hsv.at<cv::Vec3b>(v, u)[0]);
-    }
-  }
-  return all ? static_cast<double>(in) / all : -1;
+  const int all = cv::countNonZero(mask);
+  if (all == 0) return -1;
+  const cv::Mat in = hue_range_mask(hsv, range, RopeEstimationConfig{}.gate, mask);
+  return static_cast<double>(cv::countNonZero(in)) / all;
 }
 
 class RopeAccuracy : public testing::PaperDrapeTest {};
@@ -45,7 +43,7 @@ TEST_P(RopeAccuracy, DiameterWithinOneMillimetreAndHueRangeSeparatesRopeFromRod)
   cv::Mat near_rope;
   cv::dilate(rope_px, near_rope, cv::getStructuringElement(cv::MORPH_ELLIPSE, {25, 25}));
   rod_px.setTo(0, near_rope);
-  ASSERT_GT(cv::countNonZero(rod_px), 10000);
+  ASSERT_GT(cv::countNonZero(rod_px), 3000);
   EXPECT_LE(fraction_in_range(hsv, rod_px, rope.hue), 0.01);
 }
 
@@ -54,6 +52,10 @@ INSTANTIATE_TEST_SUITE_P(Presets, RopeAccuracy, ::testing::Values("rod1_rope1", 
 TEST(RopeEstimation, RopeOfTheRodsColourIsReportedAsNoSecondColour) {
   Scenario sc = testing::paper_scenario("rod1_rope1");
   sc.rope.properties.color_rgb = sc.rod.color_rgb;
+  // a rod long enough that the same-coloured hanging strand does not outgrow it in the rod mask
+  // (on the 120 mm rod, rod estimation itself already refuses: the strand dominates the mask)
+  sc.rod.length_m = 0.28;
+  sc.rod.center_m.y() = 0.02;
   auto drape = testing::drape_frame(sc, 1);
   ASSERT_TRUE(drape.world);
   const RgbdFrame& f = drape.frame;

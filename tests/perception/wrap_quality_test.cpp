@@ -44,7 +44,10 @@ TEST_P(WrapQualityAccuracy, HeightGapAndCrossingMatchTheTruth) {
   ASSERT_TRUE(after.ok());
   const sim::WrapMetrics& truth = outcome->metrics;
 
-  const auto estimates = testing::rod_and_rope(before.value());
+  // as the session does: rod and rope estimated once, on the drape with the gripper parked
+  const auto drape = testing::drape_frame(sc, sc.seed);
+  ASSERT_TRUE(drape.world);
+  const auto estimates = testing::rod_and_rope(drape.frame);
   ASSERT_TRUE(estimates);
   const auto& [rod, rope] = *estimates;
   auto q = check_wrap(after.value(), rod, rope, WrapQualityConfig{});

@@ -48,8 +48,9 @@ TEST(FeasibilitySearch, FindsACollisionFreeTimedSpiralWhenTheWristClearsTheRodsE
   EXPECT_EQ(f->trajectory.joint_names.front(), "yumi_joint_1_l");
 }
 
-// At the paper scenarios' placement the forearm (yumi_link_4_l) crosses the 280 mm rod in the
-// last quarter of every spiral of the search: the search says so, pair by pair.
+// On a rod that extends under the wrist (280 mm centred at y = 0.02 m, the first scenario
+// placement) the forearm (yumi_link_4_l) crosses it in the last quarter of every spiral of the
+// search: the search says so, pair by pair.
 TEST(FeasibilitySearch, ReportsEveryRejectedPairWithItsContact) {
   LeftArmScene s;
   const Pose rod = rod_frame({0.45, 0.02, 0.40}, Eigen::Vector3d::UnitY());

@@ -69,9 +69,9 @@ TEST(SimWorld, CaptureSeesTheRodWhereTheScenarioPutsIt) {
   ASSERT_TRUE(frame.ok()) << frame.error().brief();
   const RgbdFrame& f = frame.value();
   ASSERT_TRUE(f.T_world_camera.has_value());
-  // a rod-surface point off the rope: rod centre + 80 mm along the axis, on the camera side
+  // a rod-surface point off the rope: 40 mm from the rod centre toward its post, on the camera side
   const Pose T_cw = f.T_world_camera->inverse();
-  const Eigen::Vector3d c = scenario.rod.center_m + Eigen::Vector3d(0, 0.08, 0);
+  const Eigen::Vector3d c = scenario.rod.center_m + Eigen::Vector3d(0, -0.04, 0);
   const Eigen::Vector3d to_cam = (scenario.camera.position_m - c).normalized();
   const Eigen::Vector3d surface = c + scenario.rod.radius_m * Eigen::Vector3d(to_cam.x(), 0, to_cam.z()).normalized();
   const Eigen::Vector3d p_c = T_cw * surface;
@@ -142,7 +142,7 @@ TEST(SimWorld, TruthJsonCarriesTheDesignKeys) {
   ASSERT_TRUE(world.ok());
   const auto j = nlohmann::json::parse(world.value()->truth_json());
   EXPECT_NEAR(j["rod"]["radius_mm"].get<double>(), 17.0, 1e-9);
-  EXPECT_NEAR(j["rod"]["length_mm"].get<double>(), 280.0, 1e-9);
+  EXPECT_NEAR(j["rod"]["length_mm"].get<double>(), 120.0, 1e-9);
   EXPECT_NEAR(j["rod"]["center_m"][2].get<double>(), 0.40, 1e-12);
   EXPECT_NEAR(j["rod"]["axis"][1].get<double>(), 1.0, 1e-12);
   EXPECT_NEAR(j["rope"]["diameter_mm"].get<double>(), 10.0, 1e-9);

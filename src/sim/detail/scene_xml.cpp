@@ -139,7 +139,8 @@ std::string scene_xml(const SceneXmlInput& in) {
   x << "    <camera name=\"d415\" pos=\"" << vec(Tc.translation()) << "\" xyaxes=\"" << vec(Tc.linear().col(0)) << " "
     << vec(-Tc.linear().col(1)) << "\" fovy=\"" << rad_to_deg(k.fovy_rad()) << "\"/>\n";
 
-  // rod: collision capsule (analytic contacts), visual cylinder on top; supports at both ends
+  // rod: collision capsule (analytic contacts), visual prism on top; cantilevered from one post
+  // under its right (-y) end, so the left wrist can pass beyond its free (+y) end
   const Pose Tr = sc.rod.T_world_rod();
   const double hl = 0.5 * sc.rod.length_m;
   x << "    <body name=\"rod\" " << pose_attrs(Tr) << ">\n";
@@ -148,12 +149,12 @@ std::string scene_xml(const SceneXmlInput& in) {
     << " 0.005 0.0001\" group=\"" << kHiddenGroup << "\"/>\n";
   x << "      <geom name=\"rod_visual\" type=\"mesh\" mesh=\"rod_mesh\" contype=\"0\" conaffinity=\"0\" "
        "material=\"rod\" mass=\"0\"/>\n";
-  for (int s : {-1, 1}) {
-    // a post under each end, down to the table (world z = 0), and a collar around the rod end
-    const Eigen::Vector3d end_w = Tr * Eigen::Vector3d(0, s * (hl - 0.012), 0);
+  {
+    // the post under the right end, down to the table (world z = 0)
+    const Eigen::Vector3d end_w = Tr * Eigen::Vector3d(0, -(hl - 0.012), 0);
     const Eigen::Vector3d foot = Tr.inverse() * Eigen::Vector3d(end_w.x(), end_w.y(), 0.0);
-    const Eigen::Vector3d top = Eigen::Vector3d(0, s * (hl - 0.012), -sc.rod.radius_m);
-    x << "      <geom name=\"support_" << (s > 0 ? "l" : "r") << "\" type=\"capsule\" size=\"0.012\" fromto=\""
+    const Eigen::Vector3d top = Eigen::Vector3d(0, -(hl - 0.012), -sc.rod.radius_m);
+    x << "      <geom name=\"support_r\" type=\"capsule\" size=\"0.012\" fromto=\""
       << vec(foot) << " " << vec(top) << "\" material=\"support\" contype=\"1\" conaffinity=\"0\"/>\n";
   }
   x << "    </body>\n";
