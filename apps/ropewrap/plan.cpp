@@ -9,11 +9,10 @@
 
 #include "core/atomic_file.hpp"
 #include "core/data_paths.hpp"
-#include "core/joint_values.hpp"
 #include "core/scenario.hpp"
 #include "core/units.hpp"
 #include "exit_codes.hpp"
-#include "planning/wrap_motion.hpp"
+#include "planning/wrap_planner.hpp"
 
 namespace ropewrap::app {
 namespace fs = std::filesystem;
@@ -99,33 +98,21 @@ int run_plan(const PlanArgs& a) {
     if (!r) return report_failure(r.error());
     rod = r.value();
   }
-  const fs::path urdf = data_path("robots/yumi/yumi.urdf");
-  auto arm = planning::ArmModel::load(urdf, {"world", "gripper_l_rope"});
-  if (!arm) return report_failure(arm.error());
-  auto tree = planning::RobotTree::load(urdf.string());
-  if (!tree) return report_failure(tree.error());
-  const Pose T_world_rod = planning::rod_frame(rod.center, rod.axis);
-  auto home_joints = load_joint_values(data_path("robots/yumi/home.yaml"));  // the right arm stays there
-  if (!home_joints) return report_failure(home_joints.error());
-  auto home = select_joints(home_joints.value(), arm->joint_names());
-  if (!home) return report_failure(home.error());
-  auto cc = planning::CollisionChecker::create(tree.value(), arm.value(), home_joints.value(),
-                                               {planning::rod_body(T_world_rod, rod.radius_m, rod.length_m),
-                                                planning::table_body()});
-  if (!cc) return report_failure(cc.error());
+  planning::RodModel rod_model{rod.center, rod.axis, rod.radius_m, rod.length_m};
+  auto planner = planning::WrapPlanner::create(data_path("robots/yumi/yumi.urdf"), data_path("robots/yumi/home.yaml"),
+                                               rod_model);
+  if (!planner) return report_failure(planner.error());
+  const Pose& T_world_rod = planner->T_world_rod();
   planning::SpiralParams start;
   start.radius_m = a.radius_mm > 0 ? mm_to_m(a.radius_mm) : 1.5 * rod.radius_m;
   start.lprime_m = 0.06;
   start.advance_m = mm_to_m(a.advance_mm);
   start.axial_origin_m = mm_to_m(a.start_y_mm);
-  planning::IkOptions ik_options;
-  ik_options.timeout_s = 0.02;  // planning is not a control loop; the first waypoint starts far from home
-  const planning::IkSolver ik(arm.value(), ik_options);
   const double rope_d = sc->rope.properties.diameter_m;
   const auto grasp_at = [&](const planning::SpiralParams& s) {
     return planning::geometric_grasp_point(T_world_rod, rod.radius_m, rope_d, s);
   };
-  auto motion = planning::plan_wrap_motion(ik, cc.value(), T_world_rod, rod.radius_m, start, home.value(), grasp_at);
+  auto motion = planner->plan(start, grasp_at);
   if (!motion) return report_failure(motion.error());
   const planning::FeasibleSpiral* f = &motion->spiral;
   nlohmann::json j;
@@ -152,7 +139,7 @@ int run_plan(const PlanArgs& a) {
     }
     j["segments"].push_back(js);
   }
-  const cv::Mat plot = path_plot(*f, motion.value(), arm.value(), T_world_rod, rod.radius_m);
+  const cv::Mat plot = path_plot(*f, motion.value(), planner->arm(), T_world_rod, rod.radius_m);
   Status s = write_folder_atomically(a.out, [&](const fs::path& tmp) -> Status {
     std::ofstream(tmp / "left_arm.json") << j.dump(1) << "\n";
     if (!cv::imwrite((tmp / "gripper_path.png").string(), plot)) {

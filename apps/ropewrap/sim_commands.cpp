@@ -12,6 +12,9 @@
 #include "core/scenario.hpp"
 #include "core/units.hpp"
 #include "report/image_page.hpp"
+#include "core/data_paths.hpp"
+#include "planning/wrap_planner.hpp"
+#include "sim/arm_wrap.hpp"
 #include "sim/scripted_wrap.hpp"
 #include "sim/sim_world.hpp"
 #include "exit_codes.hpp"
@@ -69,7 +72,20 @@ struct WrapArgs {
   bool seed_given{false};
   sim::SimOptions options;
   double frames_every_s{0};
+  bool arm{false};
 };
+
+//! The left arm's plan for the scripted wrap on the scenario's true rod: the L′/R search from
+//! (R, L′) as asked, the grasp point on the hanging rope, the spiral starting at the drape's
+//! departure point.
+Result<planning::WrapMotion> plan_scripted_arm_wrap(const planning::WrapPlanner& planner, const Scenario& sc,
+                                                    planning::SpiralParams spiral, double axial_origin_m) {
+  spiral.axial_origin_m = axial_origin_m;
+  const double d = sc.rope.properties.diameter_m;
+  return planner.plan(spiral, [&](const planning::SpiralParams& s) {
+    return planning::geometric_grasp_point(planner.T_world_rod(), sc.rod.radius_m, d, s);
+  });
+}
 
 int run_sim_wrap(const WrapArgs& a) {
   auto sc = load_scenario(a.scenario);
@@ -87,7 +103,9 @@ int run_sim_wrap(const WrapArgs& a) {
       << ": expected 0 < R <= 3 r_rod (" << 3 * m_to_mm(scenario.rod.radius_m) << " mm), 10 <= L' <= 150 mm, |a| <= 100 mm";
     return fail(make_error(ErrorCode::kInvalidArgument, m.str()));
   }
-  sim::InitialGrasp grasp{true, spiral.radius_m, spiral.lprime_m};
+  // floating gripper: it starts holding the rope at the spiral's θ = 0 point; arm: the rope
+  // hangs free and the arm picks it
+  sim::InitialGrasp grasp{!a.arm, spiral.radius_m, spiral.lprime_m};
   auto world = sim::SimWorld::create(scenario, a.options, grasp);
   if (!world) return fail(world.error());
   sim::SimWorld& w = *world.value();
@@ -108,7 +126,22 @@ int run_sim_wrap(const WrapArgs& a) {
       if (f) cv::imwrite((film / (std::to_string(10000 + frame_index++).substr(1) + ".png")).string(), f->color);
     };
   }
-  auto outcome = sim::run_scripted_wrap(w, spiral, {}, observer);
+  Result<sim::WrapOutcome> outcome = make_error(ErrorCode::kInvalidArgument, "no wrap ran");
+  std::string mode = "floating gripper";
+  if (a.arm) {
+    const planning::RodModel rod{scenario.rod.center_m, scenario.rod.axis(), scenario.rod.radius_m,
+                                 scenario.rod.length_m};
+    auto planner = planning::WrapPlanner::create(data_path("robots/yumi/yumi.urdf"),
+                                                 data_path("robots/yumi/home.yaml"), rod);
+    if (!planner) return fail(planner.error());
+    auto motion = plan_scripted_arm_wrap(planner.value(), scenario, spiral, w.axial_departure_m());
+    if (!motion) return fail(motion.error());
+    spiral = motion->spiral.spiral;
+    mode = "YuMi left arm, " + std::to_string(motion->segments.size()) + " segments";
+    outcome = sim::run_arm_wrap(w, motion.value(), planner->arm(), {}, observer);
+  } else {
+    outcome = sim::run_scripted_wrap(w, spiral, {}, observer);
+  }
   if (!outcome) {
     // keep the state the run failed in, apart from the output folder, for diagnosis
     const fs::path failed = fs::path(a.out + ".failed");
@@ -135,7 +168,7 @@ int run_sim_wrap(const WrapArgs& a) {
   std::ostringstream line;
   line.precision(3);
   line << "sim-wrap: " << scenario.name << " a " << a.advance_mm << " R " << m_to_mm(spiral.radius_m) << " L' "
-       << a.lprime_mm << " mm: gap " << mm(m.gap_m) << ", sag " << mm(m.sag_m) << ", pitch " << mm(m.pitch_m)
+       << m_to_mm(spiral.lprime_m) << " mm (" << mode << "): gap " << mm(m.gap_m) << ", sag " << mm(m.sag_m) << ", pitch " << mm(m.pitch_m)
        << ", winding " << rad_to_deg(m.winding_rad) << " deg, crossed " << (m.crossed ? "yes" : "no")
        << ", fixed shift " << m_to_mm(m.fixed_shift_m) << " mm, sim " << o.sim_time_s << " s in " << o.wall_time_s
        << " s wall (RTF " << o.sim_time_s / o.wall_time_s << ")";
@@ -146,7 +179,8 @@ int run_sim_wrap(const WrapArgs& a) {
   page.table = {{"rope preset", scenario.rope.preset},
                 {"advance a", std::to_string(a.advance_mm) + " mm"},
                 {"spiral radius R", std::to_string(m_to_mm(spiral.radius_m)) + " mm"},
-                {"safe distance L'", std::to_string(a.lprime_mm) + " mm"},
+                {"safe distance L'", std::to_string(m_to_mm(spiral.lprime_m)) + " mm"},
+                {"gripper", mode},
                 {"axial gap (truth)", mm(m.gap_m)},
                 {"sag below rod (truth)", mm(m.sag_m)},
                 {"pitch (truth)", mm(m.pitch_m)},
@@ -157,7 +191,10 @@ int run_sim_wrap(const WrapArgs& a) {
                  {"after/color.png", "after the wrap and release"}};
   const std::string truth_after = w.truth_json();
   nlohmann::json truth = nlohmann::json::parse(truth_after);
-  truth["command"] = {{"advance_mm", a.advance_mm}, {"R_mm", m_to_mm(spiral.radius_m)}, {"Lprime_mm", a.lprime_mm}};
+  truth["command"] = {{"advance_mm", a.advance_mm},
+                      {"R_mm", m_to_mm(spiral.radius_m)},
+                      {"Lprime_mm", m_to_mm(spiral.lprime_m)},
+                      {"gripper", a.arm ? "arm" : "floating"}};
   truth["wrap_at_spiral_end"] = nlohmann::json::parse(o.at_spiral_end.to_json());
   truth["timing"] = {{"sim_time_s", o.sim_time_s}, {"wall_time_s", o.wall_time_s},
                      {"real_time_factor", o.sim_time_s / o.wall_time_s}, {"max_contacts", o.max_contacts}};
@@ -189,7 +226,8 @@ void add_sim_commands(CLI::App& app, int& exit_code) {
   f->callback([frame, &exit_code] { exit_code = run_sim_frame(*frame); });
 
   auto wrap = std::make_shared<WrapArgs>();
-  CLI::App* w = app.add_subcommand("sim-wrap", "One scripted wrap with the floating gripper; frames before/after + truth");
+  CLI::App* w = app.add_subcommand(
+      "sim-wrap", "One scripted wrap with the floating gripper (or --arm: the planned YuMi left arm); frames before/after + truth");
   w->add_option("--scenario", wrap->scenario, "scenario YAML")->required();
   w->add_option("--out", wrap->out, "output folder")->required();
   w->add_option("--advance-mm", wrap->advance_mm, "advance a per wrap [mm]")->capture_default_str();
@@ -200,6 +238,9 @@ void add_sim_commands(CLI::App& app, int& exit_code) {
   });
   w->add_option("--timestep-s", wrap->options.timestep_s, "physics step [s]")->capture_default_str();
   w->add_option("--segment-m", wrap->options.segment_length_m, "rope segment length [m]")->capture_default_str();
+  w->add_flag("--arm", wrap->arm,
+              "the YuMi left arm executes the planned motion (L'/R search from --radius-mm/--lprime-mm, pick, spiral, "
+              "release, align) instead of the floating gripper");
   w->add_option("--frames-every-s", wrap->frames_every_s, "also film the run into <out>.frames/ every S seconds");
   w->callback([wrap, &exit_code] { exit_code = run_sim_wrap(*wrap); });
 

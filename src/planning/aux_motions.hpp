@@ -35,7 +35,7 @@ struct PickPoses {
   Pose entry, grasp, connection;
 };
 
-//! `p_world_grasp` is perception's active-section grasp point (l_gp = L below the rod).
+//! `p_world_grasp` is perception's active-section grasp point (grasp_length_below_rod_m).
 PickPoses pick_poses(const Pose& T_world_rod, const SpiralParams& spiral, int samples,
                      const Eigen::Vector3d& p_world_grasp, const AuxOptions& options = {});
 

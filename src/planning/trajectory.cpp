@@ -42,6 +42,19 @@ std::vector<std::size_t> points_to_check(const JointTrajectory& t, double max_st
   return out;
 }
 
+Eigen::VectorXd position_at(const JointTrajectory& t, double t_s) {
+  const auto& pts = t.points;
+  if (t_s <= pts.front().time_s) return pts.front().q;
+  if (t_s >= pts.back().time_s) return pts.back().q;
+  const auto next = std::upper_bound(pts.begin(), pts.end(), t_s,
+                                     [](double v, const TrajectoryPoint& p) { return v < p.time_s; });
+  const TrajectoryPoint& a = *(next - 1);
+  const TrajectoryPoint& b = *next;
+  const double h = b.time_s - a.time_s;
+  const double u = (t_s - a.time_s) / h, u2 = u * u, u3 = u2 * u;
+  return (2 * u3 - 3 * u2 + 1) * a.q + (u3 - 2 * u2 + u) * h * a.qd + (-2 * u3 + 3 * u2) * b.q + (u3 - u2) * h * b.qd;
+}
+
 Result<JointTrajectory> time_parameterise(const std::vector<std::string>& names, const std::vector<Eigen::VectorXd>& knots,
                                           const Eigen::VectorXd& vmax, const TimingOptions& o) {
   const int n = static_cast<int>(names.size());

@@ -42,6 +42,12 @@ struct TimingOptions {
 //! every point where some joint has moved more than `max_step_rad` since the last one picked.
 std::vector<std::size_t> points_to_check(const JointTrajectory& trajectory, double max_step_rad);
 
+//! Joint positions at time `t_s` (clamped to the trajectory's span): the cubic Hermite curve
+//! through the two neighbouring points' positions and velocities, so a controller or the
+//! simulator stepping faster than the points are spaced gets a C1 motion. Precondition: at
+//! least one point.
+Eigen::VectorXd position_at(const JointTrajectory& trajectory, double t_s);
+
 //! Errors: kInvalidArgument (fewer than 2 knots, sizes that disagree with the names or limits,
 //! non-finite knots, a speed scale outside (0, 1], non-positive limits).
 Result<JointTrajectory> time_parameterise(const std::vector<std::string>& joint_names,

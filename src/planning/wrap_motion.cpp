@@ -59,8 +59,12 @@ double WrapMotion::duration_s() const {
   return d;
 }
 
+double grasp_length_below_rod_m(const SpiralParams& spiral, double rod_radius_m) {
+  return spiral.rope_length_to_grasp_m() - rod_radius_m;
+}
+
 Eigen::Vector3d geometric_grasp_point(const Pose& T_world_rod, double r, double d, const SpiralParams& spiral) {
-  return T_world_rod * Eigen::Vector3d(r + 0.5 * d, spiral.axial_origin_m, -r - spiral.rope_length_to_grasp_m());
+  return T_world_rod * Eigen::Vector3d(r + 0.5 * d, spiral.axial_origin_m, -r - grasp_length_below_rod_m(spiral, r));
 }
 
 Result<WrapMotion> plan_aux_motions(const IkSolver& ik, const CollisionChecker& collisions, const Pose& T_world_rod,

@@ -5,7 +5,7 @@
 // collision-free, with the gripper command that follows it.
 //
 // The spiral comes from the feasibility search (its R and L′ fix L = 2πR + L′); perception then
-// gives the grasp point at l_gp = L, and `plan_aux_motions` builds the rest around it. Entry,
+// gives the grasp point at l_gp = L − r_rod (grasp_length_below_rod_m), and `plan_aux_motions` builds the rest around it. Entry,
 // grasp and connection are solved backwards from the spiral's first configuration with axis 6
 // held at its value there (from the home seed the paper's 216° has no solution at the entry
 // pose; 7-joint solutions drift along the redundancy by up to 165° of axis 6); the release
@@ -51,9 +51,15 @@ Result<WrapMotion> plan_wrap_motion(const IkSolver& ik, const CollisionChecker& 
                                     const std::function<Eigen::Vector3d(const SpiralParams&)>& grasp_point,
                                     const FeasibilityOptions& options = {}, const AuxOptions& aux = {});
 
+//! The active section's grasp length l_gp below the rod's lower edge for a spiral: L − r_rod.
+//! The spiral starts with rope length L from the front tangent point B, which lies at the rod
+//! axis' height, r above the lower edge; the paper's l_gp = L would leave r of slack at θ = 0
+//! (measured: the wrap's gap 7.9 mm instead of 1.7 mm; docs/design-notes.md).
+double grasp_length_below_rod_m(const SpiralParams& spiral, double rod_radius_m);
+
 //! The rope's grasp point when perception has not given one: on the hanging section, tangent
-//! to the rod's front (rope diameter d), l_gp below the rod's lower edge, at the spiral's axial
-//! origin.
+//! to the rod's front (rope diameter d), grasp_length_below_rod_m below the rod's lower edge,
+//! at the spiral's axial origin.
 Eigen::Vector3d geometric_grasp_point(const Pose& T_world_rod, double rod_radius_m, double rope_diameter_m,
                                       const SpiralParams& spiral);
 

@@ -87,6 +87,26 @@ TEST(Trajectory, CheckedPointsAreNoFartherApartThanTheStep) {
   }
 }
 
+TEST(Trajectory, PositionAtMeetsThePointsAndFollowsTheMotionBetweenThem) {
+  TimingOptions coarse;
+  coarse.sample_dt_s = 0.08;
+  TimingOptions fine;
+  fine.sample_dt_s = 0.002;
+  const Eigen::Vector3d vmax(3.14, 3.14, 6.98);
+  auto a = time_parameterise(kNames, wiggly_knots(), vmax, coarse);
+  auto b = time_parameterise(kNames, wiggly_knots(), vmax, fine);
+  ASSERT_TRUE(a.ok() && b.ok());
+  ASSERT_NEAR(a->duration_s(), b->duration_s(), 1e-9);
+  for (const auto& p : a->points) EXPECT_LT((position_at(a.value(), p.time_s) - p.q).norm(), 1e-12) << p.time_s;
+  // between the coarse points, the Hermite curve stays on the finely sampled trajectory
+  double worst = 0;
+  for (const auto& p : b->points) worst = std::max(worst, (position_at(a.value(), p.time_s) - p.q).cwiseAbs().maxCoeff());
+  EXPECT_LT(worst, 2e-4);
+  // outside the span it holds the end points
+  EXPECT_EQ(position_at(a.value(), -1.0), a->points.front().q);
+  EXPECT_EQ(position_at(a.value(), a->duration_s() + 1.0), a->points.back().q);
+}
+
 TEST(Trajectory, BadInputIsRejected) {
   EXPECT_FALSE(time_parameterise(kNames, {Eigen::Vector3d::Zero()}, Eigen::Vector3d::Ones()).ok());
   EXPECT_FALSE(time_parameterise(kNames, wiggly_knots(), Eigen::Vector3d(1, 0, 1)).ok());

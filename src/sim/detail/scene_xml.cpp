@@ -175,7 +175,11 @@ std::string scene_xml(const SceneXmlInput& in) {
         x << " type=\"sphere\" size=\"" << p.size.x() << "\"";
       }
       const bool finger = link.name.find("finger") != std::string::npos;
-      x << " material=\"" << (finger ? "finger" : "robot") << "\" contype=\"" << kRobotType
+      // the left gripper touches the rope through the slot model of gripper_body only: the
+      // URDF's coarse boxes hold the rope point (the base box ends at it, the finger boxes meet
+      // there), the paper's slot is not in them
+      const bool left_gripper = link.name.rfind("gripper_l_", 0) == 0;
+      x << " material=\"" << (finger ? "finger" : "robot") << "\" contype=\"" << (left_gripper ? 0 : kRobotType)
         << "\" conaffinity=\"0\"/>\n";
     }
     x << "    </body>\n";

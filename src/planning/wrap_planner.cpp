@@ -1,0 +1,71 @@
+#include "planning/wrap_planner.hpp"
+
+#include <cmath>
+#include <optional>
+
+#include "core/joint_values.hpp"
+#include "planning/robot_tree.hpp"
+
+namespace ropewrap::planning {
+
+struct WrapPlanner::Impl {
+  RodModel rod;
+  WrapPlannerOptions options;
+  Pose T_world_rod{Pose::Identity()};
+  std::optional<RobotTree> tree;  // the collision checker points into it: Impl never moves
+  std::optional<IkSolver> ik;
+  std::optional<CollisionChecker> collisions;
+  std::map<std::string, double> home_joints;
+  Eigen::VectorXd home;
+};
+
+WrapPlanner::WrapPlanner() : impl_(std::make_unique<Impl>()) {}
+WrapPlanner::~WrapPlanner() = default;
+WrapPlanner::WrapPlanner(WrapPlanner&&) noexcept = default;
+WrapPlanner& WrapPlanner::operator=(WrapPlanner&&) noexcept = default;
+
+Result<WrapPlanner> WrapPlanner::create(const std::filesystem::path& urdf, const std::filesystem::path& home_yaml,
+                                        const RodModel& rod, const WrapPlannerOptions& options) {
+  if (!rod.center_m.allFinite() || !(rod.axis.norm() > 1e-9) || !(rod.radius_m > 0) || !(rod.length_m > 0) ||
+      !std::isfinite(rod.radius_m) || !std::isfinite(rod.length_m)) {
+    return make_error(ErrorCode::kInvalidArgument,
+                      "rod: expected a finite centre, a non-zero axis and a positive radius and length");
+  }
+  WrapPlanner p;
+  Impl& s = *p.impl_;
+  s.rod = rod;
+  s.options = options;
+  auto arm = ArmModel::load(urdf, {"world", options.tip_link});
+  if (!arm) return arm.error();
+  auto tree = RobotTree::load(urdf.string());
+  if (!tree) return tree.error();
+  s.tree = std::move(tree).value();
+  auto home_joints = load_joint_values(home_yaml);
+  if (!home_joints) return home_joints.error();
+  s.home_joints = home_joints.value();
+  auto home = select_joints(s.home_joints, arm->joint_names());
+  if (!home) return home.error();
+  s.home = home.value();
+  s.T_world_rod = rod_frame(rod.center_m, rod.axis.normalized());
+  auto cc = CollisionChecker::create(*s.tree, arm.value(), s.home_joints,
+                                     {rod_body(s.T_world_rod, rod.radius_m, rod.length_m), table_body()});
+  if (!cc) return cc.error();
+  s.collisions = std::move(cc).value();
+  s.ik.emplace(std::move(arm).value(), options.ik);
+  return p;
+}
+
+Result<WrapMotion> WrapPlanner::plan(const SpiralParams& start,
+                                     const std::function<Eigen::Vector3d(const SpiralParams&)>& grasp_point) const {
+  const Impl& s = *impl_;
+  return plan_wrap_motion(*s.ik, *s.collisions, s.T_world_rod, s.rod.radius_m, start, s.home, grasp_point,
+                          s.options.feasibility, s.options.aux);
+}
+
+const ArmModel& WrapPlanner::arm() const { return impl_->ik->arm(); }
+const Pose& WrapPlanner::T_world_rod() const { return impl_->T_world_rod; }
+const RodModel& WrapPlanner::rod() const { return impl_->rod; }
+const std::map<std::string, double>& WrapPlanner::home_joints() const { return impl_->home_joints; }
+const Eigen::VectorXd& WrapPlanner::home() const { return impl_->home; }
+
+}  // namespace ropewrap::planning

@@ -1,0 +1,65 @@
+#pragma once
+// WrapPlanner: everything one rod's wraps need, loaded once — the left arm's model and IK, the
+// robot's collision model with the rod and the table, and the home configuration — so the CLI,
+// the scripted arm wrap and the session plan each wrap with one call.
+//
+// The right arm stays at its home configuration (a collision body). The rod is the one given
+// at creation (a scenario's, or perception's estimate); a new rod needs a new planner.
+
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "core/result.hpp"
+#include "planning/wrap_motion.hpp"
+
+namespace ropewrap::planning {
+
+struct RodModel {
+  Eigen::Vector3d center_m{0.45, 0.02, 0.40};
+  Eigen::Vector3d axis{0, 1, 0};
+  double radius_m{0.021};
+  double length_m{0.28};
+};
+
+struct WrapPlannerOptions {
+  std::string tip_link{"gripper_l_rope"};  //!< the arm's rope point
+  IkOptions ik{};
+  FeasibilityOptions feasibility{};
+  AuxOptions aux{};
+  WrapPlannerOptions() { ik.timeout_s = 0.02; }  // planning is not a control loop
+};
+
+class WrapPlanner {
+ public:
+  //! Errors: kFileNotFound / kParseError (URDF, home joints), kInvalidArgument (a rod with a
+  //! non-finite centre, a zero axis or non-positive sizes; a tip the URDF lacks).
+  static Result<WrapPlanner> create(const std::filesystem::path& urdf, const std::filesystem::path& home_yaml,
+                                    const RodModel& rod, const WrapPlannerOptions& options = {});
+  ~WrapPlanner();
+  WrapPlanner(WrapPlanner&&) noexcept;
+  WrapPlanner& operator=(WrapPlanner&&) noexcept;
+
+  //! One wrap from the home configuration: the L′/R search starting at `start` (its a and
+  //! axial origin kept), each candidate's grasp point from `grasp_point`. Errors as
+  //! plan_wrap_motion's.
+  Result<WrapMotion> plan(const SpiralParams& start,
+                          const std::function<Eigen::Vector3d(const SpiralParams&)>& grasp_point) const;
+
+  const ArmModel& arm() const;
+  const Pose& T_world_rod() const;
+  const RodModel& rod() const;
+  //! Every robot joint at home (the right arm's included).
+  const std::map<std::string, double>& home_joints() const;
+  //! The arm's joints at home, chain order.
+  const Eigen::VectorXd& home() const;
+
+ private:
+  WrapPlanner();
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace ropewrap::planning

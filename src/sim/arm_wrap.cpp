@@ -1,0 +1,76 @@
+#include "sim/arm_wrap.hpp"
+
+#include <chrono>
+#include <map>
+#include <sstream>
+
+#include "core/units.hpp"
+#include "planning/trajectory.hpp"
+#include "planning/wrap_path.hpp"
+
+namespace ropewrap::sim {
+
+Result<WrapOutcome> run_arm_wrap(SimWorld& world, const planning::WrapMotion& motion, const planning::ArmModel& arm,
+                                 const ArmWrapScript& s, const std::function<void(double)>& observer) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  WrapOutcome out;
+  const double t0 = world.time_s();
+  const double capture_limit = 0.5 * world.scenario().rope.properties.diameter_m + 0.006;  // slot half-opening + margin
+  const Pose tip_to_slot = planning::spiral_to_tip().inverse();
+  std::map<std::string, double> joints;
+  Status command_status;
+  auto command = [&](const planning::JointTrajectory& traj, double t_in_segment) {
+    const Eigen::VectorXd q = planning::position_at(traj, t_in_segment);
+    for (std::size_t j = 0; j < traj.joint_names.size(); ++j) joints[traj.joint_names[j]] = q[static_cast<int>(j)];
+    if (Status st = world.set_arm_joints(joints); !st && command_status) command_status = st;
+    world.set_gripper_pose(arm.fk(q) * tip_to_slot);
+  };
+  auto track = [&](double t) {
+    out.max_contacts = std::max<double>(out.max_contacts, world.contact_count());
+    if (observer) observer(t);
+  };
+  auto check_held = [&](const std::string& phase) -> Status {
+    const double dist = world.rope_distance_to_gripper();
+    if (dist <= capture_limit) return {};
+    std::ostringstream m;
+    m.precision(3);
+    m << "the rope is not in the gripper after the " << phase << ": nearest rope point " << m_to_mm(dist)
+      << " mm from the slot centre at t = " << world.time_s() << " s, expected <= " << m_to_mm(capture_limit) << " mm";
+    return make_error(ErrorCode::kRopeLost, m.str());
+  };
+  if (motion.segments.empty()) return make_error(ErrorCode::kInvalidArgument, "the wrap motion has no segments");
+
+  world.set_gripper_closed(false);
+  command(motion.segments.front().trajectory, 0.0);
+  if (!command_status) return command_status.error();
+  if (Status st = world.advance(s.settle_s, track); !st) return st.error();
+  bool closed = false;
+  for (const planning::MotionSegment& seg : motion.segments) {
+    const double t_seg = world.time_s();
+    Status st = world.advance(seg.trajectory.duration_s(), [&](double t) {
+      command(seg.trajectory, t - t_seg);
+      track(t);
+    });
+    if (!command_status) return command_status.error();
+    if (!st) return st.error();
+    command(seg.trajectory, seg.trajectory.duration_s());
+    if (closed && (seg.name == "spiral" || seg.name == "release")) {
+      if (Status held = check_held(seg.name); !held) return held.error();
+    }
+    if (seg.name == "spiral") out.at_spiral_end = world.metrics();
+    if (seg.after == planning::GripperCommand::kNone) continue;
+    closed = seg.after == planning::GripperCommand::kClose;
+    world.set_gripper_closed(closed);
+    if (Status w = world.advance(s.grip_settle_s, track); !w) return w.error();
+    if (closed) {
+      if (Status held = check_held(seg.name); !held) return held.error();
+    }
+  }
+  if (Status st = world.advance(s.final_settle_s, track); !st) return st.error();
+  out.metrics = world.metrics();
+  out.sim_time_s = world.time_s() - t0;
+  out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return out;
+}
+
+}  // namespace ropewrap::sim

@@ -1,0 +1,126 @@
+// The scripted wrap executed by the kinematic YuMi's left arm (issue: `sim-wrap --arm`, wrap
+// metrics within 0.3 rope diameters of the floating gripper's for the same R, L′ and a).
+
+#include "sim/arm_wrap.hpp"
+
+#include <gtest/gtest.h>
+
+#include "core/data_paths.hpp"
+#include "core/scenario.hpp"
+#include "planning/wrap_planner.hpp"
+
+namespace ropewrap::sim {
+namespace {
+
+struct ArmCase {
+  const char* scenario;
+  double radius_mm;   // the first feasible R of the search on this rod
+  double advance_mm;
+};
+
+void PrintTo(const ArmCase& c, std::ostream* os) { *os << c.scenario << " a " << c.advance_mm << " mm"; }
+
+Scenario paper(const std::string& name) {
+  auto sc = load_scenario(data_path("scenarios/paper/" + name + ".yaml"));
+  EXPECT_TRUE(sc.ok()) << sc.error().brief();
+  return sc.value();
+}
+
+planning::WrapPlanner planner_for(const Scenario& sc) {
+  auto p = planning::WrapPlanner::create(
+      data_path("robots/yumi/yumi.urdf"), data_path("robots/yumi/home.yaml"),
+      {sc.rod.center_m, sc.rod.axis(), sc.rod.radius_m, sc.rod.length_m});
+  EXPECT_TRUE(p.ok()) << p.error().brief();
+  return std::move(p).value();
+}
+
+class ArmWrap : public ::testing::TestWithParam<ArmCase> {};
+
+TEST_P(ArmWrap, MetricsMatchTheFloatingGripperWithinAThirdOfADiameter) {
+  const ArmCase c = GetParam();
+  Scenario sc = paper(c.scenario);
+  sc.camera.noise = false;
+  SimOptions physics;
+  physics.render = false;
+  planning::SpiralParams spiral;
+  spiral.radius_m = 1e-3 * c.radius_mm;
+  spiral.lprime_m = 0.06;
+  spiral.advance_m = 1e-3 * c.advance_mm;
+
+  auto floating = SimWorld::create(sc, physics, {true, spiral.radius_m, spiral.lprime_m});
+  ASSERT_TRUE(floating.ok()) << floating.error().brief();
+  auto reference = run_scripted_wrap(*floating.value(), spiral);
+  ASSERT_TRUE(reference.ok()) << reference.error().brief();
+
+  auto world = SimWorld::create(sc, physics, {false, spiral.radius_m, spiral.lprime_m});
+  ASSERT_TRUE(world.ok()) << world.error().brief();
+  const planning::WrapPlanner planner = planner_for(sc);
+  planning::SpiralParams start = spiral;
+  start.axial_origin_m = world.value()->axial_departure_m();
+  const double d = sc.rope.properties.diameter_m;
+  auto motion = planner.plan(start, [&](const planning::SpiralParams& s) {
+    return planning::geometric_grasp_point(planner.T_world_rod(), sc.rod.radius_m, d, s);
+  });
+  ASSERT_TRUE(motion.ok()) << motion.error().brief();
+  ASSERT_NEAR(motion->spiral.spiral.radius_m, spiral.radius_m, 1e-12) << "the search moved R";
+  ASSERT_NEAR(motion->spiral.spiral.lprime_m, spiral.lprime_m, 1e-12) << "the search moved L'";
+  auto arm = run_arm_wrap(*world.value(), motion.value(), planner.arm());
+  ASSERT_TRUE(arm.ok()) << arm.error().brief();
+
+  const WrapMetrics& a = arm->metrics;
+  const WrapMetrics& f = reference->metrics;
+  ASSERT_TRUE(a.gap_m && f.gap_m && a.sag_m && f.sag_m);
+  EXPECT_NEAR(*a.gap_m, *f.gap_m, 0.3 * d);
+  EXPECT_NEAR(*a.sag_m, *f.sag_m, 0.3 * d);
+  EXPECT_EQ(a.crossed, f.crossed);
+  EXPECT_NEAR(a.winding_rad, f.winding_rad, 0.2);
+  // the arm really moved the rope around the rod: one more turn than the drape's half turn
+  EXPECT_GT(a.winding_rad, 2 * 3.14159 + 2.5);
+}
+
+INSTANTIATE_TEST_SUITE_P(PaperRods, ArmWrap,
+                         ::testing::Values(ArmCase{"rod1_rope1", 26.5, 20}, ArmCase{"rod1_rope2", 26.5, 10},
+                                           ArmCase{"rod2_rope3", 25.5, 10}));
+
+TEST(ArmWrap, AMotionWithoutSegmentsMovesNothing) {
+  Scenario sc = paper("rod1_rope1");
+  SimOptions physics;
+  physics.render = false;
+  auto world = SimWorld::create(sc, physics, {false, 0.0265, 0.06});
+  ASSERT_TRUE(world.ok());
+  const planning::WrapPlanner planner = planner_for(sc);
+  const double t0 = world.value()->time_s();
+  auto r = run_arm_wrap(*world.value(), planning::WrapMotion{}, planner.arm());
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, ErrorCode::kInvalidArgument);
+  EXPECT_EQ(world.value()->time_s(), t0);
+}
+
+TEST(ArmWrap, AJointTheRobotLacksIsRejectedBeforeAnyStep) {
+  Scenario sc = paper("rod1_rope1");
+  SimOptions physics;
+  physics.render = false;
+  auto world = SimWorld::create(sc, physics, {false, 0.0265, 0.06});
+  ASSERT_TRUE(world.ok());
+  const planning::WrapPlanner planner = planner_for(sc);
+  planning::WrapMotion motion;
+  planning::MotionSegment seg;
+  seg.name = "approach";
+  seg.trajectory.joint_names = planner.arm().joint_names();
+  seg.trajectory.joint_names[2] = "no_such_joint";
+  planning::TrajectoryPoint p;
+  p.q = planner.home();
+  p.qd = Eigen::VectorXd::Zero(p.q.size());
+  p.qdd = p.qd;
+  seg.trajectory.points = {p};
+  motion.segments.push_back(seg);
+  const double t0 = world.value()->time_s();
+  auto r = run_arm_wrap(*world.value(), motion, planner.arm());
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, ErrorCode::kInvalidArgument);
+  EXPECT_NE(r.error().message.find("no_such_joint"), std::string::npos) << r.error().brief();
+  EXPECT_EQ(world.value()->time_s(), t0);
+}
+
+}  // namespace
+}  // namespace ropewrap::sim
