@@ -141,6 +141,8 @@ Result<WrapMotion> plan_aux_motions(const IkSolver& ik, const CollisionChecker& 
   auto push = solve_poses(ik, "align", align_path, away->back(), fixed_at(w_last), wi, wp.max_joint_step_rad);
   if (!push) return push.error();
   if (Status s = add("align", push.value(), GripperCommand::kNone); !s) return s.error();
+  // back to the start configuration, out of the camera's view of the hanging section
+  if (Status s = add("home", {push->back(), q_start}, GripperCommand::kNone); !s) return s.error();
   return out;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // One wrap's whole left-arm motion (paper §IV-B/C): approach, pick, connection, the spiral,
-// the release slide, withdrawal and the alignment push, each a timed joint trajectory that is
+// the release slide, withdrawal, the alignment push and the return home (so the camera sees
+// the hanging section for the next grasp point), each a timed joint trajectory that is
 // IK-solved waypoint by waypoint (seeded from the previous one), within the limits and
 // collision-free, with the gripper command that follows it.
 //
@@ -24,7 +25,7 @@ namespace ropewrap::planning {
 enum class GripperCommand { kNone, kClose, kOpen };
 
 struct MotionSegment {
-  std::string name;                          //!< approach, pick, connect, spiral, release, withdraw, align
+  std::string name;                          //!< approach, pick, connect, spiral, release, withdraw, align, home
   JointTrajectory trajectory;
   GripperCommand after{GripperCommand::kNone};
 };

@@ -150,7 +150,7 @@ TEST_F(Cli, PlanWritesTheLeftArmTrajectoryAndAPlotForAFeasibleRod) {
   const std::vector<std::string> order{"yumi_joint_1_l", "yumi_joint_2_l", "yumi_joint_7_l", "yumi_joint_3_l",
                                        "yumi_joint_4_l", "yumi_joint_5_l", "yumi_joint_6_l"};
   EXPECT_EQ(j["joint_names"].get<std::vector<std::string>>(), order);
-  ASSERT_EQ(j["segments"].size(), 7u);
+  ASSERT_EQ(j["segments"].size(), 8u);
   EXPECT_EQ(j["segments"][3]["name"], "spiral");
   EXPECT_EQ(j["segments"][1]["gripper_after"], "close");
   EXPECT_EQ(j["segments"][4]["gripper_after"], "open");

@@ -36,7 +36,7 @@ TEST(WrapMotion, SegmentsJoinUpAreCollisionFreeAndCommandTheGripper) {
   EXPECT_LT(m->spiral.spiral.radius_m, 0.0315);
   std::vector<std::string> segments;
   for (const auto& s : m->segments) segments.push_back(s.name);
-  EXPECT_EQ(segments, (std::vector<std::string>{"approach", "pick", "connect", "spiral", "release", "withdraw", "align"}));
+  EXPECT_EQ(segments, (std::vector<std::string>{"approach", "pick", "connect", "spiral", "release", "withdraw", "align", "home"}));
   EXPECT_EQ(m->segments[1].after, GripperCommand::kClose);
   EXPECT_EQ(m->segments[4].after, GripperCommand::kOpen);
   EXPECT_LT((m->segments.front().trajectory.points.front().q - home).norm(), 1e-9);
