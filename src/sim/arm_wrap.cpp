@@ -10,21 +10,37 @@
 
 namespace ropewrap::sim {
 
+Status play_trajectory(SimWorld& world, const planning::ArmModel& arm, const planning::JointTrajectory& traj,
+                       const std::function<void(double)>& observer) {
+  if (traj.points.empty()) return make_error(ErrorCode::kInvalidArgument, "an empty trajectory");
+  const bool moves_slot = traj.joint_names == arm.joint_names();
+  const Pose tip_to_slot = planning::spiral_to_tip().inverse();
+  std::map<std::string, double> joints;
+  Status command_status;
+  auto command = [&](double t_in) {
+    const Eigen::VectorXd q = planning::position_at(traj, t_in);
+    for (std::size_t j = 0; j < traj.joint_names.size(); ++j) joints[traj.joint_names[j]] = q[static_cast<int>(j)];
+    if (Status st = world.set_arm_joints(joints); !st && command_status) command_status = st;
+    if (moves_slot) world.set_gripper_pose(arm.fk(q) * tip_to_slot);
+  };
+  command(0.0);
+  if (!command_status) return command_status;
+  const double t0 = world.time_s();
+  Status st = world.advance(traj.duration_s(), [&](double t) {
+    command(t - t0);
+    if (observer) observer(t);
+  });
+  if (!st) return st;
+  command(traj.duration_s());
+  return command_status;
+}
+
 Result<WrapOutcome> run_arm_wrap(SimWorld& world, const planning::WrapMotion& motion, const planning::ArmModel& arm,
                                  const ArmWrapScript& s, const std::function<void(double)>& observer) {
   const auto wall0 = std::chrono::steady_clock::now();
   WrapOutcome out;
   const double t0 = world.time_s();
   const double capture_limit = 0.5 * world.scenario().rope.properties.diameter_m + 0.006;  // slot half-opening + margin
-  const Pose tip_to_slot = planning::spiral_to_tip().inverse();
-  std::map<std::string, double> joints;
-  Status command_status;
-  auto command = [&](const planning::JointTrajectory& traj, double t_in_segment) {
-    const Eigen::VectorXd q = planning::position_at(traj, t_in_segment);
-    for (std::size_t j = 0; j < traj.joint_names.size(); ++j) joints[traj.joint_names[j]] = q[static_cast<int>(j)];
-    if (Status st = world.set_arm_joints(joints); !st && command_status) command_status = st;
-    world.set_gripper_pose(arm.fk(q) * tip_to_slot);
-  };
   auto track = [&](double t) {
     out.max_contacts = std::max<double>(out.max_contacts, world.contact_count());
     if (observer) observer(t);
@@ -41,19 +57,19 @@ Result<WrapOutcome> run_arm_wrap(SimWorld& world, const planning::WrapMotion& mo
   if (motion.segments.empty()) return make_error(ErrorCode::kInvalidArgument, "the wrap motion has no segments");
 
   world.set_gripper_closed(false);
-  command(motion.segments.front().trajectory, 0.0);
-  if (!command_status) return command_status.error();
-  if (Status st = world.advance(s.settle_s, track); !st) return st.error();
+  bool first = true;
   bool closed = false;
   for (const planning::MotionSegment& seg : motion.segments) {
-    const double t_seg = world.time_s();
-    Status st = world.advance(seg.trajectory.duration_s(), [&](double t) {
-      command(seg.trajectory, t - t_seg);
-      track(t);
-    });
-    if (!command_status) return command_status.error();
-    if (!st) return st.error();
-    command(seg.trajectory, seg.trajectory.duration_s());
+    if (first) {
+      // the arm at the first point, then a settle
+      planning::JointTrajectory start = seg.trajectory;
+      if (start.points.empty()) return make_error(ErrorCode::kInvalidArgument, "segment '" + seg.name + "' is empty");
+      start.points.resize(1);
+      if (Status st = play_trajectory(world, arm, start); !st) return st.error();
+      if (Status st = world.advance(s.settle_s, track); !st) return st.error();
+      first = false;
+    }
+    if (Status st = play_trajectory(world, arm, seg.trajectory, track); !st) return st.error();
     if (closed && (seg.name == "spiral" || seg.name == "release")) {
       if (Status held = check_held(seg.name); !held) return held.error();
     }

@@ -23,6 +23,13 @@ struct ArmWrapScript {
   double final_settle_s{2.0};  //!< after the last segment [s]
 };
 
+//! Plays one trajectory on the robot: at every physics step the commanded joints (Hermite
+//! between the trajectory's points) pose the links, and the left slot follows the arm's tip
+//! when `arm` is the left arm (tip = the rope frame). Errors: kInvalidArgument (a joint the
+//! robot lacks, an empty trajectory; nothing moves then), SimWorld::advance's errors.
+Status play_trajectory(SimWorld& world, const planning::ArmModel& arm, const planning::JointTrajectory& trajectory,
+                       const std::function<void(double)>& observer = nullptr);
+
 //! Plays `motion` (joint names and tip as `arm`'s). Errors: kRopeLost (the rope is not in the
 //! slot after the pick, the spiral or the release slide: the phase, time and distance seen),
 //! kInvalidArgument (a motion whose joints the robot lacks), and SimWorld::advance's errors.

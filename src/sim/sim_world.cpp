@@ -72,6 +72,7 @@ struct SimWorld::Impl {
   std::optional<planning::RobotTree> robot;
   std::map<std::string, double> joints;
   std::map<std::string, int> link_mocap;  // robot link -> mocap index
+  bool gripper_closed{true};
 
   ~Impl() {
     rope.reset();
@@ -200,6 +201,7 @@ Result<std::unique_ptr<SimWorld>> SimWorld::create(const Scenario& scenario, con
   }
   if (!grasp.grasped) {
     for (int g : impl->pad_geoms) impl->m->geom_contype[g] = 0;
+    impl->gripper_closed = false;
   }
   // the fixed section's reference point: the node nearest the back tangent point A
   {
@@ -324,7 +326,73 @@ Pose SimWorld::robot_link_pose(const std::string& link) const {
 }
 
 void SimWorld::set_gripper_closed(bool closed) {
+  impl_->gripper_closed = closed;
   for (int g : impl_->pad_geoms) impl_->m->geom_contype[g] = closed ? 4 : 0;
+}
+
+bool SimWorld::gripper_closed() const { return impl_->gripper_closed; }
+
+// The state's layout: a header of counts (so bytes of another scene are refused), then the
+// blocks below in this order, all doubles.
+std::string SimWorld::save_state() const {
+  const Impl& s = *impl_;
+  const std::vector<double> rests = s.rope->junction_rests();
+  std::vector<double> v;
+  auto put = [&](const mjtNum* p, std::size_t n) { v.insert(v.end(), p, p + n); };
+  v.insert(v.end(), {static_cast<double>(s.m->nq), static_cast<double>(s.m->nv), static_cast<double>(s.m->na),
+                     static_cast<double>(s.m->nmocap), static_cast<double>(rests.size()),
+                     static_cast<double>(s.joints.size())});
+  v.push_back(s.d->time);
+  put(s.d->qpos, s.m->nq);
+  put(s.d->qvel, s.m->nv);
+  put(s.d->act, s.m->na);
+  put(s.d->qacc_warmstart, s.m->nv);
+  put(s.d->mocap_pos, 3 * s.m->nmocap);
+  put(s.d->mocap_quat, 4 * s.m->nmocap);
+  put(s.m->qpos_spring, s.m->nq);
+  v.insert(v.end(), rests.begin(), rests.end());
+  for (const auto& [name, value] : s.joints) v.push_back(value);
+  v.push_back(s.gripper_closed ? 1.0 : 0.0);
+  return std::string(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(double));
+}
+
+Status SimWorld::restore_state(const std::string& bytes) {
+  Impl& s = *impl_;
+  const std::size_t n_rests = s.rope->junction_rests().size();
+  const std::size_t header = 6;
+  const std::size_t expected = header + 1 + 2 * s.m->nq + 2 * s.m->nv + s.m->na + 7 * s.m->nmocap + n_rests +
+                               s.joints.size() + 1;
+  if (bytes.size() != expected * sizeof(double)) {
+    return make_error(ErrorCode::kParseError, "simulator state: " + std::to_string(bytes.size()) + " bytes, expected " +
+                                                  std::to_string(expected * sizeof(double)) + " for this scene");
+  }
+  std::vector<double> v(expected);
+  std::memcpy(v.data(), bytes.data(), bytes.size());
+  const double want[header] = {static_cast<double>(s.m->nq), static_cast<double>(s.m->nv),
+                               static_cast<double>(s.m->na), static_cast<double>(s.m->nmocap),
+                               static_cast<double>(n_rests), static_cast<double>(s.joints.size())};
+  for (std::size_t i = 0; i < header; ++i) {
+    if (v[i] != want[i]) return make_error(ErrorCode::kParseError, "simulator state: saved from another scene");
+  }
+  std::size_t k = header;
+  s.d->time = v[k++];
+  auto get = [&](mjtNum* p, std::size_t n) {
+    std::copy(v.begin() + k, v.begin() + k + n, p);
+    k += n;
+  };
+  get(s.d->qpos, s.m->nq);
+  get(s.d->qvel, s.m->nv);
+  get(s.d->act, s.m->na);
+  get(s.d->qacc_warmstart, s.m->nv);
+  get(s.d->mocap_pos, 3 * s.m->nmocap);
+  get(s.d->mocap_quat, 4 * s.m->nmocap);
+  get(s.m->qpos_spring, s.m->nq);
+  s.rope->set_junction_rests(std::vector<double>(v.begin() + k, v.begin() + k + n_rests));
+  k += n_rests;
+  for (auto& [name, value] : s.joints) value = v[k++];
+  set_gripper_closed(v[k++] != 0);
+  mj_forward(s.m, s.d);
+  return {};
 }
 
 double SimWorld::rope_distance_to_gripper() const {

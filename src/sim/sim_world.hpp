@@ -83,6 +83,16 @@ class SimWorld {
   //! truth.json (DESIGN §3.3): rod, rope, marker and the current wrap metrics.
   std::string truth_json() const;
 
+  //! The whole dynamic state — physics (positions, velocities, the solver's warm start, time),
+  //! the rope's plastic set, mocap poses, the gripper and the arm joints — as bytes, and back,
+  //! so a session resumes bit-identically. Error of restore: kParseError (bytes of another
+  //! scene, or truncated); nothing changes then.
+  std::string save_state() const;
+  Status restore_state(const std::string& bytes);
+
+  //! Whether the left gripper's slot is closed.
+  bool gripper_closed() const;
+
   //! Contacts in the last step (for speed reports).
   int contact_count() const;
 

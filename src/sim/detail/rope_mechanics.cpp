@@ -146,4 +146,18 @@ std::vector<Eigen::Vector3d> RopeMechanics::nodes(const mjData* d) const {
   return out;
 }
 
+std::vector<double> RopeMechanics::junction_rests() const {
+  std::vector<double> out;
+  for (const Junction& j : junctions_) {
+    out.insert(out.end(), {j.rest.w(), j.rest.x(), j.rest.y(), j.rest.z()});
+  }
+  return out;
+}
+
+void RopeMechanics::set_junction_rests(const std::vector<double>& q) {
+  for (std::size_t i = 0; i < junctions_.size(); ++i) {
+    junctions_[i].rest = Eigen::Quaterniond(q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]);
+  }
+}
+
 }  // namespace ropewrap::sim::detail

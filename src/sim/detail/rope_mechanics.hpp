@@ -43,6 +43,11 @@ class RopeMechanics {
   //! Adds junction spring-dampers and air drag to d->qfrc_passive (the mjcb_passive body).
   void apply_passive(const mjModel* model, mjData* data) const;
 
+  //! The junctions' plastic rest rotations (w, x, y, z each), and back (the hinges' rest
+  //! angles live in the model's qpos_spring). Precondition of the setter: the size it returned.
+  std::vector<double> junction_rests() const;
+  void set_junction_rests(const std::vector<double>& wxyz);
+
   //! World positions of the N+1 segment end points.
   std::vector<Eigen::Vector3d> nodes(const mjData* data) const;
 

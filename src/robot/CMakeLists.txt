@@ -1,0 +1,3 @@
+ropewrap_stage(robot
+  SOURCES recorded_camera.cpp
+  PUBLIC_LINKS ropewrap::core ropewrap::planning)

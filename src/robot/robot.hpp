@@ -1,0 +1,32 @@
+#pragma once
+// Robot: what every arm backend implements (the simulator's kinematic YuMi, ROS 1 joint
+// trajectory controllers). A trajectory's joint names say which arm moves; the planner has
+// already checked it against the limits and for collisions.
+
+#include <string>
+
+#include "core/result.hpp"
+#include "planning/trajectory.hpp"
+
+namespace ropewrap::robot {
+
+enum class Arm { kLeft, kRight };
+
+class Robot {
+ public:
+  virtual ~Robot() = default;
+  //! Runs the trajectory to its end. Errors: kInvalidArgument (a joint the robot lacks, an
+  //! empty trajectory), the backend's execution errors.
+  virtual Status execute(const planning::JointTrajectory& trajectory) = 0;
+  //! Closes or opens a gripper and waits until it has.
+  virtual Status set_gripper(Arm arm, bool closed) = 0;
+  //! Whether a closed gripper has something between its fingers (YuMi: the fingers stopped
+  //! before fully closed). A gripper that lost the rope says false.
+  virtual Result<bool> holding(Arm arm) = 0;
+  //! The operator's hand: take the rope off the rod back to its initial drape (the paper's
+  //! authors did it by hand when the active section ran short). Backends without one return
+  //! kInvalidArgument saying so.
+  virtual Status reset_rope() = 0;
+};
+
+}  // namespace ropewrap::robot

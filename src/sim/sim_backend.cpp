@@ -1,0 +1,92 @@
+#include "sim/sim_backend.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "core/atomic_file.hpp"
+#include "core/data_paths.hpp"
+#include "sim/arm_wrap.hpp"
+
+namespace ropewrap::sim {
+
+SimBackend::SimBackend(Scenario scenario, SimOptions options, planning::ArmModel left)
+    : scenario_(std::move(scenario)), options_(options), left_(std::move(left)) {}
+
+Result<std::unique_ptr<SimBackend>> SimBackend::create(const Scenario& scenario, const SimOptions& options) {
+  auto left = planning::ArmModel::load(data_path("robots/yumi/yumi.urdf"), {"world", "gripper_l_rope"});
+  if (!left) return left.error();
+  std::unique_ptr<SimBackend> b(new SimBackend(scenario, options, std::move(left).value()));
+  if (Status st = b->reset_rope(); !st) return st.error();
+  return b;
+}
+
+Status SimBackend::reset_rope() {
+  InitialGrasp parked;
+  parked.grasped = false;
+  world_.reset();
+  auto w = SimWorld::create(scenario_, options_, parked);
+  if (!w) return w.error();
+  world_ = std::move(w).value();
+  return world_->advance(0.5);  // the drape comes to rest
+}
+
+Result<RgbdFrame> SimBackend::capture() {
+  // one noise seed per frame, from the scenario's seed and the frame's number
+  auto f = world_->capture(scenario_.seed * 1000 + static_cast<std::uint64_t>(captures_));
+  if (f) ++captures_;
+  return f;
+}
+
+Status SimBackend::execute(const planning::JointTrajectory& trajectory) {
+  return play_trajectory(*world_, left_, trajectory);
+}
+
+Status SimBackend::set_gripper(robot::Arm arm, bool closed) {
+  if (arm == robot::Arm::kRight) {
+    // the fixed section is clamped by the simulated right gripper for the whole session
+    return closed ? Status{} : make_error(ErrorCode::kInvalidArgument, "the simulated right gripper does not open");
+  }
+  world_->set_gripper_closed(closed);
+  return world_->advance(grip_settle_s_);
+}
+
+Result<bool> SimBackend::holding(robot::Arm arm) {
+  if (arm == robot::Arm::kRight) return true;
+  const double limit = 0.5 * scenario_.rope.properties.diameter_m + 0.006;  // slot half-opening + margin
+  return world_->gripper_closed() && world_->rope_distance_to_gripper() <= limit;
+}
+
+control::TruthSample SimBackend::truth() const {
+  const WrapMetrics m = world_->metrics();
+  control::TruthSample t;
+  t.gap_m = m.gap_m;
+  t.gap_at_front_m = m.gap_at_front_m;
+  t.sag_m = m.sag_m;
+  t.pitch_m = m.pitch_m;
+  t.winding_rad = m.winding_rad;
+  t.crossed = m.crossed;
+  return t;
+}
+
+Status SimBackend::save_state(const std::filesystem::path& path) const {
+  std::ostringstream s;
+  s << "ropewrap-sim-state 1 " << captures_ << "\n" << world_->save_state();
+  return write_file_atomically(path, s.str());
+}
+
+Status SimBackend::restore_state(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return make_error(ErrorCode::kFileNotFound, "simulator state " + path.string() + " cannot be opened");
+  std::string magic;
+  int version = 0, captures = 0;
+  in >> magic >> version >> captures;
+  if (magic != "ropewrap-sim-state" || version != 1 || in.get() != '\n') {
+    return make_error(ErrorCode::kParseError, "simulator state " + path.string() + ": not a ropewrap state file");
+  }
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (Status st = world_->restore_state(bytes); !st) return st;
+  captures_ = captures;
+  return {};
+}
+
+}  // namespace ropewrap::sim

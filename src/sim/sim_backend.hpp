@@ -1,0 +1,52 @@
+#pragma once
+// The simulator as a robot and a camera (DESIGN §1: src/sim implements robot::Camera and
+// robot::Robot): the kinematic YuMi plays the session's trajectories, the left gripper's slot
+// closes on and releases the real simulated rope, the D415 renders when asked. `reset_rope`
+// re-creates the scene with the rope in its initial drape (the operator's unwrap).
+//
+// `truth()` is for evaluation only. `save_state` / `restore_state` carry the whole simulation
+// (and the camera's frame count, which seeds its noise) so a session resumes bit-identically.
+
+#include <filesystem>
+#include <memory>
+
+#include "control/session_record.hpp"
+#include "planning/arm_model.hpp"
+#include "robot/camera.hpp"
+#include "robot/robot.hpp"
+#include "sim/sim_world.hpp"
+
+namespace ropewrap::sim {
+
+class SimBackend final : public robot::Camera, public robot::Robot {
+ public:
+  //! The scene with the rope draped and the left gripper parked. Errors: SimWorld::create's,
+  //! ArmModel::load's.
+  static Result<std::unique_ptr<SimBackend>> create(const Scenario& scenario, const SimOptions& options = {});
+
+  Result<RgbdFrame> capture() override;
+  Status execute(const planning::JointTrajectory& trajectory) override;
+  Status set_gripper(robot::Arm arm, bool closed) override;
+  Result<bool> holding(robot::Arm arm) override;
+  Status reset_rope() override;
+
+  //! The simulator's truth now (evaluation only).
+  control::TruthSample truth() const;
+  SimWorld& world() { return *world_; }
+  int captures() const { return captures_; }
+
+  //! Writes the state atomically to `path`; reads it back (kFileNotFound, kParseError).
+  Status save_state(const std::filesystem::path& path) const;
+  Status restore_state(const std::filesystem::path& path);
+
+ private:
+  SimBackend(Scenario scenario, SimOptions options, planning::ArmModel left);
+  Scenario scenario_;
+  SimOptions options_;
+  planning::ArmModel left_;
+  std::unique_ptr<SimWorld> world_;
+  int captures_{0};
+  double grip_settle_s_{0.3};
+};
+
+}  // namespace ropewrap::sim
