@@ -3,8 +3,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include <filesystem>
+
 #include "perceive.hpp"
 #include "plan.hpp"
+#include "session_commands.hpp"
 #include "sim_commands.hpp"
 
 int main(int argc, char** argv) {
@@ -14,6 +17,10 @@ int main(int argc, char** argv) {
   ropewrap::app::add_sim_commands(app, exit_code);
   ropewrap::app::add_perceive_command(app, exit_code);
   ropewrap::app::add_plan_command(app, exit_code);
+  // the experiment runs sessions as child processes of this very binary
+  std::error_code ec;
+  const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  ropewrap::app::add_session_commands(app, exit_code, ec ? std::string(argv[0]) : self.string());
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,3 +1,4 @@
 ropewrap_stage(report
-  SOURCES image_page.cpp
-  PUBLIC_LINKS ropewrap::core)
+  SOURCES html.cpp image_page.cpp session_report.cpp
+  PUBLIC_LINKS ropewrap::core ropewrap::control
+  PRIVATE_LINKS nlohmann_json::nlohmann_json)

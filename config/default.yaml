@@ -1,0 +1,15 @@
+# ropewrap controller defaults (paper §IV-D and §V). A scenario's `controller:` map overrides
+# any of these keys. Units are in the key names.
+K_PR_m_per_mm: 0.001        # R_{n+1} = R_n - K_PR * (h - t_R), h and t_R in mm
+K_Pa_m: 0.04                # a_{n+1} = a_n - K_Pa * q_a
+t_R_rope_diameters: 1.5     # t_R = 1.5 d: radial stop when h <= t_R
+t_a: 0.05                   # advance stop when |q_a,n - q_a,n-1| < t_a (or q_a = 0)
+q_a_zero: 0.001             # q_a below this counts as 0
+a0_mm: 20                   # first advance
+R0_rod_radii: 1.5           # first R = 1.5 r_rod (also R's upper bound)
+R_min_rod_radii: 1.0        # R's lower bound (the authors' code had none)
+a_min_mm: -30               # a's bounds (the authors' code had none)
+a_max_mm: 40
+Lprime_min_mm: 20           # L' search range
+Lprime_max_mm: 60
+max_wraps: 8                # wrap limit of a session

@@ -1,0 +1,37 @@
+#pragma once
+// The feedback controller's parameters (paper §IV-D: K_PR, K_Pa, t_R, t_a; §V: a₀, R₀, L′),
+// with the bounds on R and a that the authors' code lacked. Read from config/default.yaml,
+// then a scenario's `controller:` overrides. SI inside; the file's keys carry their units.
+
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include "core/result.hpp"
+
+namespace ropewrap::control {
+
+struct ControllerConfig {
+  double K_PR_m_per_mm{0.001};  //!< R step per mm of (h − t_R) [m/mm]
+  double K_Pa_m{0.04};          //!< a step per unit q_a [m]
+  double t_R_rope_diameters{1.5};
+  double t_a{0.05};
+  double q_a_zero{0.001};
+  double a0_m{0.02};
+  double R0_rod_radii{1.5};
+  double R_min_rod_radii{1.0};
+  double a_min_m{-0.03};
+  double a_max_m{0.04};
+  double lprime_min_m{0.02};
+  double lprime_max_m{0.06};
+  int max_wraps{8};
+};
+
+//! Reads `path` (every key required), then applies `overrides` (key → YAML scalar text).
+//! Errors: kFileNotFound, kParseError, kUnknownKey / kMissingKey naming the key,
+//! kInvalidArgument (a value of the wrong type or out of range: gains > 0, 0 < t_a < 1,
+//! R_min <= R0, a_min < a0 < a_max, 0 < L'min <= L'max, 1 <= max_wraps <= 50).
+Result<ControllerConfig> load_controller_config(const std::filesystem::path& path,
+                                                const std::map<std::string, std::string>& overrides = {});
+
+}  // namespace ropewrap::control

@@ -1,0 +1,58 @@
+#include "control/feedback.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace ropewrap::control {
+
+FeedbackState initial_feedback_state(const ControllerConfig& c, double rod_radius_m) {
+  FeedbackState s;
+  s.radius_m = c.R0_rod_radii * rod_radius_m;
+  s.advance_m = c.a0_m;
+  return s;
+}
+
+FeedbackStep feedback_step(const ControllerConfig& c, double rod_radius_m, double rope_diameter_m,
+                           const FeedbackState& s, const WrapFeedback& w) {
+  FeedbackStep out;
+  out.next = s;
+  std::ostringstream note;
+  note.precision(3);
+  const double t_R = c.t_R_rope_diameters * rope_diameter_m;
+  const double R_min = c.R_min_rod_radii * rod_radius_m, R_max = c.R0_rod_radii * rod_radius_m;
+  out.radial_stop = w.height_m <= t_R;
+  if (out.radial_stop) {
+    note << "h " << 1e3 * w.height_m << " mm <= t_R " << 1e3 * t_R << " mm: R stays " << 1e3 * s.radius_m << " mm";
+  } else {
+    const double q_r_mm = 1e3 * (w.height_m - t_R);
+    out.next.radius_m = std::clamp(s.radius_m - c.K_PR_m_per_mm * q_r_mm, R_min, R_max);
+    note << "h " << 1e3 * w.height_m << " mm > t_R " << 1e3 * t_R << " mm: R " << 1e3 * s.radius_m << " -> "
+         << 1e3 * out.next.radius_m << " mm";
+  }
+  if (w.crossed) {
+    // the turns cross: the advance was too small; q_a is not defined on crossed turns
+    out.next.advance_m = std::clamp(s.advance_m + rope_diameter_m, c.a_min_m, c.a_max_m);
+    out.next.advance_stopped = false;
+    out.next.q_a_prev.reset();
+    note << "; turns cross: a " << 1e3 * s.advance_m << " -> " << 1e3 * out.next.advance_m << " mm (+ d)";
+  } else if (!s.advance_stopped) {
+    const bool zero = w.q_a <= c.q_a_zero;
+    const bool steady = s.q_a_prev && std::abs(w.q_a - *s.q_a_prev) < c.t_a;
+    if (zero || steady) {
+      out.next.advance_stopped = true;
+      note << "; q_a " << w.q_a << (zero ? " = 0" : " steady") << ": a learnt at " << 1e3 * s.advance_m << " mm";
+    } else {
+      out.next.advance_m = std::clamp(s.advance_m - c.K_Pa_m * w.q_a, c.a_min_m, c.a_max_m);
+      note << "; q_a " << w.q_a << ": a " << 1e3 * s.advance_m << " -> " << 1e3 * out.next.advance_m << " mm";
+    }
+    out.next.q_a_prev = w.q_a;
+  } else {
+    note << "; a stays " << 1e3 * s.advance_m << " mm (learnt), q_a " << w.q_a;
+  }
+  out.converged = out.radial_stop && out.next.advance_stopped && !w.crossed;
+  out.note = note.str();
+  return out;
+}
+
+}  // namespace ropewrap::control

@@ -1,0 +1,45 @@
+#pragma once
+// The paper's feedback controller (§IV-D), one wrap at a time:
+//   R_{n+1} = R_n − K_PR·(h − t_R), radial stop when h ≤ t_R (t_R = 1.5 d);
+//   a_{n+1} = a_n − K_Pa·q_a, advance stop when q_a = 0 or |q_a,n − q_a,n−1| < t_a, after which
+//   a is no longer updated.
+// Added to what the authors' code did: R and a are clamped to their configured bounds, and a
+// wrap whose turns cross (q_a means nothing there) backs a off by one rope diameter.
+
+#include <optional>
+#include <string>
+
+#include "control/controller_config.hpp"
+
+namespace ropewrap::control {
+
+//! What perception measured after a wrap.
+struct WrapFeedback {
+  double height_m{0};  //!< h: the last wrap's valley below the rod's lower edge
+  double q_a{0};       //!< S_g / (S_g + S_r)
+  bool crossed{false};
+};
+
+//! The controller's memory between wraps.
+struct FeedbackState {
+  double radius_m{0};            //!< R for the next wrap
+  double advance_m{0};           //!< a for the next wrap
+  std::optional<double> q_a_prev;
+  bool advance_stopped{false};   //!< a is learnt (latched)
+};
+
+struct FeedbackStep {
+  FeedbackState next;
+  bool radial_stop{false};   //!< h ≤ t_R on this wrap
+  bool converged{false};     //!< both stop rules hold and the turns do not cross
+  std::string note;          //!< what changed and why, for the log
+};
+
+//! The controller's first state: R₀ = R0_rod_radii · r, a₀.
+FeedbackState initial_feedback_state(const ControllerConfig& config, double rod_radius_m);
+
+//! One update from the wrap just done with `state`'s R and a. `rope_diameter_m` sets t_R.
+FeedbackStep feedback_step(const ControllerConfig& config, double rod_radius_m, double rope_diameter_m,
+                           const FeedbackState& state, const WrapFeedback& measured);
+
+}  // namespace ropewrap::control

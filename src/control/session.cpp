@@ -1,0 +1,277 @@
+#include "control/session.hpp"
+
+#include <chrono>
+#include <map>
+#include <sstream>
+
+#include "core/units.hpp"
+#include "perception/camera_localisation.hpp"
+#include "perception/grasp_selection.hpp"
+#include "perception/rod_estimation.hpp"
+#include "perception/rope_estimation.hpp"
+#include "perception/wrap_quality.hpp"
+#include "planning/wrap_planner.hpp"
+
+namespace ropewrap::control {
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::string two_digits(int n) { return (n < 10 ? "0" : "") + std::to_string(n); }
+
+// A session's perception of the rod and rope (re-derived on resume from the first frame).
+struct Estimates {
+  perception::RodEstimate rod;
+  perception::RopeEstimate rope;
+};
+
+class Runner {
+ public:
+  Runner(const SessionSetup& setup, SessionRecord record) : s_(setup), r_(std::move(record)) {}
+
+  SessionRecord run(const std::optional<RgbdFrame>& initial, const std::optional<RgbdFrame>& current) {
+    const bool fresh = r_.wraps.empty();
+    progress(0, "rod estimation");
+    std::optional<RgbdFrame> first = initial;
+    if (!first) {
+      auto f = capture("initial");
+      if (!f) return stop(f.error());
+      first = std::move(f).value();
+    }
+    if (Status st = estimate(*first, fresh); !st) return stop(st.error());
+    frame_ = current ? *current : *first;
+    auto planner = planning::WrapPlanner::create(
+        s_.urdf, s_.home_yaml,
+        {est_.rod.center_world, est_.rod.axis_world, est_.rod.radius_m, est_.rod.length_m}, planner_options());
+    if (!planner) return stop(planner.error());
+    planner_.emplace(std::move(planner).value());
+    if (fresh) r_.feedback = initial_feedback_state(s_.controller, est_.rod.radius_m);
+
+    while (!r_.finished) {
+      const int n = static_cast<int>(r_.wraps.size()) + 1;
+      if (n > s_.controller.max_wraps) {
+        r_.finished = true;
+        r_.stop_reason = "max_wraps: " + std::to_string(s_.controller.max_wraps) + " wraps without convergence";
+        break;
+      }
+      auto wrap = one_wrap(n);
+      if (!wrap) return stop(wrap.error());
+      if (Status st = s_.checkpoint ? s_.checkpoint(r_) : Status{}; !st) return stop(st.error());
+    }
+    return r_;
+  }
+
+ private:
+  planning::WrapPlannerOptions planner_options() const {
+    planning::WrapPlannerOptions o;
+    o.feasibility.lprime_max_m = s_.controller.lprime_max_m;
+    o.feasibility.lprime_min_m = s_.controller.lprime_min_m;
+    return o;
+  }
+
+  void progress(int wrap, const std::string& phase) const {
+    if (s_.progress) s_.progress(wrap, phase);
+  }
+  void log(const std::string& line) const {
+    if (s_.log) s_.log(line);
+  }
+
+  SessionRecord stop(const Error& e) {
+    r_.finished = true;
+    r_.converged = false;
+    r_.stop_reason = e.brief();
+    log("session stopped: " + e.brief());
+    return r_;
+  }
+
+  Result<RgbdFrame> capture(const std::string& name) {
+    auto f = s_.camera->capture();
+    if (!f) return f.error();
+    ++r_.captures;
+    if (s_.on_frame) s_.on_frame(name, f.value());
+    return f;
+  }
+
+  Status estimate(const RgbdFrame& f, bool fresh) {
+    auto cam = perception::localise_camera(f, s_.marker, s_.T_world_marker);
+    if (!cam) return cam.error();
+    auto t0 = std::chrono::steady_clock::now();
+    auto rod = perception::estimate_rod(f, cam->T_world_camera, s_.T_world_marker.translation(), s_.perception.rod);
+    if (!rod) return rod.error();
+    const double rod_ms = ms_since(t0);
+    t0 = std::chrono::steady_clock::now();
+    auto rope = perception::estimate_rope(f, rod.value(), s_.perception.rope);
+    if (!rope) return rope.error();
+    est_ = {rod.value(), rope.value()};
+    if (fresh) {
+      r_.rod_ms = rod_ms;
+      r_.rope_ms = ms_since(t0);
+      r_.rod_radius_m = rod->radius_m;
+      r_.rod_length_m = rod->length_m;
+      r_.rod_center_m = rod->center_world;
+      r_.rod_axis = rod->axis_world;
+      r_.rope_diameter_m = rope->diameter_m;
+      r_.rope_diameter_px = rope->diameter_px;
+      r_.hue_lo = rope->hue.lo;
+      r_.hue_hi = rope->hue.hi;
+      std::ostringstream m;
+      m.precision(4);
+      m << "rod: r " << m_to_mm(rod->radius_m) << " mm, length " << m_to_mm(rod->length_m) << " mm; rope: d "
+        << m_to_mm(rope->diameter_m) << " mm, hue " << rope->hue.lo << "-" << rope->hue.hi;
+      log(m.str());
+    }
+    return {};
+  }
+
+  // perception's grasp point on the active section for a spiral (cached per l_gp)
+  Result<Eigen::Vector3d> grasp_point(const planning::SpiralParams& spiral) {
+    const double l_gp = planning::grasp_length_below_rod_m(spiral, est_.rod.radius_m);
+    const auto key = static_cast<long>(std::lround(l_gp * 1e6));
+    if (auto it = grasp_cache_.find(key); it != grasp_cache_.end()) return it->second;
+    const perception::HueSegmenter segmenter(est_.rope.hue, s_.perception.rope.gate);
+    perception::GraspRequest req;
+    req.l_gp_active_m = l_gp;
+    auto g = perception::select_grasp(frame_, est_.rod, est_.rope, req, s_.perception.grasp, segmenter);
+    if (!g) return g.error();
+    grasp_cache_[key] = g->active.point_world;
+    return g->active.point_world;
+  }
+
+  // grasp point, then the plan; errors say which
+  Result<planning::WrapMotion> plan(WrapRecord& w) {
+    grasp_cache_.clear();
+    planning::SpiralParams start;
+    start.radius_m = r_.feedback.radius_m;
+    start.lprime_m = s_.controller.lprime_max_m;
+    start.advance_m = r_.feedback.advance_m;
+    auto t0 = std::chrono::steady_clock::now();
+    auto g0 = grasp_point(start);
+    w.grasp_ms = ms_since(t0);
+    if (!g0) return g0.error();
+    // the spiral starts where the hanging section is
+    start.axial_origin_m = (planner_->T_world_rod().inverse() * g0.value()).y();
+    w.axial_origin_m = start.axial_origin_m;
+    t0 = std::chrono::steady_clock::now();
+    auto motion = planner_->plan(start, [&](const planning::SpiralParams& sp) {
+      auto g = grasp_point(sp);
+      return g ? g.value() : Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+    });
+    w.motion_ms = ms_since(t0);
+    return motion;
+  }
+
+  Status execute(const planning::WrapMotion& motion, int n) {
+    for (const planning::MotionSegment& seg : motion.segments) {
+      progress(n, seg.name);
+      if (Status st = s_.robot->execute(seg.trajectory); !st) return st;
+      if (seg.after == planning::GripperCommand::kNone) continue;
+      const bool close = seg.after == planning::GripperCommand::kClose;
+      if (Status st = s_.robot->set_gripper(robot::Arm::kLeft, close); !st) return st;
+      if (close) {
+        auto held = s_.robot->holding(robot::Arm::kLeft);
+        if (!held) return held.error();
+        if (!held.value()) {
+          return make_error(ErrorCode::kRopeLost, "the left gripper closed on nothing after the '" + seg.name +
+                                                      "' segment (wrap " + std::to_string(n) + ")");
+        }
+      }
+    }
+    return {};
+  }
+
+  Result<bool> one_wrap(int n) {
+    WrapRecord w;
+    w.index = n;
+    w.radius_m = r_.feedback.radius_m;
+    w.advance_m = r_.feedback.advance_m;
+    progress(n, "grasp point + plan");
+    auto motion = plan(w);
+    if (!motion && r_.wraps_since_unwrap > 0 &&
+        (motion.error().code == ErrorCode::kUnreachable || motion.error().code == ErrorCode::kNotVisible)) {
+      // the active section ran short, or the wrap zone left the reachable part of the rod
+      log("wrap " + std::to_string(n) + ": " + motion.error().brief() +
+          " -> unwrapping the rope to its initial drape (learnt R and a kept)");
+      progress(n, "unwrap");
+      if (Status st = s_.robot->reset_rope(); !st) return st.error();
+      ++r_.unwraps;
+      r_.wraps_since_unwrap = 0;
+      w.unwrapped_before = true;
+      auto f = capture("wrap_" + two_digits(n) + "_unwrapped");
+      if (!f) return f.error();
+      frame_ = std::move(f).value();
+      motion = plan(w);
+    }
+    if (!motion) return motion.error();
+    w.radius_m = motion->spiral.spiral.radius_m;
+    w.lprime_m = motion->spiral.spiral.lprime_m;
+    w.pairs_rejected = static_cast<int>(motion->spiral.rejected.size());
+    const auto sim0 = std::chrono::steady_clock::now();
+    if (Status st = execute(motion.value(), n); !st) return st.error();
+    w.sim_wall_s = 1e-3 * ms_since(sim0);
+    ++r_.wraps_since_unwrap;
+
+    progress(n, "wrap quality");
+    auto f = capture("wrap_" + two_digits(n));
+    if (!f) return f.error();
+    frame_ = std::move(f).value();
+    if (s_.truth) w.truth = s_.truth();
+    const auto t0 = std::chrono::steady_clock::now();
+    std::optional<perception::DebugWriter> debug;
+    if (s_.debug_dir) debug.emplace(s_.debug_dir(n));
+    auto q = perception::check_wrap(frame_, est_.rod, est_.rope, s_.perception.wrap, debug ? &*debug : nullptr);
+    if (!q) {
+      return make_error(ErrorCode::kRopeLost, "wrap " + std::to_string(n) + " failed (" + q.error().brief() + ")");
+    }
+    w.height_px = q->height_px;
+    w.height_m = q->height_m;
+    w.q_a = q->q_a;
+    w.gap_m = q->gap_m;
+    w.crossed = q->crossed;
+    // the feedback acts on the R the wrap used (the search may have lowered it)
+    FeedbackState used = r_.feedback;
+    used.radius_m = w.radius_m;
+    const FeedbackStep step = feedback_step(s_.controller, est_.rod.radius_m, est_.rope.diameter_m, used,
+                                            {q->height_m, q->q_a, q->crossed});
+    w.feedback_ms = ms_since(t0);
+    w.note = step.note;
+    r_.feedback = step.next;
+    r_.wraps.push_back(w);
+    std::ostringstream m;
+    m.precision(3);
+    m << "wrap " << n << ": R " << m_to_mm(w.radius_m) << " mm, L' " << m_to_mm(w.lprime_m) << " mm, a "
+      << m_to_mm(w.advance_m) << " mm -> h " << m_to_mm(w.height_m) << " mm, q_a " << w.q_a
+      << (w.crossed ? ", crossed" : "") << "; " << step.note;
+    log(m.str());
+    if (step.converged) {
+      r_.finished = true;
+      r_.converged = true;
+      r_.wraps_to_converge = n;
+      r_.stop_reason = "converged";
+    }
+    return true;
+  }
+
+  const SessionSetup& s_;
+  SessionRecord r_;
+  Estimates est_;
+  RgbdFrame frame_;
+  std::optional<planning::WrapPlanner> planner_;
+  std::map<long, Eigen::Vector3d> grasp_cache_;
+};
+
+}  // namespace
+
+SessionRecord run_session(const SessionSetup& setup, SessionRecord start, const std::optional<RgbdFrame>& initial,
+                          const std::optional<RgbdFrame>& current) {
+  if (!setup.camera || !setup.robot) {
+    start.finished = true;
+    start.stop_reason = "invalid_argument: the session needs a camera and a robot";
+    return start;
+  }
+  Runner runner(setup, std::move(start));
+  return runner.run(initial, current);
+}
+
+}  // namespace ropewrap::control

@@ -1,0 +1,58 @@
+#pragma once
+// The wrapping session (paper Fig. 3, the perception–motion synergy): rod estimation → rope
+// estimation → per wrap { grasp point → plan with the L′/R search → pick, spiral, release,
+// align → capture → wrap quality → feedback } until both stop rules hold or the wrap limit is
+// hit. Between wraps the record is checkpointed; when the active section runs short (no
+// feasible plan or no grasp point after some wraps) the rope is unwrapped to its initial drape
+// through Robot::reset_rope, keeping what was learnt, and the log says so.
+//
+// The session acts only on what perception measures from the camera's frames; `truth` (the
+// simulator's) is recorded beside it for evaluation. Every failure ends the session with a
+// stop_reason; no motion is planned from a failed estimate.
+
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "control/controller_config.hpp"
+#include "control/session_record.hpp"
+#include "core/fiducial_marker.hpp"
+#include "core/rgbd_frame.hpp"
+#include "perception/perception_config.hpp"
+#include "robot/camera.hpp"
+#include "robot/robot.hpp"
+
+namespace ropewrap::control {
+
+struct SessionSetup {
+  robot::Camera* camera{nullptr};
+  robot::Robot* robot{nullptr};
+  FiducialMarker marker;
+  Pose T_world_marker{Pose::Identity()};
+  ControllerConfig controller;
+  perception::PerceptionConfig perception;
+  std::filesystem::path urdf;       //!< robot model (the left arm plans)
+  std::filesystem::path home_yaml;  //!< home joints: where every wrap starts and the right arm stays
+  //! Evaluation only: the simulator's truth after a wrap (empty on hardware).
+  std::function<std::optional<TruthSample>()> truth;
+  //! Every frame taken, by name ("initial", "wrap_01"), for the output folder.
+  std::function<void(const std::string& name, const RgbdFrame& frame)> on_frame;
+  //! Folder for a wrap's perception overlays (empty: none).
+  std::function<std::filesystem::path(int wrap)> debug_dir;
+  //! Called with the record after every completed wrap; an error ends the session.
+  std::function<Status(const SessionRecord&)> checkpoint;
+  //! Progress (wrap, phase) and log lines.
+  std::function<void(int wrap, const std::string& phase)> progress;
+  std::function<void(const std::string& line)> log;
+};
+
+//! Runs a session from `start`: a fresh record (no wraps) estimates the rod and rope from the
+//! camera's first frame; a resumed one re-estimates them from `initial` (its first frame) and
+//! continues from `current` (the last wrap's frame). Returns the final record; its stop_reason
+//! says why it ended.
+SessionRecord run_session(const SessionSetup& setup, SessionRecord start,
+                          const std::optional<RgbdFrame>& initial = std::nullopt,
+                          const std::optional<RgbdFrame>& current = std::nullopt);
+
+}  // namespace ropewrap::control

@@ -1,0 +1,30 @@
+#pragma once
+// What a session leaves for people and scripts: result.json exactly per DESIGN §3.3 (plus a
+// few keys), and report.html — per-wrap images with overlays, inline-SVG plots of a, R, q_a
+// and h per wrap, measured vs truth, and the timing table beside the paper's (Table IV). The
+// page has no scripts and needs no network.
+
+#include <string>
+
+#include <Eigen/Core>
+
+#include "control/session_record.hpp"
+
+namespace ropewrap::report {
+
+//! The scenario's ground truth (the simulator's; evaluation only).
+struct ScenarioTruth {
+  double rod_radius_m{0};
+  Eigen::Vector3d rod_center_m{0, 0, 0};
+  Eigen::Vector3d rod_axis{0, 1, 0};
+  double rope_diameter_m{0};
+};
+
+//! DESIGN §3.3's result.json.
+std::string result_json(const control::SessionRecord& record, const ScenarioTruth& truth);
+
+//! report.html. Per wrap it shows `wrap_NN/color.png` and `wrap_NN/debug/wrap_overlay.png`
+//! (paths relative to the page) and the initial frame `initial/color.png`.
+std::string session_report_html(const control::SessionRecord& record, const ScenarioTruth& truth);
+
+}  // namespace ropewrap::report
