@@ -2,7 +2,7 @@
 # (scripts/install-deps.sh is idempotent and quick when nothing is missing), configures the
 # CMake build in build/ and builds with ccache; binaries land in build/bin/.
 #
-#   make demo    one simulated wrapping run and its HTML page (out/demo/index.html)
+#   make demo    one autonomous simulated wrapping session of Rod1 x Rope1 and its report (out/demo/report.html)
 #   make test    build and run every test (CTest)
 #   make bench   build and run the Google Benchmark binary (JSON in out/bench/)
 #   make sweep   the physics acceptance sweep; rewrites its table in docs/simulation.md
@@ -30,12 +30,12 @@ test: build
 	cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
 
 demo: build
-	$(BUILD)/bin/ropewrap sim-wrap --scenario scenarios/paper/rod1_rope1.yaml \
-	  --advance-mm 20 --radius-mm 21 --lprime-mm 60 --out out/demo
-	$(BUILD)/bin/ropewrap perceive --frame out/demo/after --reference out/demo/before \
-	  --debug out/demo/perception > out/demo/perception.json
-	@echo "demo: open out/demo/index.html (frames in out/demo/before, out/demo/after; truth in out/demo/truth.json)"
-	@echo "demo: perception of the after frame in out/demo/perception.json, its overlays in out/demo/perception/"
+	@rm -rf out/demo
+	@$(BUILD)/bin/ropewrap sim --scenario scenarios/paper/rod1_rope1.yaml --out out/demo; \
+	  status=$$?; \
+	  if [ $$status -gt 1 ]; then exit $$status; fi; \
+	  if [ $$status -eq 1 ]; then echo "demo: the session stopped without converging (see its stop_reason)"; fi; \
+	  echo "demo: open out/demo/report.html (result.json, session.log and every wrap's frames in out/demo/)"
 
 bench: build
 	@mkdir -p out/bench

@@ -9,6 +9,7 @@
 #include <iostream>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 #include <thread>
 
@@ -33,6 +34,8 @@ struct SimArgs {
   std::uint64_t seed{0};
   bool seed_given{false};
   int max_wraps{0};
+  int kill_after_wraps{0};
+  double film_every_s{0};
   bool quiet{false};
 };
 
@@ -120,6 +123,17 @@ int run_sim(const SimArgs& a) {
   auto marker_pose = marker_world_pose(marker.value(), data_path("robots/yumi/yumi.urdf"));
   if (!marker_pose) return report_failure(marker_pose.error());
 
+  std::error_code film_ec;
+  if (a.film_every_s > 0) {
+    // noise-free frames of the motion itself, for seeing why a wrap went wrong
+    fs::create_directories(dir / "film", film_ec);
+    sim.set_observer([&sim, &a, dir, next = 0.0, k = 0](double t) mutable {
+      if (t + 1e-9 < next) return;
+      next = t + a.film_every_s;
+      auto f = sim.world().capture(0);
+      if (f) cv::imwrite((dir / "film" / (std::to_string(100000 + k++).substr(1) + ".png")).string(), f->color);
+    });
+  }
   std::ofstream log(dir / "session.log", std::ios::app);
   const auto t_start = std::chrono::steady_clock::now();
   const int wraps_at_start = static_cast<int>(record.wraps.size());
@@ -143,7 +157,12 @@ int run_sim(const SimArgs& a) {
     const std::string state = "sim_state_" + two_digits(static_cast<int>(r.wraps.size())) + ".bin";
     if (Status s = sim.save_state(dir / state); !s) return s;
     if (Status s = write_file_atomically(dir / "session.json", control::session_to_json(r) + "\n"); !s) return s;
-    return write_outputs(dir, r, sc.value());
+    Status out = write_outputs(dir, r, sc.value());
+    if (a.kill_after_wraps > 0 && static_cast<int>(r.wraps.size()) == a.kill_after_wraps) {
+      std::cerr << "\nropewrap: --kill-after-wraps " << a.kill_after_wraps << ": exiting as a crash would\n";
+      std::_Exit(137);
+    }
+    return out;
   };
   setup.progress = [&](int wrap, const std::string& phase) {
     if (a.quiet) return;
@@ -274,6 +293,9 @@ void add_session_commands(CLI::App& app, int& exit_code, const std::string& self
   });
   cmd->add_option("--max-wraps", s->max_wraps, "wrap limit (default: config/default.yaml's)");
   cmd->add_flag("--quiet", s->quiet, "no progress line or log on stderr");
+  cmd->add_option("--film-every-s", s->film_every_s, "also film the robot's motion into DIR/film/ every S simulated seconds");
+  cmd->add_option("--kill-after-wraps", s->kill_after_wraps,
+                  "testing aid: exit abruptly (as a crash would) right after the Nth wrap's checkpoint");
   cmd->callback([s, &exit_code] {
     if (s->resume.empty() && (s->scenario.empty() || s->out.empty())) {
       exit_code = report_failure(make_error(ErrorCode::kInvalidArgument, "sim needs --scenario and --out, or --resume DIR"));

@@ -17,6 +17,7 @@ struct ControllerConfig {
   double t_R_rope_diameters{1.5};
   double t_a{0.05};
   double q_a_zero{0.001};
+  double crossed_max_q_a{0.25};  //!< a crossing flag with q_a at or above this is read as a gap
   double a0_m{0.02};
   double R0_rod_radii{1.5};
   double R_min_rod_radii{1.0};

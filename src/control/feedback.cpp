@@ -30,7 +30,11 @@ FeedbackStep feedback_step(const ControllerConfig& c, double rod_radius_m, doubl
     note << "h " << 1e3 * w.height_m << " mm > t_R " << 1e3 * t_R << " mm: R " << 1e3 * s.radius_m << " -> "
          << 1e3 * out.next.radius_m << " mm";
   }
-  if (w.crossed) {
+  // a crossing flag beside an open gap is a stiff rope's diagonal strand, not turns riding on
+  // each other (measured: paracord, true gap 20 mm, flagged crossed): the gap rules
+  const bool crossed = w.crossed && w.q_a < c.crossed_max_q_a;
+  if (w.crossed && !crossed) note << "; crossing flag with q_a " << w.q_a << " >= " << c.crossed_max_q_a << ": read as a gap";
+  if (crossed) {
     // the turns cross: the advance was too small; q_a is not defined on crossed turns
     out.next.advance_m = std::clamp(s.advance_m + rope_diameter_m, c.a_min_m, c.a_max_m);
     out.next.advance_stopped = false;

@@ -4,7 +4,9 @@
 //   a_{n+1} = a_n − K_Pa·q_a, advance stop when q_a = 0 or |q_a,n − q_a,n−1| < t_a, after which
 //   a is no longer updated.
 // Added to what the authors' code did: R and a are clamped to their configured bounds, and a
-// wrap whose turns cross (q_a means nothing there) backs a off by one rope diameter.
+// wrap whose turns cross (q_a means nothing there) backs a off by one rope diameter — unless
+// the gap ratio is large at the same time (crossed_max_q_a), which is a stiff rope's diagonal
+// strand beside an open gap, and the gap rule applies. A wrap flagged crossed never converges.
 
 #include <optional>
 #include <string>

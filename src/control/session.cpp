@@ -135,6 +135,17 @@ class Runner {
     req.l_gp_active_m = l_gp;
     auto g = perception::select_grasp(frame_, est_.rod, est_.rope, req, s_.perception.grasp, segmenter);
     if (!g) return g.error();
+    // a line extrapolated past a rope end the camera sees (not past the image's edge) means the
+    // active section is shorter than l_gp
+    const auto& line = g->active.line_px;
+    const int bottom_margin_px = 10;
+    if (g->active.extrapolated && !line.empty() && line.back().y < frame_.color.rows - bottom_margin_px) {
+      std::ostringstream m;
+      m.precision(3);
+      m << "the active section ends " << m_to_mm(g->active.line_length_m) << " mm below the rod, short of the "
+        << m_to_mm(l_gp) << " mm the grasp needs";
+      return make_error(ErrorCode::kNotVisible, m.str());
+    }
     grasp_cache_[key] = g->active.point_world;
     return g->active.point_world;
   }
@@ -181,6 +192,14 @@ class Runner {
     return {};
   }
 
+  // perception's overlays of the wrap-quality check, outside the timed feedback (writing PNGs
+  // is not part of the controller), also when the check failed
+  void write_wrap_overlays(int n) const {
+    if (!s_.debug_dir) return;
+    const perception::DebugWriter debug(s_.debug_dir(n));
+    (void)perception::check_wrap(frame_, est_.rod, est_.rope, s_.perception.wrap, &debug);
+  }
+
   Result<bool> one_wrap(int n) {
     WrapRecord w;
     w.index = n;
@@ -218,10 +237,9 @@ class Runner {
     frame_ = std::move(f).value();
     if (s_.truth) w.truth = s_.truth();
     const auto t0 = std::chrono::steady_clock::now();
-    std::optional<perception::DebugWriter> debug;
-    if (s_.debug_dir) debug.emplace(s_.debug_dir(n));
-    auto q = perception::check_wrap(frame_, est_.rod, est_.rope, s_.perception.wrap, debug ? &*debug : nullptr);
+    auto q = perception::check_wrap(frame_, est_.rod, est_.rope, s_.perception.wrap);
     if (!q) {
+      write_wrap_overlays(n);
       return make_error(ErrorCode::kRopeLost, "wrap " + std::to_string(n) + " failed (" + q.error().brief() + ")");
     }
     w.height_px = q->height_px;
@@ -235,6 +253,7 @@ class Runner {
     const FeedbackStep step = feedback_step(s_.controller, est_.rod.radius_m, est_.rope.diameter_m, used,
                                             {q->height_m, q->q_a, q->crossed});
     w.feedback_ms = ms_since(t0);
+    write_wrap_overlays(n);
     w.note = step.note;
     r_.feedback = step.next;
     r_.wraps.push_back(w);

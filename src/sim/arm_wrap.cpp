@@ -35,6 +35,11 @@ Status play_trajectory(SimWorld& world, const planning::ArmModel& arm, const pla
   return command_status;
 }
 
+Status actuate_gripper(SimWorld& world, bool close, double seconds, const std::function<void(double)>& observer) {
+  world.set_gripper_closed(close);
+  return world.advance(seconds, observer);
+}
+
 Result<WrapOutcome> run_arm_wrap(SimWorld& world, const planning::WrapMotion& motion, const planning::ArmModel& arm,
                                  const ArmWrapScript& s, const std::function<void(double)>& observer) {
   const auto wall0 = std::chrono::steady_clock::now();
@@ -76,8 +81,7 @@ Result<WrapOutcome> run_arm_wrap(SimWorld& world, const planning::WrapMotion& mo
     if (seg.name == "spiral") out.at_spiral_end = world.metrics();
     if (seg.after == planning::GripperCommand::kNone) continue;
     closed = seg.after == planning::GripperCommand::kClose;
-    world.set_gripper_closed(closed);
-    if (Status w = world.advance(s.grip_settle_s, track); !w) return w.error();
+    if (Status w = actuate_gripper(world, closed, s.grip_settle_s, track); !w) return w.error();
     if (closed) {
       if (Status held = check_held(seg.name); !held) return held.error();
     }

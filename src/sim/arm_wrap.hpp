@@ -30,6 +30,11 @@ struct ArmWrapScript {
 Status play_trajectory(SimWorld& world, const planning::ArmModel& arm, const planning::JointTrajectory& trajectory,
                        const std::function<void(double)>& observer = nullptr);
 
+//! Closes the left gripper (the slot squeezes what lies in it) or opens it (the slot no longer
+//! touches the rope), then waits `seconds`.
+Status actuate_gripper(SimWorld& world, bool close, double seconds,
+                       const std::function<void(double)>& observer = nullptr);
+
 //! Plays `motion` (joint names and tip as `arm`'s). Errors: kRopeLost (the rope is not in the
 //! slot after the pick, the spiral or the release slide: the phase, time and distance seen),
 //! kInvalidArgument (a motion whose joints the robot lacks), and SimWorld::advance's errors.

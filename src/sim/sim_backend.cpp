@@ -38,7 +38,7 @@ Result<RgbdFrame> SimBackend::capture() {
 }
 
 Status SimBackend::execute(const planning::JointTrajectory& trajectory) {
-  return play_trajectory(*world_, left_, trajectory);
+  return play_trajectory(*world_, left_, trajectory, observer_);
 }
 
 Status SimBackend::set_gripper(robot::Arm arm, bool closed) {
@@ -46,8 +46,7 @@ Status SimBackend::set_gripper(robot::Arm arm, bool closed) {
     // the fixed section is clamped by the simulated right gripper for the whole session
     return closed ? Status{} : make_error(ErrorCode::kInvalidArgument, "the simulated right gripper does not open");
   }
-  world_->set_gripper_closed(closed);
-  return world_->advance(grip_settle_s_);
+  return actuate_gripper(*world_, closed, grip_settle_s_, observer_);
 }
 
 Result<bool> SimBackend::holding(robot::Arm arm) {

@@ -8,6 +8,7 @@
 // (and the camera's frame count, which seeds its noise) so a session resumes bit-identically.
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 
 #include "control/session_record.hpp"
@@ -30,6 +31,9 @@ class SimBackend final : public robot::Camera, public robot::Robot {
   Result<bool> holding(robot::Arm arm) override;
   Status reset_rope() override;
 
+  //! Called after the commands of every physics step of execute() (e.g. to film the run).
+  void set_observer(std::function<void(double)> observer) { observer_ = std::move(observer); }
+
   //! The simulator's truth now (evaluation only).
   control::TruthSample truth() const;
   SimWorld& world() { return *world_; }
@@ -47,6 +51,7 @@ class SimBackend final : public robot::Camera, public robot::Robot {
   std::unique_ptr<SimWorld> world_;
   int captures_{0};
   double grip_settle_s_{0.3};
+  std::function<void(double)> observer_;
 };
 
 }  // namespace ropewrap::sim

@@ -391,7 +391,11 @@ Status SimWorld::restore_state(const std::string& bytes) {
   k += n_rests;
   for (auto& [name, value] : s.joints) value = v[k++];
   set_gripper_closed(v[k++] != 0);
+  // derived quantities for rendering and metrics; mj_forward's solver overwrites the warm start,
+  // which the next step must find as it was saved
+  std::vector<mjtNum> warmstart(s.d->qacc_warmstart, s.d->qacc_warmstart + s.m->nv);
   mj_forward(s.m, s.d);
+  std::copy(warmstart.begin(), warmstart.end(), s.d->qacc_warmstart);
   return {};
 }
 

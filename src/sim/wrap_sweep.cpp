@@ -17,7 +17,7 @@ Result<Scenario> sweep_scenario(const std::string& preset, double rod_radius_m) 
   y << "name: sweep_" << preset << "_r" << std::lround(m_to_mm(rod_radius_m)) << "\nseed: 1\n"
     << "rod: {radius_mm: " << m_to_mm(rod_radius_m) << ", length_mm: 120, center_m: [0.45, -0.04, 0.40]}\n"
     << "rope: {preset: " << preset << ", prewraps: 1}\n"
-    << "camera: {position_m: [1.05, -0.03, 0.48], look_at_m: [0.45, -0.03, 0.40]}\n";
+    << "camera: {position_m: [1.05, -0.03, 0.46], look_at_m: [0.45, -0.03, 0.34]}\n";
   return parse_scenario(y.str(), "<sweep>");
 }
 

@@ -1,35 +1,22 @@
 // The ropewrap CLI as a user runs it: exit codes, messages, and nothing half-written.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <opencv2/core.hpp>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "core/rgbd_frame.hpp"
+#include "testing/cli_run.hpp"
 #include "testing/temp_dir.hpp"
 
 namespace ropewrap {
 namespace {
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int code;
-  std::string output;
-};
-
-CliRun run(const std::string& args) {
-  const std::string cmd = std::string(ROPEWRAP_CLI) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (p && fgets(buf, sizeof(buf), p)) out += buf;
-  const int status = p ? pclose(p) : -1;
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using testing::CliRun;
+CliRun run(const std::string& args) { return testing::run_cli(args); }
 
 class Cli : public testing::TempDirTest {
  protected:

@@ -24,8 +24,8 @@ TEST_P(GraspAccuracy, ActivePointWithinFiveMillimetresOfTheTrueRopeAtLgp) {
   const RodEstimate& rod = rod_;
   const RopeEstimate& rope = rope_;
   const HueSegmenter segmenter(rope.hue, RopeEstimationConfig{}.gate);
-  // 150 mm lies in the image; 250 mm (L = 2 pi 1.5 r + 60 mm on the 21 mm rod is 258) below it
-  for (double l : {0.05, 0.15, 0.25}) {
+  // the camera sees about 0.3 m below the rod: 310 mm is extrapolated past the image's bottom
+  for (double l : {0.05, 0.15, 0.25, 0.31}) {
     GraspRequest request;
     request.l_gp_active_m = l;
     auto g = select_grasp(f, rod, rope, request, GraspSelectionConfig{}, segmenter);
@@ -34,7 +34,8 @@ TEST_P(GraspAccuracy, ActivePointWithinFiveMillimetresOfTheTrueRopeAtLgp) {
     EXPECT_LT((g->active.point_world - truth).norm(), 0.005)
         << "l_gp " << m_to_mm(l) << " mm: " << g->active.point_world.transpose() << " vs " << truth.transpose()
         << (g->active.extrapolated ? " (extrapolated)" : "");
-    EXPECT_EQ(g->active.extrapolated, l > 0.2) << m_to_mm(l);
+    const Eigen::Vector2d truth_px = f.intrinsics.project(f.T_world_camera->inverse() * truth);
+    EXPECT_EQ(g->active.extrapolated, truth_px.y() > f.intrinsics.height - 10) << m_to_mm(l);
     // the fixed section hangs behind the rod in this setup, and the result says so
     EXPECT_FALSE(g->fixed.has_value());
     EXPECT_FALSE(g->fixed_note.empty());

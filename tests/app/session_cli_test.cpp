@@ -1,0 +1,123 @@
+// `ropewrap sim` end to end in the simulator: a session on a paper scenario writes DESIGN
+// §3.3's result.json and a report, and a killed session resumed from its folder ends with the
+// same result.json as one that ran through.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "testing/cli_run.hpp"
+#include "testing/temp_dir.hpp"
+
+namespace ropewrap {
+namespace {
+namespace fs = std::filesystem;
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+std::string paper(const std::string& name) {
+  return std::string(ROPEWRAP_SOURCE_DIR) + "/scenarios/paper/" + name + ".yaml";
+}
+
+// Numbers equal to 1e-9 relative (the physics restarts from a saved state: the last bits of a
+// sum may differ), everything else exactly.
+void expect_same(const nlohmann::json& a, const nlohmann::json& b, const std::string& where) {
+  if (a.is_number() && b.is_number()) {
+    const double x = a.get<double>(), y = b.get<double>();
+    EXPECT_LE(std::abs(x - y), 1e-9 * std::max(1.0, std::abs(x))) << where << ": " << x << " vs " << y;
+    return;
+  }
+  ASSERT_EQ(a.type(), b.type()) << where;
+  if (a.is_object()) {
+    ASSERT_EQ(a.size(), b.size()) << where;
+    for (auto it = a.begin(); it != a.end(); ++it) {
+      ASSERT_TRUE(b.contains(it.key())) << where << "." << it.key();
+      expect_same(it.value(), b[it.key()], where + "." + it.key());
+    }
+  } else if (a.is_array()) {
+    ASSERT_EQ(a.size(), b.size()) << where;
+    for (std::size_t i = 0; i < a.size(); ++i) expect_same(a[i], b[i], where + "[" + std::to_string(i) + "]");
+  } else {
+    EXPECT_EQ(a, b) << where;
+  }
+}
+
+class SessionCli : public testing::TempDirTest {};
+
+TEST_F(SessionCli, ASessionWritesTheResultKeysTheReportAndEveryWrapsFrames) {
+  const fs::path out = dir_ / "s";
+  const auto r = testing::run_cli("sim --quiet --scenario " + paper("rod1_rope1") + " --max-wraps 2 --out " + out.string());
+  ASSERT_TRUE(r.code == 0 || r.code == 1) << r.output;
+  const auto j = read_json(out / "result.json");
+  for (const char* k : {"scenario", "seed", "converged", "wraps_to_converge", "stop_reason", "rod_estimate",
+                        "rope_estimate", "wraps", "truth", "timing_ms"}) {
+    EXPECT_TRUE(j.contains(k)) << k;
+  }
+  EXPECT_EQ(j["scenario"], "rod1_rope1");
+  EXPECT_NEAR(j["rod_estimate"]["radius_mm"].get<double>(), 21.0, 0.5);
+  EXPECT_NEAR(j["rope_estimate"]["diameter_mm"].get<double>(), 7.0, 1.0);
+  ASSERT_GE(j["wraps"].size(), 1u);
+  const auto& w = j["wraps"][0];
+  for (const char* k : {"index", "advance_mm", "R_mm", "Lprime_mm", "height_px", "q_a", "measured", "truth"}) {
+    EXPECT_TRUE(w.contains(k)) << k;
+  }
+  EXPECT_EQ(w["advance_mm"].get<double>(), 20.0);                  // a0
+  EXPECT_LE(w["R_mm"].get<double>(), 1.5 * 21.0 + 0.5);            // R0 = 1.5 r at most
+  for (const char* k : {"gap_mm", "sag_mm", "pitch_mm", "winding_deg", "crossed"}) EXPECT_TRUE(w["truth"].contains(k)) << k;
+  // the first wrap really wrapped: one more turn on the rod than the drape's half turn
+  EXPECT_GT(w["truth"]["winding_deg"].get<double>(), 500.0);
+  for (const char* k : {"rod_estimation", "rope_estimation", "grasp_selection", "motion_generation", "feedback",
+                        "sim_wall_per_wrap"}) {
+    EXPECT_GT(j["timing_ms"][k].get<double>(), 0.0) << k;
+  }
+  EXPECT_TRUE(fs::exists(out / "report.html"));
+  EXPECT_TRUE(fs::exists(out / "initial" / "color.png"));
+  EXPECT_TRUE(fs::exists(out / "wrap_01" / "color.png"));
+  EXPECT_TRUE(fs::exists(out / "wrap_01" / "debug" / "wrap_overlay.png"));
+  EXPECT_TRUE(fs::exists(out / "session.log"));
+}
+
+TEST_F(SessionCli, AKilledSessionResumesToTheSameResult) {
+  const fs::path through = dir_ / "through", killed = dir_ / "killed";
+  const std::string common = "sim --quiet --scenario " + paper("rod2_rope1") + " --max-wraps 2 --out ";
+  const auto a = testing::run_cli(common + through.string());
+  ASSERT_TRUE(a.code == 0 || a.code == 1) << a.output;
+  const auto k = testing::run_cli(common + killed.string() + " --kill-after-wraps 1");
+  ASSERT_EQ(k.code, 137) << k.output;
+  EXPECT_EQ(read_json(killed / "session.json")["wraps"].size(), 1u);
+  const auto b = testing::run_cli("sim --quiet --resume " + killed.string() + " --max-wraps 2");
+  ASSERT_EQ(b.code, a.code) << b.output;
+  auto ja = read_json(through / "result.json"), jb = read_json(killed / "result.json");
+  ja.erase("timing_ms");  // wall-clock measurements
+  jb.erase("timing_ms");
+  expect_same(ja, jb, "result");
+}
+
+TEST_F(SessionCli, ACorruptSessionFileIsRefusedAndLeftAsItWas) {
+  const fs::path out = dir_ / "c";
+  fs::create_directories(out);
+  std::ofstream(out / "scenario.yaml") << std::ifstream(paper("rod1_rope1")).rdbuf();
+  std::ofstream(out / "seed.txt") << "1\n";
+  std::ofstream(out / "session.json") << "{\"scenario\": \"rod1_rope1\", \"wraps\": [";
+  const auto r = testing::run_cli("sim --quiet --resume " + out.string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("parse_error: session file"), std::string::npos) << r.output;
+  std::ifstream in(out / "session.json");
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "{\"scenario\": \"rod1_rope1\", \"wraps\": [");
+}
+
+TEST_F(SessionCli, SimWithoutAScenarioIsBadInput) {
+  const auto r = testing::run_cli("sim --out " + (dir_ / "x").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--scenario and --out"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "x"));
+}
+
+}  // namespace
+}  // namespace ropewrap

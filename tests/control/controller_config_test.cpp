@@ -1,0 +1,64 @@
+// config/default.yaml and scenario overrides: every key read, bad values named.
+
+#include "control/controller_config.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "core/data_paths.hpp"
+
+namespace ropewrap::control {
+namespace {
+
+TEST(ControllerConfig, TheDefaultFileHoldsThePapersValues) {
+  auto c = load_controller_config(data_path("config/default.yaml"));
+  ASSERT_TRUE(c.ok()) << c.error().brief();
+  EXPECT_EQ(c->K_PR_m_per_mm, 0.001);
+  EXPECT_EQ(c->K_Pa_m, 0.04);
+  EXPECT_EQ(c->t_R_rope_diameters, 1.5);
+  EXPECT_EQ(c->t_a, 0.05);
+  EXPECT_NEAR(c->a0_m, 0.020, 1e-12);
+  EXPECT_EQ(c->R0_rod_radii, 1.5);
+  EXPECT_NEAR(c->lprime_min_m, 0.020, 1e-12);
+  EXPECT_NEAR(c->lprime_max_m, 0.060, 1e-12);
+}
+
+TEST(ControllerConfig, ScenarioOverridesReplaceKeys) {
+  auto c = load_controller_config(data_path("config/default.yaml"), {{"a0_mm", "12.5"}, {"max_wraps", "4"}});
+  ASSERT_TRUE(c.ok()) << c.error().brief();
+  EXPECT_NEAR(c->a0_m, 0.0125, 1e-12);
+  EXPECT_EQ(c->max_wraps, 4);
+}
+
+TEST(ControllerConfig, AnUnknownKeyIsNamed) {
+  auto c = load_controller_config(data_path("config/default.yaml"), {{"K_PR", "0.001"}});
+  ASSERT_FALSE(c.ok());
+  EXPECT_EQ(c.error().code, ErrorCode::kUnknownKey);
+  EXPECT_NE(c.error().message.find("'K_PR'"), std::string::npos) << c.error().brief();
+}
+
+TEST(ControllerConfig, OutOfRangeAndNonNumericValuesAreRejected) {
+  auto negative = load_controller_config(data_path("config/default.yaml"), {{"K_Pa_m", "-0.04"}});
+  ASSERT_FALSE(negative.ok());
+  EXPECT_EQ(negative.error().code, ErrorCode::kInvalidArgument);
+  EXPECT_NE(negative.error().message.find("K_Pa_m"), std::string::npos) << negative.error().brief();
+  auto text = load_controller_config(data_path("config/default.yaml"), {{"t_a", "five"}});
+  ASSERT_FALSE(text.ok());
+  EXPECT_NE(text.error().message.find("t_a = 'five'"), std::string::npos) << text.error().brief();
+  auto a0 = load_controller_config(data_path("config/default.yaml"), {{"a0_mm", "90"}});
+  ASSERT_FALSE(a0.ok());
+  EXPECT_NE(a0.error().message.find("a0_mm"), std::string::npos) << a0.error().brief();
+}
+
+TEST(ControllerConfig, AMissingKeyIsNamed) {
+  const auto p = std::filesystem::temp_directory_path() / "ropewrap_controller_missing.yaml";
+  std::ofstream(p) << "K_PR_m_per_mm: 0.001\n";
+  auto c = load_controller_config(p);
+  ASSERT_FALSE(c.ok());
+  EXPECT_EQ(c.error().code, ErrorCode::kMissingKey);
+  EXPECT_NE(c.error().message.find("K_Pa_m"), std::string::npos) << c.error().brief();
+}
+
+}  // namespace
+}  // namespace ropewrap::control

@@ -1,0 +1,97 @@
+// The paper's feedback controller (§IV-D) with this project's bounds.
+
+#include "control/feedback.hpp"
+
+#include <gtest/gtest.h>
+
+namespace ropewrap::control {
+namespace {
+
+constexpr double kRod = 0.021, kRope = 0.007;
+
+TEST(Feedback, StartsAtOneAndAHalfRodRadiiAndTwentyMillimetres) {
+  const FeedbackState s = initial_feedback_state(ControllerConfig{}, kRod);
+  EXPECT_NEAR(s.radius_m, 0.0315, 1e-12);
+  EXPECT_NEAR(s.advance_m, 0.020, 1e-12);
+  EXPECT_FALSE(s.q_a_prev.has_value());
+  EXPECT_FALSE(s.advance_stopped);
+}
+
+TEST(Feedback, HeightAboveTheThresholdLowersRByKprPerMillimetre) {
+  const ControllerConfig c;
+  FeedbackState s = initial_feedback_state(c, kRod);
+  // t_R = 1.5 d = 10.5 mm; h = 14.5 mm -> q_r = 4 mm -> R -= 0.001 m/mm * 4 mm
+  const FeedbackStep step = feedback_step(c, kRod, kRope, s, {0.0145, 0.5, false});
+  EXPECT_FALSE(step.radial_stop);
+  EXPECT_NEAR(step.next.radius_m, 0.0315 - 0.004, 1e-12);
+  // q_a = 0.5 -> a -= 0.04 m * 0.5
+  EXPECT_NEAR(step.next.advance_m, 0.0, 1e-12);
+  EXPECT_FALSE(step.converged);
+}
+
+TEST(Feedback, RStaysWhenTheHeightIsWithinTheThreshold) {
+  const ControllerConfig c;
+  const FeedbackState s = initial_feedback_state(c, kRod);
+  const FeedbackStep step = feedback_step(c, kRod, kRope, s, {0.0105, 0.5, false});
+  EXPECT_TRUE(step.radial_stop);
+  EXPECT_EQ(step.next.radius_m, s.radius_m);
+}
+
+TEST(Feedback, RIsClampedToTheRodRadius) {
+  const ControllerConfig c;
+  const FeedbackState s = initial_feedback_state(c, kRod);
+  const FeedbackStep step = feedback_step(c, kRod, kRope, s, {0.100, 0.0, false});  // h 100 mm
+  EXPECT_NEAR(step.next.radius_m, kRod, 1e-12);
+}
+
+TEST(Feedback, AdvanceIsLearntWhenTheGapRatioIsZeroOrSteady) {
+  const ControllerConfig c;
+  FeedbackState s = initial_feedback_state(c, kRod);
+  FeedbackStep zero = feedback_step(c, kRod, kRope, s, {0.005, 0.0, false});
+  EXPECT_TRUE(zero.next.advance_stopped);
+  EXPECT_EQ(zero.next.advance_m, s.advance_m);
+  EXPECT_TRUE(zero.converged);
+
+  FeedbackStep first = feedback_step(c, kRod, kRope, s, {0.005, 0.30, false});
+  EXPECT_FALSE(first.next.advance_stopped);
+  EXPECT_NEAR(first.next.advance_m, 0.020 - 0.012, 1e-12);
+  // |0.27 - 0.30| < t_a = 0.05: steady, a is kept from here on
+  FeedbackStep second = feedback_step(c, kRod, kRope, first.next, {0.005, 0.27, false});
+  EXPECT_TRUE(second.next.advance_stopped);
+  EXPECT_NEAR(second.next.advance_m, first.next.advance_m, 1e-12);
+  EXPECT_TRUE(second.converged);
+  FeedbackStep third = feedback_step(c, kRod, kRope, second.next, {0.005, 0.60, false});
+  EXPECT_NEAR(third.next.advance_m, first.next.advance_m, 1e-12);
+}
+
+TEST(Feedback, CrossedTurnsBackTheAdvanceOffByOneDiameterAndDoNotConverge) {
+  const ControllerConfig c;
+  FeedbackState s = initial_feedback_state(c, kRod);
+  s.advance_m = -0.01;
+  s.advance_stopped = true;
+  const FeedbackStep step = feedback_step(c, kRod, kRope, s, {0.005, 0.0, true});
+  EXPECT_NEAR(step.next.advance_m, -0.01 + kRope, 1e-12);
+  EXPECT_FALSE(step.next.advance_stopped);
+  EXPECT_FALSE(step.converged);
+}
+
+TEST(Feedback, ACrossingFlagBesideAnOpenGapIsReadAsAGap) {
+  const ControllerConfig c;
+  const FeedbackState s = initial_feedback_state(c, kRod);
+  // paracord's diagonal strand: flagged crossed while a third of the face is gap
+  const FeedbackStep step = feedback_step(c, kRod, kRope, s, {0.002, 0.5, true});
+  EXPECT_NEAR(step.next.advance_m, 0.020 - 0.04 * 0.5, 1e-12);
+  EXPECT_FALSE(step.converged);
+  EXPECT_NE(step.note.find("read as a gap"), std::string::npos) << step.note;
+}
+
+TEST(Feedback, AdvanceIsClampedToItsBounds) {
+  ControllerConfig c;
+  FeedbackState s = initial_feedback_state(c, kRod);
+  s.advance_m = -0.025;
+  const FeedbackStep step = feedback_step(c, kRod, kRope, s, {0.005, 0.9, false});
+  EXPECT_NEAR(step.next.advance_m, c.a_min_m, 1e-12);
+}
+
+}  // namespace
+}  // namespace ropewrap::control

@@ -1,0 +1,50 @@
+// session.json: what a resumed session reads back is what was written.
+
+#include "control/session_record.hpp"
+
+#include <gtest/gtest.h>
+
+namespace ropewrap::control {
+namespace {
+
+TEST(SessionRecord, RoundTripsThroughJson) {
+  SessionRecord r;
+  r.scenario = "rod1_rope1";
+  r.seed = 7;
+  r.rod_radius_m = 0.02099;
+  r.rod_center_m = {0.45, -0.04, 0.4};
+  r.hue_lo = 175.9;
+  r.hue_hi = 4.86;
+  r.feedback = {0.0265, 0.0132, 0.164, true};
+  r.captures = 4;
+  r.unwraps = 1;
+  WrapRecord w;
+  w.index = 1;
+  w.advance_m = 0.02;
+  w.height_m = 0.0029;
+  w.note = "h 2.9 mm <= t_R";
+  w.truth = TruthSample{0.0019, 0.0001, 0.0038, 0.009, 9.71, false};
+  r.wraps.push_back(w);
+  WrapRecord w2 = w;
+  w2.index = 2;
+  w2.truth.reset();
+  r.wraps.push_back(w2);
+  auto back = session_from_json(session_to_json(r));
+  ASSERT_TRUE(back.ok()) << back.error().brief();
+  EXPECT_EQ(session_to_json(back.value()), session_to_json(r));
+  EXPECT_EQ(back->feedback.q_a_prev, 0.164);
+  EXPECT_TRUE(back->wraps[0].truth.has_value());
+  EXPECT_FALSE(back->wraps[1].truth.has_value());
+}
+
+TEST(SessionRecord, ACorruptFileIsAParseErrorNamingTheProblem) {
+  auto bad = session_from_json("{\"scenario\": \"x\"");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().code, ErrorCode::kParseError);
+  auto missing = session_from_json("{\"scenario\": \"x\", \"seed\": 1}");
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(missing.error().message.find("finished"), std::string::npos) << missing.error().brief();
+}
+
+}  // namespace
+}  // namespace ropewrap::control
