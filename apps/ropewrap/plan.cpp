@@ -112,6 +112,9 @@ int run_plan(const PlanArgs& a) {
   const auto grasp_at = [&](const planning::SpiralParams& s) {
     return planning::geometric_grasp_point(T_world_rod, rod.radius_m, rope_d, s);
   };
+  // the right arm holds the fixed section first (behind the rod, where the rope first meets it)
+  auto hold = planner->hold_fixed_section(rope_d, start.axial_origin_m - 0.5 * rope_d);
+  if (!hold) return report_failure(hold.error());
   auto motion = planner->plan(start, grasp_at);
   if (!motion) return report_failure(motion.error());
   const planning::FeasibleSpiral* f = &motion->spiral;
@@ -139,9 +142,27 @@ int run_plan(const PlanArgs& a) {
     }
     j["segments"].push_back(js);
   }
+  nlohmann::json right;
+  right["arm"] = "right";
+  right["tip_link"] = "gripper_r_tip";
+  right["joint_names"] = hold->pick.joint_names;
+  right["approach_yaw_deg"] = rad_to_deg(hold->yaw_rad);
+  right["rejected"] = hold->rejected;
+  for (const auto* seg : {&hold->approach, &hold->pick}) {
+    nlohmann::json js;
+    js["name"] = seg == &hold->approach ? "approach" : "pick";
+    js["gripper_after"] = seg == &hold->approach ? "none" : "close";
+    for (const auto& p : seg->points) {
+      js["points"].push_back({{"time_s", p.time_s},
+                              {"positions", std::vector<double>(p.q.data(), p.q.data() + p.q.size())},
+                              {"velocities", std::vector<double>(p.qd.data(), p.qd.data() + p.qd.size())}});
+    }
+    right["segments"].push_back(js);
+  }
   const cv::Mat plot = path_plot(*f, motion.value(), planner->arm(), T_world_rod, rod.radius_m);
   Status s = write_folder_atomically(a.out, [&](const fs::path& tmp) -> Status {
     std::ofstream(tmp / "left_arm.json") << j.dump(1) << "\n";
+    std::ofstream(tmp / "right_arm.json") << right.dump(1) << "\n";
     if (!cv::imwrite((tmp / "gripper_path.png").string(), plot)) {
       return make_error(ErrorCode::kIoError, "cannot write " + (tmp / "gripper_path.png").string());
     }

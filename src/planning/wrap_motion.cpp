@@ -6,52 +6,12 @@
 #include <sstream>
 
 #include "core/units.hpp"
+#include "planning/detail/motion_steps.hpp"
 
 namespace ropewrap::planning {
-namespace {
 
-//! IK of a pose sequence (spiral rope frames), seeded waypoint to waypoint; `wrist(i)` gives
-//! the prescribed axis 6 or nothing (all 7 joints solved). The seed is the first knot.
-Result<std::vector<Eigen::VectorXd>> solve_poses(const IkSolver& ik, const std::string& name,
-                                                 const std::vector<Pose>& poses, const Eigen::VectorXd& seed,
-                                                 const std::function<std::optional<double>(std::size_t)>& wrist,
-                                                 int wrist_index, double max_step_rad) {
-  const Pose to_tip = spiral_to_tip();
-  std::vector<Eigen::VectorXd> knots{seed};
-  for (std::size_t i = 0; i < poses.size(); ++i) {
-    std::optional<FixedJoint> fixed;
-    if (const auto w = wrist(i)) fixed = FixedJoint{wrist_index, *w};
-    auto s = ik.solve(poses[i] * to_tip, knots.back(), fixed);
-    if (!s) {
-      return make_error(ErrorCode::kUnreachable, name + " waypoint " + std::to_string(i + 1) + " of " +
-                                                     std::to_string(poses.size()) + ": " + s.error().message);
-    }
-    Eigen::Index joint;
-    const double step = (s->q - knots.back()).cwiseAbs().maxCoeff(&joint);
-    if (knots.size() > 1 && step > max_step_rad) {
-      std::ostringstream m;
-      m.precision(3);
-      m << name << " waypoint " << i + 1 << ": branch jump, joint " << ik.arm().joint_names()[joint] << " moves "
-        << rad_to_deg(step) << " deg in one step";
-      return make_error(ErrorCode::kUnreachable, m.str());
-    }
-    knots.push_back(s->q);
-  }
-  return knots;
-}
-
-//! Times `knots` and checks the trajectory for contacts.
-Result<JointTrajectory> timed_free(const IkSolver& ik, const CollisionChecker& collisions, const std::string& name,
-                                   const std::vector<Eigen::VectorXd>& knots, const FeasibilityOptions& o) {
-  auto t = time_parameterise(ik.arm().joint_names(), knots, ik.arm().max_velocity(), o.timing);
-  if (!t) return make_error(t.error().code, name + ": " + t.error().message);
-  if (auto c = first_contact_along(collisions, t.value(), o.collision_step_rad)) {
-    return make_error(ErrorCode::kUnreachable, name + ": " + *c);
-  }
-  return t;
-}
-
-}  // namespace
+using detail::solve_poses;
+using detail::timed_free;
 
 double WrapMotion::duration_s() const {
   double d = 0;

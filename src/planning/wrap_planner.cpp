@@ -15,6 +15,7 @@ struct WrapPlanner::Impl {
   std::optional<RobotTree> tree;  // the collision checker points into it: Impl never moves
   std::optional<IkSolver> ik;
   std::optional<CollisionChecker> collisions;
+  std::optional<IkSolver> hold_ik;  // the right arm
   std::map<std::string, double> home_joints;
   Eigen::VectorXd home;
 };
@@ -52,6 +53,9 @@ Result<WrapPlanner> WrapPlanner::create(const std::filesystem::path& urdf, const
   if (!cc) return cc.error();
   s.collisions = std::move(cc).value();
   s.ik.emplace(std::move(arm).value(), options.ik);
+  auto hold_arm = ArmModel::load(urdf, {"world", options.hold_tip_link});
+  if (!hold_arm) return hold_arm.error();
+  s.hold_ik.emplace(std::move(hold_arm).value(), options.ik);
   return p;
 }
 
@@ -62,6 +66,30 @@ Result<WrapMotion> WrapPlanner::plan(const SpiralParams& start,
                           s.options.feasibility, s.options.aux);
 }
 
+Result<FixedSectionHold> WrapPlanner::hold_fixed_section(double rope_diameter_m, double axial_m) {
+  Impl& s = *impl_;
+  const ArmModel& right = s.hold_ik->arm();
+  auto right_home = select_joints(s.home_joints, right.joint_names());
+  if (!right_home) return right_home.error();
+  // the right arm moves; the left stays at home
+  auto cc = CollisionChecker::create(*s.tree, right, s.home_joints,
+                                     {rod_body(s.T_world_rod, s.rod.radius_m, s.rod.length_m), table_body()});
+  if (!cc) return cc.error();
+  auto hold = plan_fixed_section_hold(*s.hold_ik, cc.value(), s.T_world_rod, s.rod.radius_m, rope_diameter_m, axial_m,
+                                      right_home.value(), s.options.hold, s.options.feasibility);
+  if (!hold) return hold.error();
+  // from now on the left arm plans around the right arm where it holds
+  std::map<std::string, double> holding = s.home_joints;
+  const Eigen::VectorXd& q = hold->pick.points.back().q;
+  for (std::size_t j = 0; j < right.joint_names().size(); ++j) holding[right.joint_names()[j]] = q[static_cast<int>(j)];
+  auto left_cc = CollisionChecker::create(*s.tree, s.ik->arm(), holding,
+                                          {rod_body(s.T_world_rod, s.rod.radius_m, s.rod.length_m), table_body()});
+  if (!left_cc) return left_cc.error();
+  s.collisions = std::move(left_cc).value();
+  return hold;
+}
+
+const ArmModel& WrapPlanner::hold_arm() const { return impl_->hold_ik->arm(); }
 const ArmModel& WrapPlanner::arm() const { return impl_->ik->arm(); }
 const Pose& WrapPlanner::T_world_rod() const { return impl_->T_world_rod; }
 const RodModel& WrapPlanner::rod() const { return impl_->rod; }

@@ -3,8 +3,10 @@
 // robot's collision model with the rod and the table, and the home configuration — so the CLI,
 // the scripted arm wrap and the session plan each wrap with one call.
 //
-// The right arm stays at its home configuration (a collision body). The rod is the one given
-// at creation (a scenario's, or perception's estimate); a new rod needs a new planner.
+// `hold_fixed_section` plans the right arm's grasp of the fixed section once; the left arm's
+// wraps are then planned with the right arm where it holds (a collision body; at home before).
+// The rod is the one given at creation (a scenario's, or perception's estimate); a new rod needs
+// a new planner.
 
 #include <filesystem>
 #include <functional>
@@ -13,6 +15,7 @@
 #include <string>
 
 #include "core/result.hpp"
+#include "planning/fixed_section_hold.hpp"
 #include "planning/wrap_motion.hpp"
 
 namespace ropewrap::planning {
@@ -26,6 +29,8 @@ struct RodModel {
 
 struct WrapPlannerOptions {
   std::string tip_link{"gripper_l_rope"};  //!< the arm's rope point
+  std::string hold_tip_link{"gripper_r_tip"};  //!< the holding arm's grasp frame (its finger tips)
+  HoldOptions hold{};
   IkOptions ik{};
   FeasibilityOptions feasibility{};
   AuxOptions aux{};
@@ -48,7 +53,13 @@ class WrapPlanner {
   Result<WrapMotion> plan(const SpiralParams& start,
                           const std::function<Eigen::Vector3d(const SpiralParams&)>& grasp_point) const;
 
+  //! The right arm's approach and pick of the fixed section (rope diameter d, the section's
+  //! rod-frame y `axial_m`); from then on the left arm plans around the right arm holding it.
+  //! Errors as plan_fixed_section_hold's; the planner keeps the right arm at home then.
+  Result<FixedSectionHold> hold_fixed_section(double rope_diameter_m, double axial_m);
+
   const ArmModel& arm() const;
+  const ArmModel& hold_arm() const;
   const Pose& T_world_rod() const;
   const RodModel& rod() const;
   //! Every robot joint at home (the right arm's included).

@@ -139,6 +139,12 @@ TEST_F(Cli, PlanWritesTheLeftArmTrajectoryAndAPlotForAFeasibleRod) {
   EXPECT_EQ(j["joint_names"].get<std::vector<std::string>>(), order);
   ASSERT_EQ(j["segments"].size(), 8u);
   EXPECT_EQ(j["segments"][3]["name"], "spiral");
+  // the right arm holds the fixed section: approach, then the pick it closes after
+  std::ifstream rin(dir_ / "p" / "right_arm.json");
+  const auto rj = nlohmann::json::parse(rin);
+  EXPECT_EQ(rj["joint_names"][0], "yumi_joint_1_r");
+  ASSERT_EQ(rj["segments"].size(), 2u);
+  EXPECT_EQ(rj["segments"][1]["gripper_after"], "close");
   EXPECT_EQ(j["segments"][1]["gripper_after"], "close");
   EXPECT_EQ(j["segments"][4]["gripper_after"], "open");
   const auto& spiral = j["segments"][3]["points"];

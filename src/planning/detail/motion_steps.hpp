@@ -1,0 +1,31 @@
+#pragma once
+// Steps shared by the planners of src/planning (private): IK of a pose sequence seeded
+// waypoint to waypoint with branch-jump rejection, and timing + contact check of joint knots.
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/result.hpp"
+#include "planning/collision_checker.hpp"
+#include "planning/feasibility_search.hpp"
+#include "planning/ik_solver.hpp"
+#include "planning/trajectory.hpp"
+
+namespace ropewrap::planning::detail {
+
+//! IK of a pose sequence (spiral rope frames, or tip frames when `to_tip` is the identity),
+//! seeded waypoint to waypoint; `wrist(i)` gives the prescribed axis 6 or nothing (all 7
+//! joints solved). The seed is the first knot. Errors: kUnreachable naming the waypoint.
+Result<std::vector<Eigen::VectorXd>> solve_poses(const IkSolver& ik, const std::string& name,
+                                                 const std::vector<Pose>& poses, const Eigen::VectorXd& seed,
+                                                 const std::function<std::optional<double>(std::size_t)>& wrist,
+                                                 int wrist_index, double max_step_rad,
+                                                 const Pose& to_tip = spiral_to_tip());
+
+//! Times `knots` and checks the trajectory for contacts. Errors: kUnreachable naming the contact.
+Result<JointTrajectory> timed_free(const IkSolver& ik, const CollisionChecker& collisions, const std::string& name,
+                                   const std::vector<Eigen::VectorXd>& knots, const FeasibilityOptions& o);
+
+}  // namespace ropewrap::planning::detail
