@@ -71,7 +71,12 @@ int run_sim(const SimArgs& a) {
   if (resume) {
     auto seed_text = read_text(dir / "seed.txt");
     if (!seed_text) return report_failure(seed_text.error());
-    sc->seed = std::stoull(seed_text.value());
+    try {
+      sc->seed = std::stoull(seed_text.value());
+    } catch (const std::exception&) {
+      return report_failure(make_error(ErrorCode::kParseError, (dir / "seed.txt").string() + ": '" + seed_text.value() +
+                                                                   "' is not a seed (expected a non-negative integer)"));
+    }
   }
   auto controller = control::load_controller_config(data_path("config/default.yaml"), sc->controller);
   if (!controller) return report_failure(controller.error());
