@@ -2,9 +2,7 @@
 
 #include <chrono>
 #include <map>
-#include <sstream>
 
-#include "core/units.hpp"
 #include "planning/trajectory.hpp"
 #include "planning/wrap_path.hpp"
 
@@ -45,19 +43,12 @@ Result<WrapOutcome> run_arm_wrap(SimWorld& world, const planning::WrapMotion& mo
   const auto wall0 = std::chrono::steady_clock::now();
   WrapOutcome out;
   const double t0 = world.time_s();
-  const double capture_limit = 0.5 * world.scenario().rope.properties.diameter_m + 0.006;  // slot half-opening + margin
   auto track = [&](double t) {
     out.max_contacts = std::max<double>(out.max_contacts, world.contact_count());
     if (observer) observer(t);
   };
-  auto check_held = [&](const std::string& phase) -> Status {
-    const double dist = world.rope_distance_to_gripper();
-    if (dist <= capture_limit) return {};
-    std::ostringstream m;
-    m.precision(3);
-    m << "the rope is not in the gripper after the " << phase << ": nearest rope point " << m_to_mm(dist)
-      << " mm from the slot centre at t = " << world.time_s() << " s, expected <= " << m_to_mm(capture_limit) << " mm";
-    return make_error(ErrorCode::kRopeLost, m.str());
+  auto check_held = [&](const std::string& phase) {
+    return world.check_rope_held("the rope is not in the gripper after the " + phase);
   };
   if (motion.segments.empty()) return make_error(ErrorCode::kInvalidArgument, "the wrap motion has no segments");
 

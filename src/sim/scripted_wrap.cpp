@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <sstream>
 
 #include "core/units.hpp"
 
@@ -28,22 +27,12 @@ Result<WrapOutcome> run_scripted_wrap(SimWorld& world, const planning::SpiralPar
   spiral.axial_origin_m = world.axial_departure_m();
   const Pose T_wr = world.rod().T_world_rod;
   const double t0 = world.time_s();
-  const double r = 0.5 * world.scenario().rope.properties.diameter_m;
-  const double capture_limit = r + 0.006;  // slot half-opening plus margin
   auto track = [&](double t) {
     out.max_contacts = std::max<double>(out.max_contacts, world.contact_count());
     if (observer) observer(t);
   };
-  auto check_held = [&](const char* phase) -> Status {
-    const double dist = world.rope_distance_to_gripper();
-    if (dist > capture_limit) {
-      std::ostringstream m;
-      m.precision(3);
-      m << "the rope left the gripper during the " << phase << ": nearest rope point " << m_to_mm(dist)
-        << " mm from the slot centre at t = " << world.time_s() << " s, expected <= " << m_to_mm(capture_limit) << " mm";
-      return make_error(ErrorCode::kRopeLost, m.str());
-    }
-    return {};
+  auto check_held = [&](const char* phase) {
+    return world.check_rope_held(std::string("the rope left the gripper during the ") + phase);
   };
 
   world.set_gripper_closed(true);

@@ -51,8 +51,7 @@ Status SimBackend::set_gripper(robot::Arm arm, bool closed) {
 
 Result<bool> SimBackend::holding(robot::Arm arm) {
   if (arm == robot::Arm::kRight) return true;
-  const double limit = 0.5 * scenario_.rope.properties.diameter_m + 0.006;  // slot half-opening + margin
-  return world_->gripper_closed() && world_->rope_distance_to_gripper() <= limit;
+  return world_->gripper_closed() && world_->rope_distance_to_gripper() <= world_->slot_capture_radius_m();
 }
 
 control::TruthSample SimBackend::truth() const {

@@ -411,6 +411,21 @@ double SimWorld::rope_distance_to_gripper() const {
   return best;
 }
 
+double SimWorld::slot_capture_radius_m() const {
+  return 0.5 * impl_->scenario.rope.properties.diameter_m + 0.006;
+}
+
+Status SimWorld::check_rope_held(const std::string& what) const {
+  const double dist = rope_distance_to_gripper();
+  const double limit = slot_capture_radius_m();
+  if (dist <= limit) return {};
+  std::ostringstream m;
+  m.precision(3);
+  m << what << ": nearest rope point " << m_to_mm(dist) << " mm from the slot centre at t = " << time_s()
+    << " s, expected <= " << m_to_mm(limit) << " mm";
+  return make_error(ErrorCode::kRopeLost, m.str());
+}
+
 std::vector<Eigen::Vector3d> SimWorld::rope_centreline() const { return impl_->rope->nodes(impl_->d); }
 
 WrapMetrics SimWorld::metrics() const {

@@ -68,6 +68,14 @@ class SimWorld {
   //! Distance from the gripper's slot centre to the nearest rope centreline point [m].
   double rope_distance_to_gripper() const;
 
+  //! The rope counts as held while its centreline passes within the slot's half-opening plus a
+  //! 6 mm margin of the slot centre (rope radius + 6 mm).
+  double slot_capture_radius_m() const;
+
+  //! kRopeLost when the rope is not held, the message starting with `what` ("the rope left the
+  //! gripper during the spiral") and naming the distance seen, the time and the limit.
+  Status check_rope_held(const std::string& what) const;
+
   //! Rope centreline: the N+1 segment end points in world, from the fixed end.
   std::vector<Eigen::Vector3d> rope_centreline() const;
 
