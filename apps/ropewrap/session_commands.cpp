@@ -39,7 +39,8 @@ struct SimArgs {
   bool quiet{false};
 };
 
-std::string two_digits(int n) { return (n < 10 ? "0" : "") + std::to_string(n); }
+// the simulator's state after `wraps` completed wraps, beside that wrap's frame
+fs::path state_file(const fs::path& dir, int wraps) { return dir / control::wrap_frame_name(wraps) / "sim_state.bin"; }
 
 Result<std::string> read_text(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -84,7 +85,7 @@ int run_sim(const SimArgs& a) {
 
   control::SessionRecord record;
   std::optional<RgbdFrame> initial, current;
-  std::string state_file;
+  fs::path state_path;
   if (resume) {
     auto text = read_text(dir / "session.json");
     if (!text) return report_failure(text.error());
@@ -98,10 +99,10 @@ int run_sim(const SimArgs& a) {
     auto f0 = load_frame(dir / "initial");
     if (!f0) return report_failure(f0.error());
     initial = std::move(f0).value();
-    auto fn = load_frame(dir / ("wrap_" + two_digits(static_cast<int>(record.wraps.size()))));
+    auto fn = load_frame(dir / control::wrap_frame_name(static_cast<int>(record.wraps.size())));
     if (!fn) return report_failure(fn.error());
     current = std::move(fn).value();
-    state_file = "sim_state_" + two_digits(static_cast<int>(record.wraps.size())) + ".bin";
+    state_path = state_file(dir, static_cast<int>(record.wraps.size()));
   } else {
     std::error_code ec;
     fs::create_directories(dir, ec);
@@ -121,7 +122,7 @@ int run_sim(const SimArgs& a) {
   if (!backend) return report_failure(backend.error());
   sim::SimBackend& sim = *backend.value();
   if (resume) {
-    if (Status s = sim.restore_state(dir / state_file); !s) return report_failure(s.error());
+    if (Status s = sim.restore_state(state_path); !s) return report_failure(s.error());
   }
   auto marker = load_fiducial_marker(data_path("robots/yumi/marker.yaml"));
   if (!marker) return report_failure(marker.error());
@@ -157,10 +158,9 @@ int run_sim(const SimArgs& a) {
     if (Status s = write_frame_files(f, dir / name); !s) std::cerr << "ropewrap: " << s.error().brief() << "\n";
     std::ofstream(dir / name / "truth.json") << sim.world().truth_json() << "\n";
   };
-  setup.debug_dir = [&](int n) { return dir / ("wrap_" + two_digits(n)) / "debug"; };
+  setup.debug_dir = [&](int n) { return dir / control::wrap_frame_name(n) / "debug"; };
   setup.checkpoint = [&](const control::SessionRecord& r) -> Status {
-    const std::string state = "sim_state_" + two_digits(static_cast<int>(r.wraps.size())) + ".bin";
-    if (Status s = sim.save_state(dir / state); !s) return s;
+    if (Status s = sim.save_state(state_file(dir, static_cast<int>(r.wraps.size()))); !s) return s;
     if (Status s = write_file_atomically(dir / "session.json", control::session_to_json(r) + "\n"); !s) return s;
     Status out = write_outputs(dir, r, sc.value());
     if (a.kill_after_wraps > 0 && static_cast<int>(r.wraps.size()) == a.kill_after_wraps) {

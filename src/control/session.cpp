@@ -19,8 +19,6 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-std::string two_digits(int n) { return (n < 10 ? "0" : "") + std::to_string(n); }
-
 // A session's perception of the rod and rope (re-derived on resume from the first frame).
 struct Estimates {
   perception::RodEstimate rod;
@@ -217,7 +215,7 @@ class Runner {
       ++r_.unwraps;
       r_.wraps_since_unwrap = 0;
       w.unwrapped_before = true;
-      auto f = capture("wrap_" + two_digits(n) + "_unwrapped");
+      auto f = capture(wrap_frame_name(n) + "_unwrapped");
       if (!f) return f.error();
       frame_ = std::move(f).value();
       motion = plan(w);
@@ -232,7 +230,7 @@ class Runner {
     ++r_.wraps_since_unwrap;
 
     progress(n, "wrap quality");
-    auto f = capture("wrap_" + two_digits(n));
+    auto f = capture(wrap_frame_name(n));
     if (!f) return f.error();
     frame_ = std::move(f).value();
     if (s_.truth) w.truth = s_.truth();

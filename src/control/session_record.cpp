@@ -33,6 +33,8 @@ TruthSample truth_in(const json& j) {
 
 }  // namespace
 
+std::string wrap_frame_name(int n) { return std::string(n < 10 ? "wrap_0" : "wrap_") + std::to_string(n); }
+
 std::string session_to_json(const SessionRecord& r) {
   json j;
   j["scenario"] = r.scenario;

@@ -55,6 +55,10 @@ struct SessionRecord {
   int captures{0};               //!< frames taken so far (the simulated camera's noise seeds follow it)
 };
 
+//! The name of wrap `n`'s frame ("wrap_01"): the session gives frames these names, the output
+//! folder holds them as folders of that name, and the report links them.
+std::string wrap_frame_name(int n);
+
 std::string session_to_json(const SessionRecord& record);
 //! Error: kParseError naming the key that is missing or of the wrong type.
 Result<SessionRecord> session_from_json(const std::string& text);

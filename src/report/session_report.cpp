@@ -13,7 +13,6 @@ using nlohmann::json;
 
 json mm(const std::optional<double>& v) { return v ? json(1e3 * *v) : json(nullptr); }
 double nan_or_mm(const std::optional<double>& v) { return v ? 1e3 * *v : std::nan(""); }
-std::string two_digits(int n) { return (n < 10 ? "0" : "") + std::to_string(n); }
 
 // The paper's per-step times (Table IV, i5-7500 + GTX 1050 Ti) [ms].
 struct PaperTime {
@@ -150,7 +149,7 @@ std::string session_report_html(const control::SessionRecord& r, const ScenarioT
   h << "<h2>Frames</h2>\n<figure><img src=\"initial/color.png\" alt=\"initial\"><figcaption>initial drape (rod and "
        "rope estimated here)</figcaption></figure>\n";
   for (const auto& w : r.wraps) {
-    const std::string d = "wrap_" + two_digits(w.index);
+    const std::string d = control::wrap_frame_name(w.index);
     h << "<div><figure><img src=\"" << d << "/color.png\" alt=\"" << d << "\"><figcaption>after wrap " << w.index
       << "</figcaption></figure><figure><img src=\"" << d << "/debug/wrap_overlay.png\" alt=\"" << d
       << " overlay\"><figcaption>wrap quality overlay (valley, last wrap, gap)</figcaption></figure></div>\n";
