@@ -56,6 +56,23 @@ Result<RodInput> rod_from_estimate(const std::string& path) {
   }
 }
 
+//! One trajectory segment as the driver reads it: name, the gripper command after it, and every
+//! point's time, positions and velocities.
+nlohmann::json segment_json(const std::string& name, planning::GripperCommand after,
+                            const planning::JointTrajectory& trajectory) {
+  nlohmann::json js;
+  js["name"] = name;
+  js["gripper_after"] = after == planning::GripperCommand::kClose  ? "close"
+                        : after == planning::GripperCommand::kOpen ? "open"
+                                                                   : "none";
+  for (const auto& p : trajectory.points) {
+    js["points"].push_back({{"time_s", p.time_s},
+                            {"positions", std::vector<double>(p.q.data(), p.q.data() + p.q.size())},
+                            {"velocities", std::vector<double>(p.qd.data(), p.qd.data() + p.qd.size())}});
+  }
+  return js;
+}
+
 //! Cross-section (rod frame x-z) plot of the planned rope-point path around the rod.
 cv::Mat path_plot(const planning::FeasibleSpiral& f, const planning::WrapMotion& motion, const planning::ArmModel& arm,
                   const Pose& T_world_rod, double rod_radius_m) {
@@ -129,36 +146,15 @@ int run_plan(const PlanArgs& a) {
   j["rejected"] = f->rejected;
   j["duration_s"] = motion->duration_s();
   j["grasp_point_m"] = {grasp_at(f->spiral).x(), grasp_at(f->spiral).y(), grasp_at(f->spiral).z()};
-  for (const auto& seg : motion->segments) {
-    nlohmann::json js;
-    js["name"] = seg.name;
-    js["gripper_after"] = seg.after == planning::GripperCommand::kClose  ? "close"
-                          : seg.after == planning::GripperCommand::kOpen ? "open"
-                                                                         : "none";
-    for (const auto& p : seg.trajectory.points) {
-      js["points"].push_back({{"time_s", p.time_s},
-                              {"positions", std::vector<double>(p.q.data(), p.q.data() + p.q.size())},
-                              {"velocities", std::vector<double>(p.qd.data(), p.qd.data() + p.qd.size())}});
-    }
-    j["segments"].push_back(js);
-  }
+  for (const auto& seg : motion->segments) j["segments"].push_back(segment_json(seg.name, seg.after, seg.trajectory));
   nlohmann::json right;
   right["arm"] = "right";
   right["tip_link"] = "gripper_r_tip";
   right["joint_names"] = hold->pick.joint_names;
   right["approach_yaw_deg"] = rad_to_deg(hold->yaw_rad);
   right["rejected"] = hold->rejected;
-  for (const auto* seg : {&hold->approach, &hold->pick}) {
-    nlohmann::json js;
-    js["name"] = seg == &hold->approach ? "approach" : "pick";
-    js["gripper_after"] = seg == &hold->approach ? "none" : "close";
-    for (const auto& p : seg->points) {
-      js["points"].push_back({{"time_s", p.time_s},
-                              {"positions", std::vector<double>(p.q.data(), p.q.data() + p.q.size())},
-                              {"velocities", std::vector<double>(p.qd.data(), p.qd.data() + p.qd.size())}});
-    }
-    right["segments"].push_back(js);
-  }
+  right["segments"].push_back(segment_json("approach", planning::GripperCommand::kNone, hold->approach));
+  right["segments"].push_back(segment_json("pick", planning::GripperCommand::kClose, hold->pick));
   const cv::Mat plot = path_plot(*f, motion.value(), planner->arm(), T_world_rod, rod.radius_m);
   Status s = write_folder_atomically(a.out, [&](const fs::path& tmp) -> Status {
     std::ofstream(tmp / "left_arm.json") << j.dump(1) << "\n";
