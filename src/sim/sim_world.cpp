@@ -74,6 +74,9 @@ struct SimWorld::Impl {
   std::map<std::string, int> link_mocap;  // robot link -> mocap index
   bool gripper_closed{true};
 
+  //! The counts a saved state must agree on (see save_state).
+  std::vector<double> state_header() const;
+
   ~Impl() {
     rope.reset();
     renderer.reset();
@@ -332,24 +335,43 @@ void SimWorld::set_gripper_closed(bool closed) {
 
 bool SimWorld::gripper_closed() const { return impl_->gripper_closed; }
 
-// The state's layout: a header of counts (so bytes of another scene are refused), then the
-// blocks below in this order, all doubles.
+// The state's layout, all doubles: a header of counts (so bytes of another scene are refused),
+// the time, the physics blocks of `physics_blocks`, the junction rests, the arm joints (in map
+// order) and the gripper.
+namespace {
+
+struct Block {
+  mjtNum* data;
+  std::size_t n;
+};
+
+std::vector<Block> physics_blocks(const mjModel* m, mjData* d) {
+  return {{d->qpos, static_cast<std::size_t>(m->nq)},
+          {d->qvel, static_cast<std::size_t>(m->nv)},
+          {d->act, static_cast<std::size_t>(m->na)},
+          {d->qacc_warmstart, static_cast<std::size_t>(m->nv)},
+          {d->mocap_pos, static_cast<std::size_t>(3 * m->nmocap)},
+          {d->mocap_quat, static_cast<std::size_t>(4 * m->nmocap)},
+          {m->qpos_spring, static_cast<std::size_t>(m->nq)}};
+}
+
+}  // namespace
+
+std::vector<double> SimWorld::Impl::state_header() const {
+  return {static_cast<double>(m->nq),
+          static_cast<double>(m->nv),
+          static_cast<double>(m->na),
+          static_cast<double>(m->nmocap),
+          static_cast<double>(rope->junction_rests().size()),
+          static_cast<double>(joints.size())};
+}
+
 std::string SimWorld::save_state() const {
   const Impl& s = *impl_;
-  const std::vector<double> rests = s.rope->junction_rests();
-  std::vector<double> v;
-  auto put = [&](const mjtNum* p, std::size_t n) { v.insert(v.end(), p, p + n); };
-  v.insert(v.end(), {static_cast<double>(s.m->nq), static_cast<double>(s.m->nv), static_cast<double>(s.m->na),
-                     static_cast<double>(s.m->nmocap), static_cast<double>(rests.size()),
-                     static_cast<double>(s.joints.size())});
+  std::vector<double> v = s.state_header();
   v.push_back(s.d->time);
-  put(s.d->qpos, s.m->nq);
-  put(s.d->qvel, s.m->nv);
-  put(s.d->act, s.m->na);
-  put(s.d->qacc_warmstart, s.m->nv);
-  put(s.d->mocap_pos, 3 * s.m->nmocap);
-  put(s.d->mocap_quat, 4 * s.m->nmocap);
-  put(s.m->qpos_spring, s.m->nq);
+  for (const Block& b : physics_blocks(s.m, s.d)) v.insert(v.end(), b.data, b.data + b.n);
+  const std::vector<double> rests = s.rope->junction_rests();
   v.insert(v.end(), rests.begin(), rests.end());
   for (const auto& [name, value] : s.joints) v.push_back(value);
   v.push_back(s.gripper_closed ? 1.0 : 0.0);
@@ -358,35 +380,26 @@ std::string SimWorld::save_state() const {
 
 Status SimWorld::restore_state(const std::string& bytes) {
   Impl& s = *impl_;
-  const std::size_t n_rests = s.rope->junction_rests().size();
-  const std::size_t header = 6;
-  const std::size_t expected = header + 1 + 2 * s.m->nq + 2 * s.m->nv + s.m->na + 7 * s.m->nmocap + n_rests +
-                               s.joints.size() + 1;
+  const std::vector<double> header = s.state_header();
+  const auto blocks = physics_blocks(s.m, s.d);
+  const std::size_t n_rests = static_cast<std::size_t>(header[4]);
+  std::size_t expected = header.size() + 1 + n_rests + s.joints.size() + 1;
+  for (const Block& b : blocks) expected += b.n;
   if (bytes.size() != expected * sizeof(double)) {
     return make_error(ErrorCode::kParseError, "simulator state: " + std::to_string(bytes.size()) + " bytes, expected " +
                                                   std::to_string(expected * sizeof(double)) + " for this scene");
   }
   std::vector<double> v(expected);
   std::memcpy(v.data(), bytes.data(), bytes.size());
-  const double want[header] = {static_cast<double>(s.m->nq), static_cast<double>(s.m->nv),
-                               static_cast<double>(s.m->na), static_cast<double>(s.m->nmocap),
-                               static_cast<double>(n_rests), static_cast<double>(s.joints.size())};
-  for (std::size_t i = 0; i < header; ++i) {
-    if (v[i] != want[i]) return make_error(ErrorCode::kParseError, "simulator state: saved from another scene");
+  if (!std::equal(header.begin(), header.end(), v.begin())) {
+    return make_error(ErrorCode::kParseError, "simulator state: saved from another scene");
   }
-  std::size_t k = header;
+  std::size_t k = header.size();
   s.d->time = v[k++];
-  auto get = [&](mjtNum* p, std::size_t n) {
-    std::copy(v.begin() + k, v.begin() + k + n, p);
-    k += n;
-  };
-  get(s.d->qpos, s.m->nq);
-  get(s.d->qvel, s.m->nv);
-  get(s.d->act, s.m->na);
-  get(s.d->qacc_warmstart, s.m->nv);
-  get(s.d->mocap_pos, 3 * s.m->nmocap);
-  get(s.d->mocap_quat, 4 * s.m->nmocap);
-  get(s.m->qpos_spring, s.m->nq);
+  for (const Block& b : blocks) {
+    std::copy(v.begin() + k, v.begin() + k + b.n, b.data);
+    k += b.n;
+  }
   s.rope->set_junction_rests(std::vector<double>(v.begin() + k, v.begin() + k + n_rests));
   k += n_rests;
   for (auto& [name, value] : s.joints) value = v[k++];
