@@ -82,44 +82,47 @@ INSTANTIATE_TEST_SUITE_P(PaperRods, ArmWrap,
                          ::testing::Values(ArmCase{"rod1_rope1", 26.5, 20}, ArmCase{"rod1_rope2", 26.5, 10},
                                            ArmCase{"rod2_rope3", 25.5, 10}));
 
-TEST(ArmWrap, AMotionWithoutSegmentsMovesNothing) {
-  Scenario sc = paper("rod1_rope1");
-  SimOptions physics;
-  physics.render = false;
-  auto world = SimWorld::create(sc, physics, {false, 0.0265, 0.06});
-  ASSERT_TRUE(world.ok());
-  const planning::WrapPlanner planner = planner_for(sc);
-  const double t0 = world.value()->time_s();
-  auto r = run_arm_wrap(*world.value(), planning::WrapMotion{}, planner.arm());
+// The rope hanging free and the arm at home: what a wrap starts from.
+class ArmWrapStart : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    SimOptions physics;
+    physics.render = false;
+    auto w = SimWorld::create(sc_, physics, {false, 0.0265, 0.06});
+    ASSERT_TRUE(w.ok()) << w.error().brief();
+    world_ = std::move(w).value();
+  }
+  Scenario sc_ = paper("rod1_rope1");
+  std::unique_ptr<SimWorld> world_;
+  const planning::WrapPlanner planner_ = planner_for(sc_);
+};
+
+TEST_F(ArmWrapStart, AMotionWithoutSegmentsMovesNothing) {
+  const double t0 = world_->time_s();
+  auto r = run_arm_wrap(*world_, planning::WrapMotion{}, planner_.arm());
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().code, ErrorCode::kInvalidArgument);
-  EXPECT_EQ(world.value()->time_s(), t0);
+  EXPECT_EQ(world_->time_s(), t0);
 }
 
-TEST(ArmWrap, AJointTheRobotLacksIsRejectedBeforeAnyStep) {
-  Scenario sc = paper("rod1_rope1");
-  SimOptions physics;
-  physics.render = false;
-  auto world = SimWorld::create(sc, physics, {false, 0.0265, 0.06});
-  ASSERT_TRUE(world.ok());
-  const planning::WrapPlanner planner = planner_for(sc);
+TEST_F(ArmWrapStart, AJointTheRobotLacksIsRejectedBeforeAnyStep) {
   planning::WrapMotion motion;
   planning::MotionSegment seg;
   seg.name = "approach";
-  seg.trajectory.joint_names = planner.arm().joint_names();
+  seg.trajectory.joint_names = planner_.arm().joint_names();
   seg.trajectory.joint_names[2] = "no_such_joint";
   planning::TrajectoryPoint p;
-  p.q = planner.home();
+  p.q = planner_.home();
   p.qd = Eigen::VectorXd::Zero(p.q.size());
   p.qdd = p.qd;
   seg.trajectory.points = {p};
   motion.segments.push_back(seg);
-  const double t0 = world.value()->time_s();
-  auto r = run_arm_wrap(*world.value(), motion, planner.arm());
+  const double t0 = world_->time_s();
+  auto r = run_arm_wrap(*world_, motion, planner_.arm());
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().code, ErrorCode::kInvalidArgument);
   EXPECT_NE(r.error().message.find("no_such_joint"), std::string::npos) << r.error().brief();
-  EXPECT_EQ(world.value()->time_s(), t0);
+  EXPECT_EQ(world_->time_s(), t0);
 }
 
 }  // namespace
