@@ -1,7 +1,6 @@
 #include "control/session.hpp"
 
 #include <chrono>
-#include <map>
 #include <sstream>
 
 #include "core/units.hpp"
@@ -123,40 +122,36 @@ class Runner {
     return {};
   }
 
-  // perception's grasp point on the active section for a spiral (cached per l_gp)
-  Result<Eigen::Vector3d> grasp_point(const planning::SpiralParams& spiral) {
+  // perception's grasp point for a spiral on the frame's active section (found once per plan)
+  Result<Eigen::Vector3d> grasp_point(const perception::RopeSections& sections, const planning::SpiralParams& spiral) {
     const double l_gp = planning::grasp_length_below_rod_m(spiral, est_.rod.radius_m);
-    const auto key = static_cast<long>(std::lround(l_gp * 1e6));
-    if (auto it = grasp_cache_.find(key); it != grasp_cache_.end()) return it->second;
-    const perception::HueSegmenter segmenter(est_.rope.hue, s_.perception.rope.gate);
-    perception::GraspRequest req;
-    req.l_gp_active_m = l_gp;
-    auto g = perception::select_grasp(frame_, est_.rod, est_.rope, req, s_.perception.grasp, segmenter);
+    auto g = perception::point_on_section(frame_, est_.rod, est_.rope, sections.active_px, l_gp, s_.perception.grasp);
     if (!g) return g.error();
     // a line extrapolated past a rope end the camera sees (not past the image's edge) means the
     // active section is shorter than l_gp
-    const auto& line = g->active.line_px;
+    const auto& line = g->line_px;
     const int bottom_margin_px = 10;
-    if (g->active.extrapolated && !line.empty() && line.back().y < frame_.color.rows - bottom_margin_px) {
+    if (g->extrapolated && !line.empty() && line.back().y < frame_.color.rows - bottom_margin_px) {
       std::ostringstream m;
       m.precision(3);
-      m << "the active section ends " << m_to_mm(g->active.line_length_m) << " mm below the rod, short of the "
+      m << "the active section ends " << m_to_mm(g->line_length_m) << " mm below the rod, short of the "
         << m_to_mm(l_gp) << " mm the grasp needs";
       return make_error(ErrorCode::kNotVisible, m.str());
     }
-    grasp_cache_[key] = g->active.point_world;
-    return g->active.point_world;
+    return g->point_world;
   }
 
   // grasp point, then the plan; errors say which
   Result<planning::WrapMotion> plan(WrapRecord& w) {
-    grasp_cache_.clear();
     planning::SpiralParams start;
     start.radius_m = r_.feedback.radius_m;
     start.lprime_m = s_.controller.lprime_max_m;
     start.advance_m = r_.feedback.advance_m;
     auto t0 = std::chrono::steady_clock::now();
-    auto g0 = grasp_point(start);
+    const perception::HueSegmenter segmenter(est_.rope.hue, s_.perception.rope.gate);
+    auto sections = perception::find_rope_sections(frame_, est_.rod, est_.rope, s_.perception.grasp, segmenter);
+    if (!sections) return sections.error();
+    auto g0 = grasp_point(sections.value(), start);
     w.grasp_ms = ms_since(t0);
     if (!g0) return g0.error();
     // the spiral starts where the hanging section is
@@ -164,7 +159,7 @@ class Runner {
     w.axial_origin_m = start.axial_origin_m;
     t0 = std::chrono::steady_clock::now();
     auto motion = planner_->plan(start, [&](const planning::SpiralParams& sp) {
-      auto g = grasp_point(sp);
+      auto g = grasp_point(sections.value(), sp);
       return g ? g.value() : Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
     });
     w.motion_ms = ms_since(t0);
@@ -275,7 +270,6 @@ class Runner {
   Estimates est_;
   RgbdFrame frame_;
   std::optional<planning::WrapPlanner> planner_;
-  std::map<long, Eigen::Vector3d> grasp_cache_;
 };
 
 }  // namespace

@@ -75,6 +75,13 @@ struct SectionPoint {
   double line_length_m{0};
 };
 
+//! The hanging sections' skeleton lines in a frame, each from the rod's lower edge downward.
+struct RopeSections {
+  std::vector<cv::Point> active_px;                   //!< the section the left gripper picks
+  std::optional<std::vector<cv::Point>> fixed_px;     //!< the held section, when it is visible
+  std::string fixed_note;                             //!< why `fixed_px` is empty
+};
+
 struct GraspSelection {
   SectionPoint active;                     //!< the section the left gripper picks
   std::optional<SectionPoint> fixed;       //!< the held section, when it is visible

@@ -138,17 +138,22 @@ SectionPoint point_along(const RgbdFrame& frame, const RodEstimate& rod, const R
   return out;
 }
 
+//! The sections' lines (active blue, fixed green) and the rod's lower edge (red) on `overlay`.
+void draw_sections(cv::Mat& overlay, const RodEstimate& rod, const RopeSections& sections) {
+  const auto draw = [&](const std::vector<cv::Point>& line, const cv::Vec3b& colour) {
+    for (const auto& p : line) overlay.at<cv::Vec3b>(p) = colour;
+  };
+  draw(sections.active_px, cv::Vec3b(255, 0, 0));
+  if (sections.fixed_px) draw(*sections.fixed_px, cv::Vec3b(0, 200, 0));
+  cv::line(overlay, rod.outline_px[3], rod.outline_px[2], cv::Scalar(0, 0, 255), 1);
+}
+
 }  // namespace
 
-Result<GraspSelection> select_grasp(const RgbdFrame& frame, const RodEstimate& rod, const RopeEstimate& rope,
-                                    const GraspRequest& request, const GraspSelectionConfig& cfg,
-                                    const RopeSegmenter& segmenter, const DebugWriter* debug) {
+Result<RopeSections> find_rope_sections(const RgbdFrame& frame, const RodEstimate& rod, const RopeEstimate& rope,
+                                        const GraspSelectionConfig& cfg, const RopeSegmenter& segmenter,
+                                        const DebugWriter* debug) {
   if (auto s = frame.validate(); !s) return s.error();
-  for (double l : {request.l_gp_active_m, request.l_gp_fixed_m}) {
-    if (!(l > 0 && l <= 2.0)) {
-      return make_error(ErrorCode::kInvalidArgument, "l_gp " + std::to_string(m_to_mm(l)) + " mm, expected in (0, 2000]");
-    }
-  }
   // sub-image: rod box widened, down to the image bottom
   float u_lo = 1e9f, u_hi = -1e9f, v_top = 1e9f;
   for (const auto& p : rod.outline_px) u_lo = std::min(u_lo, p.x), u_hi = std::max(u_hi, p.x), v_top = std::min(v_top, p.y);
@@ -189,10 +194,7 @@ Result<GraspSelection> select_grasp(const RgbdFrame& frame, const RodEstimate& r
     if (edge > 0) below(cv::Range(0, std::min(edge, below.rows)), cv::Range(u, u + 1)).setTo(0);
   }
   const cv::Mat skeleton = skeletonize(below);
-  struct Line {
-    std::vector<cv::Point> px;  // image coordinates, from the rod downward
-  };
-  std::vector<Line> lines;
+  std::vector<std::vector<cv::Point>> lines;  // image coordinates, from the rod downward
   for (const auto& piece : skeleton_pieces(skeleton)) {
     if (static_cast<int>(piece.size()) < cfg.min_line_px) continue;
     // start at the piece's pixel nearest the rod's edge, trace to its farthest point
@@ -201,19 +203,18 @@ Result<GraspSelection> select_grasp(const RgbdFrame& frame, const RodEstimate& r
     });
     auto path = farthest_path(skeleton, *top);
     if (static_cast<int>(path.size()) < cfg.min_line_px) continue;
-    Line l;
-    for (const auto& p : path) l.px.emplace_back(p.x + roi.x, p.y + roi.y);
-    lines.push_back(std::move(l));
+    std::vector<cv::Point> line;
+    for (const auto& p : path) line.emplace_back(p.x + roi.x, p.y + roi.y);
+    lines.push_back(std::move(line));
   }
   if (lines.empty()) {
     return make_error(ErrorCode::kNotVisible, "no rope line of at least " + std::to_string(cfg.min_line_px) +
                                                   " px below the rod (segmenter '" + segmenter.name() +
                                                   "'); expected the rope's hanging sections");
   }
-  std::sort(lines.begin(), lines.end(), [](const Line& a, const Line& b) { return a.px.size() > b.px.size(); });
+  std::sort(lines.begin(), lines.end(), [](const auto& a, const auto& b) { return a.size() > b.size(); });
   if (lines.size() > 2) lines.resize(2);
-  GraspSelection out;
-  out.l_gp_m = request.l_gp_active_m;
+  RopeSections out;
   std::size_t active = 0;
   if (lines.size() == 2) {
     // the robot's right arm is toward world -y: the line whose top lies farther that way is fixed
@@ -221,28 +222,60 @@ Result<GraspSelection> select_grasp(const RgbdFrame& frame, const RodEstimate& r
     const Eigen::Vector2d a = frame.intrinsics.project(T_camera_world * rod.center_world);
     const Eigen::Vector2d b = frame.intrinsics.project(T_camera_world * (rod.center_world - 0.1 * Eigen::Vector3d::UnitY()));
     const Eigen::Vector2d right = (b - a).normalized();
-    const auto along = [&](const Line& l) { return Eigen::Vector2d(l.px[0].x, l.px[0].y).dot(right); };
+    const auto along = [&](const std::vector<cv::Point>& l) { return Eigen::Vector2d(l[0].x, l[0].y).dot(right); };
     active = along(lines[0]) > along(lines[1]) ? 1 : 0;
-    out.fixed = point_along(frame, rod, rope, lines[1 - active].px, request.l_gp_fixed_m, cfg);
+    out.fixed_px = lines[1 - active];
   } else {
     out.fixed_note = "one rope line below the rod: the fixed section is not visible (held behind the rod)";
   }
-  out.active = point_along(frame, rod, rope, lines[active].px, request.l_gp_active_m, cfg);
+  out.active_px = lines[active];
   if (debug) {
     cv::Mat overlay = frame.color.clone();
     cv::rectangle(overlay, roi, cv::Scalar(255, 255, 255), 1);
     overlay(roi).setTo(cv::Scalar(255, 200, 0), fused);
-    for (std::size_t i = 0; i < lines.size(); ++i) {
-      const cv::Scalar colour = i == active ? cv::Scalar(255, 0, 0) : cv::Scalar(0, 200, 0);
-      for (const auto& p : lines[i].px) overlay.at<cv::Vec3b>(p) = cv::Vec3b(colour[0], colour[1], colour[2]);
-    }
-    cv::circle(overlay, out.active.point_px, 6, cv::Scalar(0, 0, 255), 2);
-    if (out.fixed) cv::circle(overlay, out.fixed->point_px, 6, cv::Scalar(0, 0, 255), 2);
-    cv::line(overlay, rod.outline_px[3], rod.outline_px[2], cv::Scalar(0, 0, 255), 1);
-    debug->write("grasp_overlay", overlay);
+    draw_sections(overlay, rod, out);
+    debug->write("grasp_sections", overlay);
     debug->write("grasp_m1", m1);
     debug->write("grasp_fused", fused);
     debug->write("grasp_skeleton", skeleton);
+  }
+  return out;
+}
+
+Result<SectionPoint> point_on_section(const RgbdFrame& frame, const RodEstimate& rod, const RopeEstimate& rope,
+                                      const std::vector<cv::Point>& line_px, double l_gp_m,
+                                      const GraspSelectionConfig& cfg) {
+  if (!(l_gp_m > 0 && l_gp_m <= 2.0)) {
+    return make_error(ErrorCode::kInvalidArgument, "l_gp " + std::to_string(m_to_mm(l_gp_m)) + " mm, expected in (0, 2000]");
+  }
+  if (line_px.size() < 2) {
+    return make_error(ErrorCode::kInvalidArgument,
+                      "a section line of " + std::to_string(line_px.size()) + " px, expected at least 2");
+  }
+  return point_along(frame, rod, rope, line_px, l_gp_m, cfg);
+}
+
+Result<GraspSelection> select_grasp(const RgbdFrame& frame, const RodEstimate& rod, const RopeEstimate& rope,
+                                    const GraspRequest& request, const GraspSelectionConfig& cfg,
+                                    const RopeSegmenter& segmenter, const DebugWriter* debug) {
+  for (double l : {request.l_gp_active_m, request.l_gp_fixed_m}) {
+    if (!(l > 0 && l <= 2.0)) {
+      return make_error(ErrorCode::kInvalidArgument, "l_gp " + std::to_string(m_to_mm(l)) + " mm, expected in (0, 2000]");
+    }
+  }
+  auto sections = find_rope_sections(frame, rod, rope, cfg, segmenter, debug);
+  if (!sections) return sections.error();
+  GraspSelection out;
+  out.l_gp_m = request.l_gp_active_m;
+  out.fixed_note = sections->fixed_note;
+  if (sections->fixed_px) out.fixed = point_along(frame, rod, rope, *sections->fixed_px, request.l_gp_fixed_m, cfg);
+  out.active = point_along(frame, rod, rope, sections->active_px, request.l_gp_active_m, cfg);
+  if (debug) {
+    cv::Mat overlay = frame.color.clone();
+    draw_sections(overlay, rod, sections.value());
+    cv::circle(overlay, out.active.point_px, 6, cv::Scalar(0, 0, 255), 2);
+    if (out.fixed) cv::circle(overlay, out.fixed->point_px, 6, cv::Scalar(0, 0, 255), 2);
+    debug->write("grasp_overlay", overlay);
   }
   return out;
 }

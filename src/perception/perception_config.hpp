@@ -48,7 +48,10 @@ struct GraspSelectionConfig {
   ChromaGate loose_gate{30, 25};
   int min_line_px{40};          //!< shorter skeleton lines are not rope sections
   int extrapolate_fit_px{60};   //!< a line ending before l_gp is extrapolated along its last part
-  double depth_tolerance_m{0.015};  //!< depth farther than this from the rope plane is ignored
+  //! depth farther than this from the rope plane is ignored; a stiff cord's hanging section
+  //! swings ~30-40 mm toward the camera after a wrap (15 mm placed the paracord's pick on the
+  //! plane, 30 mm behind the cord)
+  double depth_tolerance_m{0.06};
 };
 
 struct WrapQualityConfig {

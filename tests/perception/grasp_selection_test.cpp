@@ -44,6 +44,86 @@ TEST_P(GraspAccuracy, ActivePointWithinFiveMillimetresOfTheTrueRopeAtLgp) {
 
 INSTANTIATE_TEST_SUITE_P(Presets, GraspAccuracy, ::testing::Values("rod1_rope1", "rod1_rope2", "rod2_rope3"));
 
+// A stiff cord's hanging section does not stay in the plane tangent to the rod: after a wrap the
+// paracord hung ~30 mm toward the camera and a pick placed on that plane closed on nothing. Here
+// the drape's hanging section is tilted 17 degrees toward the camera about the rod's lower edge:
+// each true centreline point and each rope pixel (and its edge pixels) comes nearer along its camera ray
+// by 0.3 x its height below the edge, capped at 45 mm (what a pendulum swing does to the depth).
+TEST(GraspSelection, HangingSectionSwungTowardTheCameraIsPlacedFromDepth) {
+  const Scenario sc = testing::paper_scenario("rod1_rope3");
+  auto drape = testing::drape_frame(sc, 3);
+  ASSERT_TRUE(drape.world);
+  RgbdFrame f = drape.frame;
+  const auto estimates = testing::rod_and_rope(f);
+  ASSERT_TRUE(estimates);
+  const auto& [rod, rope] = *estimates;
+  const Pose& T_wc = *f.T_world_camera;
+  const Eigen::Vector3d o = T_wc.translation();
+  const double edge_z = sc.rod.center_m.z() - sc.rod.radius_m;
+  const auto nearer_m = [&](const Eigen::Vector3d& p) { return std::clamp(0.3 * (edge_z - p.z()), 0.0, 0.045); };
+  const auto swung = [&](const Eigen::Vector3d& p) {
+    const double z = (T_wc.inverse() * p).z();
+    return Eigen::Vector3d(o + (1.0 - nearer_m(p) / z) * (p - o));
+  };
+
+  const std::vector<Eigen::Vector3d> centreline = drape.world->rope_centreline();
+  // the true rope discs, grown to the mask's edge pixels (the background behind them is far)
+  cv::Mat rope_px = testing::true_rope_pixels(centreline, sc.rope.properties.diameter_m, f, T_wc);
+  cv::dilate(rope_px, rope_px, cv::getStructuringElement(cv::MORPH_ELLIPSE, {7, 7}));
+  for (int v = 0; v < f.depth.rows; ++v) {
+    for (int u = 0; u < f.depth.cols; ++u) {
+      const double z = f.depth_m(u, v);
+      if (!rope_px.at<std::uint8_t>(v, u) || z <= 0) continue;
+      const Eigen::Vector3d p = T_wc * f.intrinsics.unproject(u, v, z);
+      f.depth.at<std::uint16_t>(v, u) = static_cast<std::uint16_t>(std::lround((z - nearer_m(p)) / f.depth_scale_m));
+    }
+  }
+  std::vector<Eigen::Vector3d> swung_centreline;
+  for (const auto& p : centreline) swung_centreline.push_back(swung(p));
+
+  const HueSegmenter segmenter(rope.hue, RopeEstimationConfig{}.gate);
+  for (double l : {0.06, 0.15}) {  // the cord 18 and 45 mm nearer than the plane
+    GraspRequest request;
+    request.l_gp_active_m = l;
+    auto g = select_grasp(f, rod, rope, request, GraspSelectionConfig{}, segmenter);
+    ASSERT_TRUE(g.ok()) << g.error().brief();
+    const Eigen::Vector3d truth = testing::true_point_below_rod(swung_centreline, sc.rod, l);
+    EXPECT_TRUE(g->active.from_depth) << m_to_mm(l);
+    EXPECT_LT((g->active.point_world - truth).norm(), 0.005)
+        << "l_gp " << m_to_mm(l) << " mm: " << g->active.point_world.transpose() << " vs " << truth.transpose();
+  }
+}
+
+// The session finds the sections once per frame and asks for points at many l_gp (one per
+// candidate L'): the points are select_grasp's, and a bad l_gp or line is named.
+TEST(GraspSelection, PointsOnFoundSectionsAreSelectGraspsPoints) {
+  const Scenario sc = testing::paper_scenario("rod1_rope1");
+  auto drape = testing::drape_frame(sc, 1);
+  ASSERT_TRUE(drape.world);
+  const auto estimates = testing::rod_and_rope(drape.frame);
+  ASSERT_TRUE(estimates);
+  const auto& [rod, rope] = *estimates;
+  const HueSegmenter segmenter(rope.hue, RopeEstimationConfig{}.gate);
+  const GraspSelectionConfig cfg;
+  auto sections = find_rope_sections(drape.frame, rod, rope, cfg, segmenter);
+  ASSERT_TRUE(sections.ok()) << sections.error().brief();
+  for (double l : {0.08, 0.19}) {
+    GraspRequest request;
+    request.l_gp_active_m = l;
+    auto g = select_grasp(drape.frame, rod, rope, request, cfg, segmenter);
+    auto p = point_on_section(drape.frame, rod, rope, sections->active_px, l, cfg);
+    ASSERT_TRUE(g.ok() && p.ok());
+    EXPECT_LT((p->point_world - g->active.point_world).norm(), 1e-12) << m_to_mm(l);
+  }
+  auto too_far = point_on_section(drape.frame, rod, rope, sections->active_px, 2.5, cfg);
+  ASSERT_FALSE(too_far.ok());
+  EXPECT_EQ(too_far.error().code, ErrorCode::kInvalidArgument);
+  EXPECT_NE(too_far.error().message.find("2500"), std::string::npos) << too_far.error().brief();
+  auto no_line = point_on_section(drape.frame, rod, rope, {}, 0.1, cfg);
+  ASSERT_FALSE(no_line.ok());
+  EXPECT_NE(no_line.error().message.find("0 px"), std::string::npos) << no_line.error().brief();
+}
+
 TEST(GraspSelection, NoRopeBelowTheRodIsNotVisible) {
   const Scenario sc = testing::paper_scenario("rod1_rope1");
   auto drape = testing::drape_frame(sc, 1);
