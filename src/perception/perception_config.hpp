@@ -38,6 +38,10 @@ struct RopeEstimationConfig {
   ChromaGate gate{};
   double sigma_range{3.0};      //!< hue range = mu +- this many sigma (paper: 3)
   double min_sigma_hue{1.5};    //!< floor of the fitted sigma [hue units]: frames drift by ~2 units
+  //! the range is widened by this on each side [hue units]: it is estimated on one frame and
+  //! reused on every later one, and the hue drifts ~2 units per frame (2 x 2 between two); without
+  //! it the wrap check lost a third of a red rope's pixels on a frame drifted the other way
+  double frame_hue_drift{4.0};
   int min_rope_pixels{40};      //!< fewer rope pixels in Q' = "no rope on the rod"
   double min_hue_separation{8}; //!< rope and rod means closer than this [hue units] = same hue
 };

@@ -125,8 +125,8 @@ Result<RopeEstimate> estimate_rope(const RgbdFrame& frame, const RodEstimate& ro
   out.rod_hue_mean = unrotate(rod_sum / std::max(1.0, rod_count));
   out.otsu_threshold = unrotate(t);
   out.rope_pixels = static_cast<int>(rope_count);
-  out.hue.lo = unrotate(g.mu - cfg.sigma_range * out.hue_sigma);
-  out.hue.hi = unrotate(g.mu + cfg.sigma_range * out.hue_sigma);
+  out.hue.lo = unrotate(g.mu - cfg.sigma_range * out.hue_sigma - cfg.frame_hue_drift);
+  out.hue.hi = unrotate(g.mu + cfg.sigma_range * out.hue_sigma + cfg.frame_hue_drift);
   const double separation = hue_distance(out.hue_mean, rod.hue);
   if (separation < cfg.min_hue_separation) {
     // Otsu split the rod's own peak: one colour in Q' (no rope, or a rope of the rod's colour)

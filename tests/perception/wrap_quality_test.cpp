@@ -70,7 +70,8 @@ INSTANTIATE_TEST_SUITE_P(
     Wraps, WrapQualityAccuracy,
     ::testing::Values(WrapCase{"paracord_tight", "rod1_rope3", 0}, WrapCase{"paracord_gap", "rod1_rope3", 40},
                       WrapCase{"paracord_crossed", "rod1_rope3", -40}, WrapCase{"yarn_light_a20", "rod1_rope1", 20},
-                      WrapCase{"chenille_a10", "rod2_rope2", 10}),
+                      WrapCase{"chenille_a10", "rod2_rope2", 10}, WrapCase{"yarn_light_tight", "rod1_rope1", -10},
+                      WrapCase{"chenille_tight", "rod2_rope2", -10}),
     [](const auto& info) { return info.param.label; });
 
 }  // namespace
