@@ -58,7 +58,7 @@ Status validate(const ControllerConfig& c, const std::string& source) {
   if (!(c.K_PR_m_per_mm > 0) || !(c.K_Pa_m > 0)) bad << "gains K_PR_m_per_mm and K_Pa_m must be > 0; ";
   if (!(c.t_R_rope_diameters > 0)) bad << "t_R_rope_diameters must be > 0; ";
   if (!(c.t_a > 0 && c.t_a < 1)) bad << "t_a must lie in (0, 1); ";
-  if (!(c.q_a_zero >= 0 && c.q_a_zero < c.t_a)) bad << "q_a_zero must lie in [0, t_a); ";
+  if (!(c.q_a_zero >= 0 && c.q_a_zero < 1)) bad << "q_a_zero must lie in [0, 1); ";
   if (!(c.crossed_max_q_a > 0 && c.crossed_max_q_a <= 1)) bad << "crossed_max_q_a must lie in (0, 1]; ";
   if (!(c.R_min_rod_radii >= 1 && c.R_min_rod_radii <= c.R0_rod_radii && c.R0_rod_radii <= 3)) {
     bad << "expected 1 <= R_min_rod_radii <= R0_rod_radii <= 3; ";

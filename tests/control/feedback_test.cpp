@@ -51,6 +51,12 @@ TEST(Feedback, AdvanceIsLearntWhenTheGapRatioIsZeroOrSteady) {
   EXPECT_TRUE(zero.next.advance_stopped);
   EXPECT_EQ(zero.next.advance_m, s.advance_m);
   EXPECT_TRUE(zero.converged);
+  // a tight wrap measures q_a 0.01-0.06 (strands are round): up to q_a_zero counts as 0
+  FeedbackStep tight = feedback_step(c, kRod, kRope, s, {0.005, 0.06, false});
+  EXPECT_TRUE(tight.next.advance_stopped);
+  EXPECT_EQ(tight.next.advance_m, s.advance_m);
+  FeedbackStep open = feedback_step(c, kRod, kRope, s, {0.005, 0.12, false});
+  EXPECT_FALSE(open.next.advance_stopped);
 
   FeedbackStep first = feedback_step(c, kRod, kRope, s, {0.005, 0.30, false});
   EXPECT_FALSE(first.next.advance_stopped);
