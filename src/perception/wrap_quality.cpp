@@ -116,6 +116,13 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, c
                                                   std::to_string(rope.hue.lo) + ", " + std::to_string(rope.hue.hi) +
                                                   "]); expected the wrapped rope there");
   }
+  if (out.gap_rows == 0) {
+    std::ostringstream m;
+    m << "each of the " << rope_rows << " rope rows on the rod's face holds one strand no wider than "
+      << cfg.contact_runs << " d: no turn lies beside an earlier one, the wrap laid no turn (the rope slipped off "
+      << "or was not wound)";
+    return make_error(ErrorCode::kRopeLost, m.str());
+  }
   const double total = out.gap_area_px + out.rope_area_px;
   out.q_a = total > 0 ? out.gap_area_px / total : 0.0;
   out.gap_m = out.gap_rows > 0 ? gap_sum_px / out.gap_rows * scale : 0.0;

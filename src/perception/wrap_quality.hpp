@@ -29,7 +29,8 @@
 namespace ropewrap::perception {
 
 //! Errors: kInvalidArgument (frame.validate(), a rope diameter below 1 px), kNotVisible (no rope
-//! pixel on the rod's face: the rope is not on the rod).
+//! pixel on the rod's face: the rope is not on the rod), kRopeLost (rope on the face, but no row
+//! where the last turn lies beside or against an earlier one: the wrap laid no turn).
 Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, const RopeEstimate& rope,
                                const WrapQualityConfig& config, const DebugWriter* debug = nullptr);
 

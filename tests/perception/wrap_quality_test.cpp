@@ -74,5 +74,20 @@ INSTANTIATE_TEST_SUITE_P(
                       WrapCase{"chenille_tight", "rod2_rope2", -10}),
     [](const auto& info) { return info.param.label; });
 
+// The arm went round but the rope stayed draped (a generated variant, r = 20.5 mm): one strand
+// on the face must not read as q_a = 0, h = 0, i.e. converged.
+TEST(WrapQuality, TheUnwrappedDrapeIsAFailedWrap) {
+  const Scenario sc = testing::paper_scenario("rod1_rope1");
+  const auto drape = testing::drape_frame(sc, sc.seed);
+  ASSERT_TRUE(drape.world);
+  const auto estimates = testing::rod_and_rope(drape.frame);
+  ASSERT_TRUE(estimates);
+  const auto& [rod, rope] = *estimates;
+  auto q = check_wrap(drape.frame, rod, rope, WrapQualityConfig{});
+  ASSERT_FALSE(q.ok()) << "h " << q->height_px << " px, q_a " << q->q_a;
+  EXPECT_EQ(q.error().code, ErrorCode::kRopeLost);
+  EXPECT_NE(q.error().message.find("laid no turn"), std::string::npos) << q.error().brief();
+}
+
 }  // namespace
 }  // namespace ropewrap::perception
