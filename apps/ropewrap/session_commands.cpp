@@ -19,6 +19,7 @@
 #include "core/data_paths.hpp"
 #include "core/fiducial_marker.hpp"
 #include "core/scenario.hpp"
+#include "core/scenario_variants.hpp"
 #include "exit_codes.hpp"
 #include "report/session_report.hpp"
 #include "sim/sim_backend.hpp"
@@ -204,19 +205,31 @@ struct ExperimentArgs {
   std::string out;
   int jobs{2};
   int max_wraps{0};
+  int variants{0};
+  std::uint64_t variant_seed{1};
 };
 
 int run_experiment(const ExperimentArgs& a, const std::string& self) {
-  const std::vector<std::string> names{"rod1_rope1", "rod1_rope2", "rod1_rope3",
-                                       "rod2_rope1", "rod2_rope2", "rod2_rope3"};
+  std::vector<std::string> names{"rod1_rope1", "rod1_rope2", "rod1_rope3", "rod2_rope1", "rod2_rope2", "rod2_rope3"};
+  std::vector<fs::path> scenarios;
+  for (const auto& n : names) scenarios.push_back(data_path("scenarios/paper/" + n + ".yaml"));
   std::error_code ec;
-  fs::create_directories(a.out, ec);
-  if (ec) return report_failure(make_error(ErrorCode::kIoError, "cannot create " + a.out));
+  fs::create_directories(fs::path(a.out) / "variants", ec);
+  if (ec) return report_failure(make_error(ErrorCode::kIoError, "cannot create " + a.out + "/variants"));
+  for (int i = 0; i < a.variants; ++i) {
+    const std::string yaml = variant_scenario_yaml(a.variant_seed, i);
+    auto sc = parse_scenario(yaml, "variant " + std::to_string(i));
+    if (!sc) return report_failure(sc.error());
+    const fs::path file = fs::path(a.out) / "variants" / (sc->name + ".yaml");
+    if (Status st = write_file_atomically(file, yaml); !st) return report_failure(st.error());
+    names.push_back(sc->name);
+    scenarios.push_back(file);
+  }
   std::atomic<std::size_t> next{0};
   std::mutex print;
   auto worker = [&] {
     for (std::size_t i = next++; i < names.size(); i = next++) {
-      const fs::path sc = data_path("scenarios/paper/" + names[i] + ".yaml");
+      const fs::path& sc = scenarios[i];
       const fs::path out = fs::path(a.out) / names[i];
       std::ostringstream cmd;
       cmd << "'" << self << "' sim --quiet --scenario '" << sc.string() << "' --out '" << out.string() << "'";
@@ -235,7 +248,9 @@ int run_experiment(const ExperimentArgs& a, const std::string& self) {
   nlohmann::json tables = nlohmann::json::array();
   std::ostringstream md;
   md.precision(3);
-  md << "# ropewrap experiment: the paper's six scenarios\n\n## Table III equivalent: advance a per wrap [mm]\n\n"
+  md << "# ropewrap experiment: the paper's six scenarios"
+     << (a.variants > 0 ? " and " + std::to_string(a.variants) + " generated variants (OUT/variants/)" : std::string())
+     << "\n\n## Table III equivalent: advance a per wrap [mm]\n\n"
      << "| scenario | converged | wraps | a per wrap [mm] | final true gap [mm] | final true sag [mm] |\n|---|---|---|---|---|---|\n";
   std::ostringstream t2;
   t2.precision(3);
@@ -311,10 +326,15 @@ void add_session_commands(CLI::App& app, int& exit_code, const std::string& self
 
   auto e = std::make_shared<ExperimentArgs>();
   CLI::App* ex = app.add_subcommand(
-      "experiment", "The paper's six rod x rope scenarios, each a session into OUT/<name>/, and Tables II/III");
+      "experiment",
+      "The paper's six rod x rope scenarios (and --variants generated ones), each a session into OUT/<name>/, and "
+      "Tables II/III");
   ex->add_option("--out", e->out, "output folder")->required();
   ex->add_option("--jobs", e->jobs, "sessions at a time")->capture_default_str();
   ex->add_option("--max-wraps", e->max_wraps, "wrap limit per session");
+  ex->add_option("--variants", e->variants, "also run this many generated variants (other rods, colours, camera poses)")
+      ->check(CLI::Range(0, 100));
+  ex->add_option("--variant-seed", e->variant_seed, "seed of the variant generator")->capture_default_str();
   ex->callback([e, &exit_code, self_path] { exit_code = run_experiment(*e, self_path); });
 }
 
