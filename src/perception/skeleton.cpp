@@ -7,8 +7,15 @@
 namespace ropewrap::perception {
 
 cv::Mat skeletonize(const cv::Mat& mask) {
-  cv::Mat skeleton;
-  cv::ximgproc::thinning(mask, skeleton, cv::ximgproc::THINNING_ZHANGSUEN);
+  // thinning passes over every pixel until nothing changes; a rope mask is sparse, so only its
+  // bounding box (one pixel wider: thinning treats the border as background) is thinned
+  cv::Mat skeleton = cv::Mat::zeros(mask.size(), CV_8UC1);
+  const cv::Rect box = cv::boundingRect(mask);
+  if (box.area() == 0) return skeleton;
+  const cv::Rect padded = (box + cv::Size(2, 2) - cv::Point(1, 1)) & cv::Rect(0, 0, mask.cols, mask.rows);
+  cv::Mat thin;
+  cv::ximgproc::thinning(mask(padded), thin, cv::ximgproc::THINNING_ZHANGSUEN);
+  thin.copyTo(skeleton(padded));
   return skeleton;
 }
 
