@@ -43,7 +43,12 @@ FeedbackStep feedback_step(const ControllerConfig& c, double rod_radius_m, doubl
   } else if (!s.advance_stopped) {
     const bool zero = w.q_a <= c.q_a_zero;
     const bool steady = s.q_a_prev && std::abs(w.q_a - *s.q_a_prev) < c.t_a;
-    if (zero || steady) {
+    const bool at_bound = s.advance_m <= c.a_min_m + 1e-9 || s.advance_m >= c.a_max_m - 1e-9;
+    if (!zero && steady && at_bound) {
+      out.saturated = true;
+      note << "; q_a " << w.q_a << " steady with a at its bound " << 1e3 * s.advance_m
+           << " mm: the gap does not close within a's bounds";
+    } else if (zero || steady) {
       out.next.advance_stopped = true;
       note << "; q_a " << w.q_a << (zero ? " = 0" : " steady") << ": a learnt at " << 1e3 * s.advance_m << " mm";
     } else {

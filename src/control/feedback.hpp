@@ -7,6 +7,8 @@
 // wrap whose turns cross (q_a means nothing there) backs a off by one rope diameter — unless
 // the gap ratio is large at the same time (crossed_max_q_a), which is a stiff rope's diagonal
 // strand beside an open gap, and the gap rule applies. A wrap flagged crossed never converges.
+// A steady q_a above zero while a sits at one of its bounds is not learnt: the bound, not the
+// rope, stopped a (`saturated`), and the session ends without convergence.
 
 #include <optional>
 #include <string>
@@ -34,6 +36,7 @@ struct FeedbackStep {
   FeedbackState next;
   bool radial_stop{false};   //!< h ≤ t_R on this wrap
   bool converged{false};     //!< both stop rules hold and the turns do not cross
+  bool saturated{false};     //!< q_a steady above q_a_zero with a at a bound: the gap does not close
   std::string note;          //!< what changed and why, for the log
 };
 

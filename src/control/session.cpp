@@ -261,6 +261,14 @@ class Runner {
       r_.converged = true;
       r_.wraps_to_converge = n;
       r_.stop_reason = "converged";
+    } else if (step.saturated) {
+      std::ostringstream why;
+      why.precision(3);
+      why << "advance_saturated: a = " << m_to_mm(w.advance_m) << " mm is a bound of a and q_a " << w.q_a
+          << " no longer changes: the gap does not close within a's bounds (wrap " << n << ")";
+      r_.finished = true;
+      r_.stop_reason = why.str();
+      log("session stopped: " + r_.stop_reason);
     }
     return true;
   }

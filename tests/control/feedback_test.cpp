@@ -91,6 +91,26 @@ TEST(Feedback, ACrossingFlagBesideAnOpenGapIsReadAsAGap) {
   EXPECT_NE(step.note.find("read as a gap"), std::string::npos) << step.note;
 }
 
+// a pinned at its bound with the gap still open (a generated variant: q_a 0.46 then 0.44 at
+// a = -30 mm, true gap 5.7 mm) is not a learnt advance
+TEST(Feedback, ASteadyGapWithTheAdvanceAtItsBoundIsSaturationNotConvergence) {
+  const ControllerConfig c;
+  FeedbackState s = initial_feedback_state(c, kRod);
+  s.advance_m = c.a_min_m;
+  s.q_a_prev = 0.46;
+  const FeedbackStep step = feedback_step(c, kRod, kRope, s, {0.005, 0.44, false});
+  EXPECT_TRUE(step.saturated);
+  EXPECT_FALSE(step.converged);
+  EXPECT_FALSE(step.next.advance_stopped);
+  EXPECT_NE(step.note.find("bound"), std::string::npos) << step.note;
+  // the same steady q_a inside the bounds is learnt (the paper's rule)
+  s.advance_m = -0.01;
+  const FeedbackStep inside = feedback_step(c, kRod, kRope, s, {0.005, 0.44, false});
+  EXPECT_FALSE(inside.saturated);
+  EXPECT_TRUE(inside.next.advance_stopped);
+  EXPECT_TRUE(inside.converged);
+}
+
 TEST(Feedback, AdvanceIsClampedToItsBounds) {
   ControllerConfig c;
   FeedbackState s = initial_feedback_state(c, kRod);
