@@ -251,7 +251,8 @@ int run_experiment(const ExperimentArgs& a, const std::string& self) {
   md << "# ropewrap experiment: the paper's six scenarios"
      << (a.variants > 0 ? " and " + std::to_string(a.variants) + " generated variants (OUT/variants/)" : std::string())
      << "\n\n## Table III equivalent: advance a per wrap [mm]\n\n"
-     << "| scenario | converged | wraps | a per wrap [mm] | final true gap [mm] | final true sag [mm] |\n|---|---|---|---|---|---|\n";
+     << "| scenario | converged | wraps | a per wrap [mm] | final true gap, turn average [mm] | at the front [mm] | "
+        "final true sag [mm] |\n|---|---|---|---|---|---|---|\n";
   std::ostringstream t2;
   t2.precision(3);
   t2 << "\n## Table II equivalent: selected R and L' per wrap [mm]\n\n| scenario | R per wrap | L' per wrap |\n|---|---|---|\n";
@@ -259,7 +260,7 @@ int run_experiment(const ExperimentArgs& a, const std::string& self) {
   for (const std::string& n : names) {
     auto text = read_text(fs::path(a.out) / n / "result.json");
     if (!text) {
-      md << "| " << n << " | no result | | | | |\n";
+      md << "| " << n << " | no result | | | | | |\n";
       all = false;
       continue;
     }
@@ -285,6 +286,7 @@ int run_experiment(const ExperimentArgs& a, const std::string& self) {
     };
     md << "| " << n << " | " << (j["converged"].get<bool>() ? "yes" : "no") << " | " << j["wraps"].size() << " | "
        << adv.str() << "| " << (last.is_null() ? "" : num(last["truth"]["gap_mm"])) << " | "
+       << (last.is_null() ? "" : num(last["truth"]["gap_at_front_mm"])) << " | "
        << (last.is_null() ? "" : num(last["truth"]["sag_mm"])) << " |\n";
     t2 << "| " << n << " | " << R.str() << "| " << L.str() << "|\n";
     all = all && j["converged"].get<bool>();
