@@ -9,6 +9,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "core/scenario_variants.hpp"
 #include "testing/cli_run.hpp"
 #include "testing/temp_dir.hpp"
 
@@ -111,6 +112,46 @@ TEST_F(SessionCli, ACorruptSessionFileIsRefusedAndLeftAsItWas) {
   std::ifstream in(out / "session.json");
   EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "{\"scenario\": \"rod1_rope1\", \"wraps\": [");
 }
+
+// Issue 5's acceptance on scenes the controller must handle: a paper scenario and generated
+// variants nobody tuned on (other rod radius, yaw, colours, camera pose). Converged within 5
+// wraps, and at convergence the simulator's truth: the gap the camera faces <= 0.5 d, the sag
+// <= 1.5 d, no crossing. (The paracord scenes do not converge: docs/control.md.)
+struct ConvergenceCase {
+  std::string label;
+  std::string scenario_yaml;  // a paper file's text or a generated variant
+};
+
+void PrintTo(const ConvergenceCase& c, std::ostream* os) { *os << c.label; }
+
+std::string file_text(const std::string& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+class SessionConvergence : public testing::TempDirTest, public ::testing::WithParamInterface<ConvergenceCase> {};
+
+TEST_P(SessionConvergence, ConvergesWithinFiveWrapsToATightWrap) {
+  const fs::path scenario = dir_ / "scenario.yaml", out = dir_ / "s";
+  std::ofstream(scenario) << GetParam().scenario_yaml;
+  const auto r = testing::run_cli("sim --quiet --max-wraps 5 --scenario " + scenario.string() + " --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto j = read_json(out / "result.json");
+  ASSERT_TRUE(j["converged"].get<bool>()) << j["stop_reason"];
+  EXPECT_LE(j["wraps_to_converge"].get<int>(), 5);
+  const double d_mm = j["truth"]["rope_diameter_mm"].get<double>();
+  const auto& last = j["wraps"].back()["truth"];
+  EXPECT_LE(last["gap_at_front_mm"].get<double>(), 0.5 * d_mm) << last.dump();
+  EXPECT_LE(last["sag_mm"].get<double>(), 1.5 * d_mm) << last.dump();
+  EXPECT_FALSE(last["crossed"].get<bool>()) << last.dump();
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, SessionConvergence,
+    ::testing::Values(ConvergenceCase{"rod1_rope1", file_text(paper("rod1_rope1"))},
+                      ConvergenceCase{"variant_1_1_yarn_heavy", variant_scenario_yaml(1, 1)},
+                      ConvergenceCase{"variant_1_3_yarn_light", variant_scenario_yaml(1, 3)}),
+    [](const auto& info) { return info.param.label; });
 
 TEST_F(SessionCli, SimWithoutAScenarioIsBadInput) {
   const auto r = testing::run_cli("sim --out " + (dir_ / "x").string());
