@@ -103,9 +103,14 @@ int run_perceive(const PerceiveArgs& a) {
     }
     if (a.stage == "wrap" || a.stage == "all") {
       auto wrap = perception::check_wrap(frame.value(), rod.value(), rope.value(), config.wrap, debug.get());
-      if (!wrap) return fail(wrap.error());
-      out["timing_ms"]["feedback"] = clock.lap_ms();
-      out["wrap_quality"] = wrap.value();
+      if (!wrap && a.stage == "all" && wrap.error().code == ErrorCode::kRopeLost) {
+        // every stage that applies: an unwrapped scene has no wrap to check, which is said, not fatal
+        out["wrap_quality_error"] = wrap.error().brief();
+      } else {
+        if (!wrap) return fail(wrap.error());
+        out["timing_ms"]["feedback"] = clock.lap_ms();
+        out["wrap_quality"] = wrap.value();
+      }
     }
   }
   std::cout << out.dump(1) << "\n";

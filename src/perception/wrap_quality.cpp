@@ -48,6 +48,28 @@ struct Strand {
   }
 };
 
+//! The overlay (kept valley piece blue, S_r/S_g rows, rod edge red, valley green) and the
+//! rotated rope mask; `kept` may be empty and `q` null when the check stopped before the valley.
+void write_debug(const DebugWriter& debug, const RgbdFrame& frame, const RodEstimate& rod, const cv::Mat& M,
+                 const cv::Mat& mask, const cv::Mat& face_paint, const cv::Mat& kept, const WrapQuality* q) {
+  cv::Mat overlay = frame.color.clone();
+  cv::Mat Minv;
+  cv::invertAffineTransform(M, Minv);
+  if (!kept.empty()) {
+    cv::Mat kept_back;
+    cv::warpAffine(kept, kept_back, Minv, frame.color.size(), cv::INTER_NEAREST);
+    overlay.setTo(cv::Scalar(255, 0, 0), kept_back);
+  }
+  cv::Mat paint_back, painted;
+  cv::warpAffine(face_paint, paint_back, Minv, frame.color.size(), cv::INTER_NEAREST);
+  cv::cvtColor(paint_back, painted, cv::COLOR_BGR2GRAY);
+  paint_back.copyTo(overlay, painted > 0);
+  cv::line(overlay, rod.outline_px[3], rod.outline_px[2], cv::Scalar(0, 0, 255), 1);
+  if (q && q->last_wrap_found) cv::circle(overlay, q->valley_px, 4, cv::Scalar(0, 255, 0), 2);
+  debug.write("wrap_overlay", overlay);
+  debug.write("wrap_rope_mask_rotated", mask);
+}
+
 }  // namespace
 
 Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, const RopeEstimate& rope,
@@ -117,6 +139,7 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, c
                                                   "]); expected the wrapped rope there");
   }
   if (out.gap_rows == 0) {
+    if (debug) write_debug(*debug, frame, rod, M, mask, face_paint, cv::Mat(), nullptr);
     std::ostringstream m;
     m << "each of the " << rope_rows << " rope rows on the rod's face holds one strand no wider than "
       << cfg.contact_runs << " d: no turn lies beside an earlier one, the wrap laid no turn (the rope slipped off "
@@ -256,22 +279,7 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, c
     cv::transform(q, r, Minv);
     out.valley_px = r[0];
   }
-  if (debug) {
-    cv::Mat overlay = frame.color.clone();
-    cv::Mat kept_back, mask_back;
-    cv::Mat Minv;
-    cv::invertAffineTransform(M, Minv);
-    cv::warpAffine(kept, kept_back, Minv, frame.color.size(), cv::INTER_NEAREST);
-    overlay.setTo(cv::Scalar(255, 0, 0), kept_back);
-    cv::Mat paint_back, painted;
-    cv::warpAffine(face_paint, paint_back, Minv, frame.color.size(), cv::INTER_NEAREST);
-    cv::cvtColor(paint_back, painted, cv::COLOR_BGR2GRAY);
-    paint_back.copyTo(overlay, painted > 0);
-    cv::line(overlay, rod.outline_px[3], rod.outline_px[2], cv::Scalar(0, 0, 255), 1);
-    if (out.last_wrap_found) cv::circle(overlay, out.valley_px, 4, cv::Scalar(0, 255, 0), 2);
-    debug->write("wrap_overlay", overlay);
-    debug->write("wrap_rope_mask_rotated", mask);
-  }
+  if (debug) write_debug(*debug, frame, rod, M, mask, face_paint, kept, &out);
   return out;
 }
 

@@ -100,7 +100,9 @@ TEST_F(Cli, PerceiveOnASimulatedFramePrintsTheEstimatesAndWritesOverlays) {
   EXPECT_GT(j["rope_estimate"]["diameter_px"].get<double>(), 5.0);
   EXPECT_EQ(j["rope_estimate"]["hue_range"].size(), 2u);
   EXPECT_EQ(j["grasp"]["active"]["point_m"].size(), 3u);
-  EXPECT_TRUE(j["wrap_quality"].contains("q_a"));
+  // the unwrapped drape has no wrap to check: said in the JSON, not fatal for --stage all
+  EXPECT_FALSE(j.contains("wrap_quality"));
+  EXPECT_NE(j["wrap_quality_error"].get<std::string>().find("laid no turn"), std::string::npos);
   EXPECT_EQ(j["camera"]["source"], "marker+depth");
   for (const char* png : {"rod_overlay.png", "rope_overlay.png", "grasp_overlay.png", "wrap_overlay.png"}) {
     EXPECT_TRUE(fs::exists(dir_ / "dbg" / png)) << png;
