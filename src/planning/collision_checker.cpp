@@ -95,6 +95,7 @@ struct CollisionChecker::Impl {
   std::vector<std::string> moving_joints;
   std::map<std::string, double> joints;  // all joint values; the moving ones are overwritten
   std::vector<Owned> moving;             // moving links' primitives
+  std::map<std::size_t, Pose> tip_rigid;  // index into `moving` -> T_tip_link of links rigid with the tip
   std::vector<Owned> statics;            // the rest and the environment
   std::map<const fcl::CollisionObjectd*, std::string> names;
   std::set<std::pair<std::string, std::string>> allowed;  // (moving link, static body)
@@ -146,6 +147,13 @@ Result<CollisionChecker> CollisionChecker::create(const RobotTree& tree, const A
       o.object->computeAABB();
       m.names[o.object.get()] = link.name;
       (is_moving ? m.moving : m.statics).push_back(std::move(o));
+    }
+  }
+  const auto rigid = tree.links_moved_by({moving_joints.back()});
+  const auto tip = poses.find(arm.spec().tip_link);
+  for (std::size_t i = 0; tip != poses.end() && i < m.moving.size(); ++i) {
+    if (std::find(rigid.begin(), rigid.end(), m.moving[i].name) != rigid.end()) {
+      m.tip_rigid[i] = tip->second.inverse() * poses.at(m.moving[i].name);
     }
   }
   for (const EnvironmentBody& b : environment) {
@@ -208,6 +216,19 @@ std::optional<std::string> first_contact_along(const CollisionChecker& collision
       m << *c << " at t = " << t.points[i].time_s << " s of " << t.duration_s() << " s";
       return m.str();
     }
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> CollisionChecker::first_contact_at_tip(const Pose& T_world_tip) const {
+  Impl& m = *impl_;
+  for (const auto& [i, T_tip_link] : m.tip_rigid) {
+    Owned& o = m.moving[i];
+    o.object->setTransform(to_fcl(T_world_tip * T_tip_link * o.T_link_geom));
+    o.object->computeAABB();
+    Hit hit{&m.names, o.object.get(), &m.allowed, o.name, std::nullopt, nullptr};
+    m.manager.collide(o.object.get(), &hit, on_pair);
+    if (hit.other) return o.name + " touches " + *hit.other;
   }
   return std::nullopt;
 }

@@ -50,6 +50,12 @@ class CollisionChecker {
   //! nothing when the arm is free. Precondition: q.size() == arm.dof().
   std::optional<std::string> first_contact(const Eigen::VectorXd& q) const;
 
+  //! The first contact of the links rigid with the arm's tip (those moved by its last joint:
+  //! the flange and the gripper) when the tip is at `T_world_tip`, whatever the joints that put
+  //! it there; nothing when they are free. No IK needed: a path search can reject a tip pose
+  //! before solving for it.
+  std::optional<std::string> first_contact_at_tip(const Pose& T_world_tip) const;
+
   //! The (link, body) pairs found always in contact and therefore not reported.
   std::vector<std::pair<std::string, std::string>> allowed_pairs() const;
 

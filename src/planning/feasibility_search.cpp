@@ -28,6 +28,7 @@ Result<FeasibleSpiral> find_feasible_spiral(const IkSolver& ik, const CollisionC
       s.lprime_m = lp;
       WrapPathOptions path_options = o.path;
       path_options.check_waypoint = [&](const Eigen::VectorXd& q) { return collisions.first_contact(q); };
+      path_options.check_target = [&](const Pose& T_world_tip) { return collisions.first_contact_at_tip(T_world_tip); };
       auto path = plan_spiral(ik, T_world_rod, s, seed, path_options);
       if (!path) {
         out.rejected.push_back(label(R, lp) + path.error().message);

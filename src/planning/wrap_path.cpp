@@ -40,11 +40,24 @@ Result<JointPath> plan_spiral(const IkSolver& ik, const Pose& T_world_rod, const
     return make_error(ErrorCode::kInvalidArgument, "the rod pose is not finite");
   }
   const Pose to_tip = spiral_to_tip();
+  const auto target_at = [&](int k, double& theta) {
+    theta = 2 * kPi * k / o.samples;
+    return Pose(T_world_rod * spiral_pose_in_rod(spiral, theta) * to_tip);
+  };
+  for (int k = 1; o.check_target && k < o.samples; ++k) {
+    double theta = 0;
+    if (auto reason = o.check_target(target_at(k, theta))) {
+      std::ostringstream m;
+      m.precision(4);
+      m << *reason << " at spiral waypoint " << k << " (theta " << rad_to_deg(theta) << " deg)";
+      return make_error(ErrorCode::kUnreachable, m.str());
+    }
+  }
   JointPath path;
   Eigen::VectorXd previous = seed;
   for (int k = 1; k < o.samples; ++k) {
-    const double theta = 2 * kPi * k / o.samples;
-    const Pose target = T_world_rod * spiral_pose_in_rod(spiral, theta) * to_tip;
+    double theta = 0;
+    const Pose target = target_at(k, theta);
     const double wrist = o.wrist_start_rad + (o.wrist_end_rad - o.wrist_start_rad) * k / o.samples;
     auto s = ik.solve(target, previous, FixedJoint{o.wrist_index, wrist});
     if (!s) {

@@ -32,6 +32,9 @@ struct WrapPathOptions {
   //! Optional test of each solved waypoint (e.g. a collision check): a reason stops the path
   //! there, so a rejected spiral costs only the waypoints up to its first failure.
   std::function<std::optional<std::string>(const Eigen::VectorXd&)> check_waypoint;
+  //! Optional test of every waypoint's tip pose before any IK (e.g. the gripper against the
+  //! rod): the first reason rejects the path at no IK cost.
+  std::function<std::optional<std::string>(const Pose&)> check_target;
   double max_joint_step_rad{0.8};       //!< larger steps between waypoints are a branch jump (a flip
                                         //!< moves a joint by 90° or more; the spiral's start moves
                                         //!< joint 7 by up to 24° per 5° of θ)

@@ -63,6 +63,26 @@ TEST(WrapPath, StepLargerThanTheBranchLimitIsRejectedNamingTheJoint) {
   EXPECT_NE(path.error().message.find("yumi_joint_7_l"), std::string::npos) << path.error().brief();
 }
 
+// The tip-pose test runs over every waypoint before any IK: a spiral out of reach that the test
+// rejects fails with the test's reason, not with an IK failure.
+TEST(WrapPath, TipPoseTestRejectsBeforeAnyIk) {
+  const IkSolver ik = left_rope_ik();
+  const Pose rod = rod_frame({0.95, 0.02, 0.40}, Eigen::Vector3d::UnitY());
+  WrapPathOptions o;
+  int calls = 0;
+  o.check_target = [&](const Pose& T) -> std::optional<std::string> {
+    ++calls;
+    if (T.translation().z() < 0.40 - 0.021 - 0.05) return std::string("below the test plane");
+    return std::nullopt;
+  };
+  auto path = plan_spiral(ik, rod, first_wrap(0.021), home(), o);
+  ASSERT_FALSE(path.ok());
+  EXPECT_EQ(path.error().code, ErrorCode::kUnreachable);
+  EXPECT_NE(path.error().message.find("below the test plane at spiral waypoint 1 (theta 5 deg)"), std::string::npos)
+      << path.error().message;
+  EXPECT_EQ(calls, 1);
+}
+
 TEST(WrapPath, RodFrameHasYAlongTheAxisAndZUp) {
   const Pose T = rod_frame({0.45, 0.02, 0.4}, Eigen::Vector3d(0.1736, 0.9848, 0));
   EXPECT_NEAR(T.linear().col(1).dot(Eigen::Vector3d(0.1736, 0.9848, 0).normalized()), 1.0, 1e-9);
