@@ -214,13 +214,15 @@ int run_experiment(const ExperimentArgs& a, const std::string& self) {
   std::vector<fs::path> scenarios;
   for (const auto& n : names) scenarios.push_back(data_path("scenarios/paper/" + n + ".yaml"));
   std::error_code ec;
-  fs::create_directories(fs::path(a.out) / "variants", ec);
-  if (ec) return report_failure(make_error(ErrorCode::kIoError, "cannot create " + a.out + "/variants"));
+  const fs::path variants_dir = fs::path(a.out) / "variants";
+  const fs::path first_dir = a.variants > 0 ? variants_dir : fs::path(a.out);
+  fs::create_directories(first_dir, ec);
+  if (ec) return report_failure(make_error(ErrorCode::kIoError, "cannot create " + first_dir.string() + ": " + ec.message()));
   for (int i = 0; i < a.variants; ++i) {
     const std::string yaml = variant_scenario_yaml(a.variant_seed, i);
     auto sc = parse_scenario(yaml, "variant " + std::to_string(i));
     if (!sc) return report_failure(sc.error());
-    const fs::path file = fs::path(a.out) / "variants" / (sc->name + ".yaml");
+    const fs::path file = variants_dir / (sc->name + ".yaml");
     if (Status st = write_file_atomically(file, yaml); !st) return report_failure(st.error());
     names.push_back(sc->name);
     scenarios.push_back(file);
