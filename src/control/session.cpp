@@ -154,8 +154,13 @@ class Runner {
     auto g0 = grasp_point(sections.value(), start);
     w.grasp_ms = ms_since(t0);
     if (!g0) return g0.error();
-    // the spiral starts where the hanging section is
-    start.axial_origin_m = (planner_->T_world_rod().inverse() * g0.value()).y();
+    // the spiral starts where the hanging section leaves the rod (B), read just below the rod:
+    // at the grasp point, ~0.2 m lower, a slanted section put every spiral off by its slant
+    const double below_edge_m = std::max(0.02, 2 * est_.rope.diameter_m);
+    auto leave = perception::point_on_section(frame_, est_.rod, est_.rope, sections->active_px, below_edge_m,
+                                              s_.perception.grasp);
+    if (!leave) return leave.error();
+    start.axial_origin_m = (planner_->T_world_rod().inverse() * leave->point_world).y();
     w.axial_origin_m = start.axial_origin_m;
     t0 = std::chrono::steady_clock::now();
     auto motion = planner_->plan(start, [&](const planning::SpiralParams& sp) {
