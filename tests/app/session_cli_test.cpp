@@ -149,6 +149,7 @@ TEST_P(SessionConvergence, ConvergesWithinFiveWrapsToATightWrap) {
 INSTANTIATE_TEST_SUITE_P(
     Scenes, SessionConvergence,
     ::testing::Values(ConvergenceCase{"rod1_rope1", file_text(paper("rod1_rope1"))},
+                      ConvergenceCase{"variant_1_0_yarn_light", variant_scenario_yaml(1, 0)},
                       ConvergenceCase{"variant_1_1_yarn_heavy", variant_scenario_yaml(1, 1)},
                       ConvergenceCase{"variant_1_3_yarn_light", variant_scenario_yaml(1, 3)}),
     [](const auto& info) { return info.param.label; });
