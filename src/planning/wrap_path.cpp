@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <vector>
 
 #include "core/units.hpp"
 
@@ -40,24 +41,26 @@ Result<JointPath> plan_spiral(const IkSolver& ik, const Pose& T_world_rod, const
     return make_error(ErrorCode::kInvalidArgument, "the rod pose is not finite");
   }
   const Pose to_tip = spiral_to_tip();
-  const auto target_at = [&](int k, double& theta) {
-    theta = 2 * kPi * k / o.samples;
-    return Pose(T_world_rod * spiral_pose_in_rod(spiral, theta) * to_tip);
+  std::vector<double> thetas;
+  std::vector<Pose> targets;
+  for (int k = 1; k < o.samples; ++k) {
+    thetas.push_back(2 * kPi * k / o.samples);
+    targets.push_back(T_world_rod * spiral_pose_in_rod(spiral, thetas.back()) * to_tip);
+  }
+  const auto rejected_at = [&](const std::string& reason, int k) {
+    std::ostringstream m;
+    m.precision(4);
+    m << reason << " at spiral waypoint " << k << " (theta " << rad_to_deg(thetas[k - 1]) << " deg)";
+    return make_error(ErrorCode::kUnreachable, m.str());
   };
   for (int k = 1; o.check_target && k < o.samples; ++k) {
-    double theta = 0;
-    if (auto reason = o.check_target(target_at(k, theta))) {
-      std::ostringstream m;
-      m.precision(4);
-      m << *reason << " at spiral waypoint " << k << " (theta " << rad_to_deg(theta) << " deg)";
-      return make_error(ErrorCode::kUnreachable, m.str());
-    }
+    if (auto reason = o.check_target(targets[k - 1])) return rejected_at(*reason, k);
   }
   JointPath path;
   Eigen::VectorXd previous = seed;
   for (int k = 1; k < o.samples; ++k) {
-    double theta = 0;
-    const Pose target = target_at(k, theta);
+    const double theta = thetas[k - 1];
+    const Pose& target = targets[k - 1];
     const double wrist = o.wrist_start_rad + (o.wrist_end_rad - o.wrist_start_rad) * k / o.samples;
     auto s = ik.solve(target, previous, FixedJoint{o.wrist_index, wrist});
     if (!s) {
@@ -80,12 +83,7 @@ Result<JointPath> plan_spiral(const IkSolver& ik, const Pose& T_world_rod, const
       }
     }
     if (o.check_waypoint) {
-      if (auto reason = o.check_waypoint(s->q)) {
-        std::ostringstream m;
-        m.precision(4);
-        m << *reason << " at spiral waypoint " << k << " (theta " << rad_to_deg(theta) << " deg)";
-        return make_error(ErrorCode::kUnreachable, m.str());
-      }
+      if (auto reason = o.check_waypoint(s->q)) return rejected_at(*reason, k);
     }
     previous = s->q;
     path.theta_rad.push_back(theta);
