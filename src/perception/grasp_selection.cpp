@@ -138,6 +138,12 @@ SectionPoint point_along(const RgbdFrame& frame, const RodEstimate& rod, const R
   return out;
 }
 
+//! l_gp must lie in (0, 2] m.
+Status check_l_gp(double l_gp_m) {
+  if (l_gp_m > 0 && l_gp_m <= 2.0) return {};
+  return make_error(ErrorCode::kInvalidArgument, "l_gp " + std::to_string(m_to_mm(l_gp_m)) + " mm, expected in (0, 2000]");
+}
+
 //! The sections' lines (active blue, fixed green) and the rod's lower edge (red) on `overlay`.
 void draw_sections(cv::Mat& overlay, const RodEstimate& rod, const RopeSections& sections) {
   const auto draw = [&](const std::vector<cv::Point>& line, const cv::Vec3b& colour) {
@@ -245,9 +251,7 @@ Result<RopeSections> find_rope_sections(const RgbdFrame& frame, const RodEstimat
 Result<SectionPoint> point_on_section(const RgbdFrame& frame, const RodEstimate& rod, const RopeEstimate& rope,
                                       const std::vector<cv::Point>& line_px, double l_gp_m,
                                       const GraspSelectionConfig& cfg) {
-  if (!(l_gp_m > 0 && l_gp_m <= 2.0)) {
-    return make_error(ErrorCode::kInvalidArgument, "l_gp " + std::to_string(m_to_mm(l_gp_m)) + " mm, expected in (0, 2000]");
-  }
+  if (Status st = check_l_gp(l_gp_m); !st) return st.error();
   if (line_px.size() < 2) {
     return make_error(ErrorCode::kInvalidArgument,
                       "a section line of " + std::to_string(line_px.size()) + " px, expected at least 2");
@@ -259,9 +263,7 @@ Result<GraspSelection> select_grasp(const RgbdFrame& frame, const RodEstimate& r
                                     const GraspRequest& request, const GraspSelectionConfig& cfg,
                                     const RopeSegmenter& segmenter, const DebugWriter* debug) {
   for (double l : {request.l_gp_active_m, request.l_gp_fixed_m}) {
-    if (!(l > 0 && l <= 2.0)) {
-      return make_error(ErrorCode::kInvalidArgument, "l_gp " + std::to_string(m_to_mm(l)) + " mm, expected in (0, 2000]");
-    }
+    if (Status st = check_l_gp(l); !st) return st.error();
   }
   auto sections = find_rope_sections(frame, rod, rope, cfg, segmenter, debug);
   if (!sections) return sections.error();
