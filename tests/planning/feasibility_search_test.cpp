@@ -74,43 +74,37 @@ TEST(CollisionChecker, HomeIsFreeAndTheShoulderMountIsAllowed) {
             allowed.end());
 }
 
-TEST(CollisionChecker, GripperInTheRodIsAContact) {
+// The joint check and the tip-pose check (before IK, links rigid with the tip only) both see a
+// gripper inside the rod; the tip-pose check sees nothing of the arm's other links, whose pose
+// depends on the IK branch.
+TEST(CollisionChecker, GripperInTheRodIsAContactForBothChecks) {
   LeftArmScene s;
   // put a rod exactly where the gripper is at home
-  const Pose T = s.arm.fk(s.home);
-  const Pose rod = rod_frame(T.translation(), Eigen::Vector3d::UnitY());
+  const Pose T_tip = s.arm.fk(s.home);
+  const Pose rod = rod_frame(T_tip.translation(), Eigen::Vector3d::UnitY());
   auto cc = CollisionChecker::create(s.tree, s.arm, s.right_arm_home(), {rod_body(rod, 0.02, 0.2)});
   ASSERT_TRUE(cc.ok());
-  const auto c = cc->first_contact(s.home);
-  ASSERT_TRUE(c.has_value());
-  EXPECT_NE(c->find("touches rod"), std::string::npos) << *c;
-}
-
-// The tip-pose check (before IK) sees what the joint check sees for the gripper and nothing of
-// the arm's other links, whose pose depends on the IK branch.
-TEST(CollisionChecker, TipPoseCheckCoversTheGripperAndNotTheForearm) {
-  LeftArmScene s;
-  const Pose T_tip = s.arm.fk(s.home);
-  const Pose at_gripper = rod_frame(T_tip.translation(), Eigen::Vector3d::UnitY());
-  auto gripper = CollisionChecker::create(s.tree, s.arm, s.right_arm_home(), {rod_body(at_gripper, 0.02, 0.2)});
-  ASSERT_TRUE(gripper.ok());
-  const auto c = gripper->first_contact_at_tip(T_tip);
-  ASSERT_TRUE(c.has_value());
-  EXPECT_NE(c->find("touches rod"), std::string::npos) << *c;
+  for (const auto& c : {cc->first_contact(s.home), cc->first_contact_at_tip(T_tip)}) {
+    ASSERT_TRUE(c.has_value());
+    EXPECT_NE(c->find("touches rod"), std::string::npos) << *c;
+  }
   Pose away = T_tip;
   away.translation().x() += 0.3;
-  EXPECT_FALSE(gripper->first_contact_at_tip(away).has_value());
+  EXPECT_FALSE(cc->first_contact_at_tip(away).has_value());
+}
 
+TEST(CollisionChecker, TipPoseCheckLeavesOutTheForearm) {
+  LeftArmScene s;
   JointValues q = s.home_joints;
   for (int i = 0; i < s.arm.dof(); ++i) q[s.arm.joint_names()[i]] = s.home[i];
   const Pose T_forearm = s.tree.link_poses(q).at("yumi_link_4_l");
   const Pose at_forearm = rod_frame(T_forearm.translation(), Eigen::Vector3d::UnitY());
-  auto forearm = CollisionChecker::create(s.tree, s.arm, s.right_arm_home(), {rod_body(at_forearm, 0.02, 0.05)});
-  ASSERT_TRUE(forearm.ok());
-  const auto joint_check = forearm->first_contact(s.home);
+  auto cc = CollisionChecker::create(s.tree, s.arm, s.right_arm_home(), {rod_body(at_forearm, 0.02, 0.05)});
+  ASSERT_TRUE(cc.ok());
+  const auto joint_check = cc->first_contact(s.home);
   ASSERT_TRUE(joint_check.has_value());
   EXPECT_NE(joint_check->find("touches rod"), std::string::npos) << *joint_check;
-  EXPECT_FALSE(forearm->first_contact_at_tip(T_tip).has_value());
+  EXPECT_FALSE(cc->first_contact_at_tip(s.arm.fk(s.home)).has_value());
 }
 
 }  // namespace
