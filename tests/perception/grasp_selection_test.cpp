@@ -51,12 +51,10 @@ INSTANTIATE_TEST_SUITE_P(Presets, GraspAccuracy, ::testing::Values("rod1_rope1",
 // by 0.3 x its height below the edge, capped at 45 mm (what a pendulum swing does to the depth).
 TEST(GraspSelection, HangingSectionSwungTowardTheCameraIsPlacedFromDepth) {
   const Scenario sc = testing::paper_scenario("rod1_rope3");
-  auto drape = testing::drape_frame(sc, 3);
-  ASSERT_TRUE(drape.world);
+  const auto e = testing::estimated_drape(sc, 3);
+  ASSERT_TRUE(e);
+  const auto& [drape, rod, rope] = *e;
   RgbdFrame f = drape.frame;
-  const auto estimates = testing::rod_and_rope(f);
-  ASSERT_TRUE(estimates);
-  const auto& [rod, rope] = *estimates;
   const Pose& T_wc = *f.T_world_camera;
   const Eigen::Vector3d o = T_wc.translation();
   const double edge_z = sc.rod.center_m.z() - sc.rod.radius_m;
@@ -97,12 +95,9 @@ TEST(GraspSelection, HangingSectionSwungTowardTheCameraIsPlacedFromDepth) {
 // The session finds the sections once per frame and asks for points at many l_gp (one per
 // candidate L'): the points are select_grasp's, and a bad l_gp or line is named.
 TEST(GraspSelection, PointsOnFoundSectionsAreSelectGraspsPoints) {
-  const Scenario sc = testing::paper_scenario("rod1_rope1");
-  auto drape = testing::drape_frame(sc, 1);
-  ASSERT_TRUE(drape.world);
-  const auto estimates = testing::rod_and_rope(drape.frame);
-  ASSERT_TRUE(estimates);
-  const auto& [rod, rope] = *estimates;
+  const auto e = testing::estimated_drape(testing::paper_scenario("rod1_rope1"), 1);
+  ASSERT_TRUE(e);
+  const auto& [drape, rod, rope] = *e;
   const HueSegmenter segmenter(rope.hue, RopeEstimationConfig{}.gate);
   const GraspSelectionConfig cfg;
   auto sections = find_rope_sections(drape.frame, rod, rope, cfg, segmenter);
@@ -125,13 +120,10 @@ TEST(GraspSelection, PointsOnFoundSectionsAreSelectGraspsPoints) {
 }
 
 TEST(GraspSelection, NoRopeBelowTheRodIsNotVisible) {
-  const Scenario sc = testing::paper_scenario("rod1_rope1");
-  auto drape = testing::drape_frame(sc, 1);
-  ASSERT_TRUE(drape.world);
+  const auto e = testing::estimated_drape(testing::paper_scenario("rod1_rope1"), 1);
+  ASSERT_TRUE(e);
+  const auto& [drape, rod, rope] = *e;
   RgbdFrame f = drape.frame;
-  const auto estimates = testing::rod_and_rope(f);
-  ASSERT_TRUE(estimates);
-  const auto& [rod, rope] = *estimates;
   // grey out everything below the rod: no section hangs there
   const int below = static_cast<int>(std::max(rod.outline_px[2].y, rod.outline_px[3].y)) + 2;
   f.color(cv::Range(below, f.color.rows), cv::Range::all()).setTo(cv::Scalar(128, 128, 128));

@@ -149,16 +149,35 @@ inline std::optional<std::pair<perception::RodEstimate, perception::RopeEstimate
 
 //! Fixture: the settled drape of the paper scenario named by the parameter, one frame of it
 //! (noise seed = the scenario's) and its default rod and rope estimates.
+//! A drape of `sc` and the rod and rope estimated on its frame (defaults); empty, with a failed
+//! expectation naming the step, when one fails.
+struct EstimatedDrape {
+  DrapeFrame drape;
+  perception::RodEstimate rod;
+  perception::RopeEstimate rope;
+};
+
+inline std::optional<EstimatedDrape> estimated_drape(const Scenario& sc, std::uint64_t seed) {
+  EstimatedDrape out;
+  out.drape = drape_frame(sc, seed);
+  EXPECT_TRUE(out.drape.world) << "no settled drape of " << sc.name;
+  if (!out.drape.world) return std::nullopt;
+  auto e = rod_and_rope(out.drape.frame);
+  if (!e) return std::nullopt;
+  out.rod = e->first;
+  out.rope = e->second;
+  return out;
+}
+
 class PaperDrapeTest : public ::testing::TestWithParam<std::string> {
  protected:
   void SetUp() override {
     sc_ = paper_scenario(GetParam());
-    drape_ = drape_frame(sc_, sc_.seed);
-    ASSERT_TRUE(drape_.world);
-    auto e = rod_and_rope(drape_.frame);
+    auto e = estimated_drape(sc_, sc_.seed);
     ASSERT_TRUE(e);
-    rod_ = e->first;
-    rope_ = e->second;
+    drape_ = std::move(e->drape);
+    rod_ = e->rod;
+    rope_ = e->rope;
   }
   Scenario sc_;
   DrapeFrame drape_;

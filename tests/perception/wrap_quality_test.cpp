@@ -45,11 +45,9 @@ TEST_P(WrapQualityAccuracy, HeightGapAndCrossingMatchTheTruth) {
   const sim::WrapMetrics& truth = outcome->metrics;
 
   // as the session does: rod and rope estimated once, on the drape with the gripper parked
-  const auto drape = testing::drape_frame(sc, sc.seed);
-  ASSERT_TRUE(drape.world);
-  const auto estimates = testing::rod_and_rope(drape.frame);
-  ASSERT_TRUE(estimates);
-  const auto& [rod, rope] = *estimates;
+  const auto e = testing::estimated_drape(sc, sc.seed);
+  ASSERT_TRUE(e);
+  const auto& [drape, rod, rope] = *e;
   auto q = check_wrap(after.value(), rod, rope, WrapQualityConfig{});
   ASSERT_TRUE(q.ok()) << q.error().brief();
 
@@ -78,11 +76,9 @@ INSTANTIATE_TEST_SUITE_P(
 // on the face must not read as q_a = 0, h = 0, i.e. converged.
 TEST(WrapQuality, TheUnwrappedDrapeIsAFailedWrap) {
   const Scenario sc = testing::paper_scenario("rod1_rope1");
-  const auto drape = testing::drape_frame(sc, sc.seed);
-  ASSERT_TRUE(drape.world);
-  const auto estimates = testing::rod_and_rope(drape.frame);
-  ASSERT_TRUE(estimates);
-  const auto& [rod, rope] = *estimates;
+  const auto e = testing::estimated_drape(sc, sc.seed);
+  ASSERT_TRUE(e);
+  const auto& [drape, rod, rope] = *e;
   auto q = check_wrap(drape.frame, rod, rope, WrapQualityConfig{});
   ASSERT_FALSE(q.ok()) << "h " << q->height_px << " px, q_a " << q->q_a;
   EXPECT_EQ(q.error().code, ErrorCode::kRopeLost);
