@@ -7,17 +7,13 @@
 #include "core/data_paths.hpp"
 #include "core/joint_values.hpp"
 #include "core/units.hpp"
+#include "testing/yumi_arm_scene.hpp"
 
 namespace ropewrap::planning {
 namespace {
 
-struct LeftArmScene {
-  ArmModel arm = ArmModel::load(data_path("robots/yumi/yumi.urdf"), {"world", "gripper_l_rope"}).value();
-  RobotTree tree = RobotTree::load(data_path("robots/yumi/yumi.urdf").string()).value();
-  IkSolver ik{arm};
-  JointValues home_joints = load_joint_values(data_path("robots/yumi/home.yaml")).value();
-  Eigen::VectorXd home = select_joints(home_joints, arm.joint_names()).value();
-
+struct LeftArmScene : testing::YumiArmScene {
+  LeftArmScene() : YumiArmScene("gripper_l_rope") {}
   const JointValues& right_arm_home() const { return home_joints; }
 };
 

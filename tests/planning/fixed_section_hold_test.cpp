@@ -7,16 +7,13 @@
 #include "core/data_paths.hpp"
 #include "core/joint_values.hpp"
 #include "planning/wrap_path.hpp"
+#include "testing/yumi_arm_scene.hpp"
 
 namespace ropewrap::planning {
 namespace {
 
-struct RightArmScene {
-  ArmModel arm = ArmModel::load(data_path("robots/yumi/yumi.urdf"), {"world", "gripper_r_tip"}).value();
-  RobotTree tree = RobotTree::load(data_path("robots/yumi/yumi.urdf").string()).value();
-  IkSolver ik{arm};
-  JointValues home_joints = load_joint_values(data_path("robots/yumi/home.yaml")).value();
-  Eigen::VectorXd home = select_joints(home_joints, arm.joint_names()).value();
+struct RightArmScene : testing::YumiArmScene {
+  RightArmScene() : YumiArmScene("gripper_r_tip") {}
 };
 
 // the paper scenarios' rod: 120 mm, centre (0.45, -0.04, 0.40); the fixed section 65 mm from its free end
