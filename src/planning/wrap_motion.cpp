@@ -42,9 +42,9 @@ Result<WrapMotion> plan_aux_motions(const IkSolver& ik, const CollisionChecker& 
   const auto fixed_at = [](double w) { return [w](std::size_t) { return std::optional<double>(w); }; };
   WrapMotion out;
   out.spiral = spiral;
-  const auto add = [&](const std::string& name, const std::vector<Eigen::VectorXd>& knots,
-                       GripperCommand after) -> Status {
-    auto t = timed_free(ik, collisions, name, knots, o);
+  const auto add = [&](const std::string& name, const std::vector<Eigen::VectorXd>& knots, GripperCommand after,
+                       const std::vector<std::size_t>& stops = {}) -> Status {
+    auto t = timed_free(ik, collisions, name, knots, o, stops);
     if (!t) return t.error();
     out.segments.push_back({name, std::move(t).value(), after});
     return Status{};
@@ -95,12 +95,17 @@ Result<WrapMotion> plan_aux_motions(const IkSolver& ik, const CollisionChecker& 
   const auto align = alignment_poses(T_world_rod, withdraw_pose(after_slide, aux), rod_radius_m,
                                      spiral.spiral.axial_origin_m, aux);
   std::vector<Pose> align_path{align[0]};
+  // the arm stops in front of the section and at the end of the push, where the path turns
+  // back (timed as one spline, the reversal made the push 8.8 s long)
+  std::vector<std::size_t> stops{1};
   for (const auto& seg : {straight_line(align[0], align[1], aux.step_m), straight_line(align[1], align[2], aux.step_m)}) {
     align_path.insert(align_path.end(), seg.begin() + 1, seg.end());
+    stops.push_back(align_path.size());  // knot index: the seed is knot 0
   }
+  stops.pop_back();
   auto push = solve_poses(ik, "align", align_path, away->back(), fixed_at(w_last), wi, wp.max_joint_step_rad);
   if (!push) return push.error();
-  if (Status s = add("align", push.value(), GripperCommand::kNone); !s) return s.error();
+  if (Status s = add("align", push.value(), GripperCommand::kNone, stops); !s) return s.error();
   // back to the start configuration, out of the camera's view of the hanging section
   if (Status s = add("home", {push->back(), q_start}, GripperCommand::kNone); !s) return s.error();
   return out;

@@ -4,32 +4,53 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
+
 #include "core/data_paths.hpp"
 #include "core/joint_values.hpp"
 
 namespace ropewrap::planning {
 namespace {
 
+// The paper scenarios' rod (its free end beyond the wrist's path), the right arm at home, a
+// spiral search from R = 1.5 r: planned once for every test (built in place: the collision
+// checker refers to the tree and the arm).
+struct PlannedWrap {
+  PlannedWrap()
+      : arm(ArmModel::load(data_path("robots/yumi/yumi.urdf"), {"world", "gripper_l_rope"}).value()),
+        tree(RobotTree::load(data_path("robots/yumi/yumi.urdf").string()).value()) {
+    IkOptions io;
+    io.timeout_s = 0.02;
+    const IkSolver ik(arm, io);
+    const auto home_joints = load_joint_values(data_path("robots/yumi/home.yaml")).value();  // right arm stays
+    cc = CollisionChecker::create(tree, arm, home_joints, {rod_body(rod, 0.021, 0.12), table_body()}).value();
+    home = select_joints(home_joints, arm.joint_names()).value();
+    SpiralParams start;
+    start.radius_m = 0.0315;
+    start.advance_m = 0.02;
+    start.axial_origin_m = 0.03;
+    motion = plan_wrap_motion(ik, *cc, rod, 0.021, start, home, [this](const SpiralParams& s) { return grasp_at(s); });
+  }
+  Eigen::Vector3d grasp_at(const SpiralParams& s) const { return geometric_grasp_point(rod, 0.021, 0.007, s); }
+
+  ArmModel arm;
+  RobotTree tree;
+  Pose rod{rod_frame({0.45, -0.04, 0.40}, Eigen::Vector3d::UnitY())};
+  std::optional<CollisionChecker> cc;
+  Eigen::VectorXd home;
+  Result<WrapMotion> motion{make_error(ErrorCode::kInvalidArgument, "not planned")};
+};
+
+const PlannedWrap& planned() {
+  static const PlannedWrap p;
+  return p;
+}
+
 TEST(WrapMotion, SegmentsJoinUpAreCollisionFreeAndCommandTheGripper) {
-  const auto urdf = data_path("robots/yumi/yumi.urdf");
-  const ArmModel arm = ArmModel::load(urdf, {"world", "gripper_l_rope"}).value();
-  const RobotTree tree = RobotTree::load(urdf.string()).value();
-  IkOptions io;
-  io.timeout_s = 0.02;
-  const IkSolver ik(arm, io);
-  const Pose rod = rod_frame({0.45, -0.04, 0.40}, Eigen::Vector3d::UnitY());  // wrist clears the rod's end
-  const auto home_joints = load_joint_values(data_path("robots/yumi/home.yaml")).value();  // right arm stays
-  auto cc = CollisionChecker::create(tree, arm, home_joints, {rod_body(rod, 0.021, 0.12), table_body()});
-  ASSERT_TRUE(cc.ok());
-  const Eigen::VectorXd home = select_joints(home_joints, arm.joint_names()).value();
-  SpiralParams start;
-  start.radius_m = 0.0315;
-  start.advance_m = 0.02;
-  start.axial_origin_m = 0.03;
-  const auto grasp_at = [&](const SpiralParams& s) { return geometric_grasp_point(rod, 0.021, 0.007, s); };
-  auto m = plan_wrap_motion(ik, cc.value(), rod, 0.021, start, home, grasp_at);
+  const PlannedWrap& w = planned();
+  const auto& m = w.motion;
   ASSERT_TRUE(m.ok()) << m.error().brief();
-  const Eigen::Vector3d grasp = grasp_at(m->spiral.spiral);
+  const Eigen::Vector3d grasp = w.grasp_at(m->spiral.spiral);
   // R = 1.5 r puts the grasp point (L = 258 mm under the rod) out of reach: the pick rejects it
   ASSERT_FALSE(m->spiral.rejected.empty());
   EXPECT_NE(m->spiral.rejected.front().find("R 31.5 mm, L' 60 mm: "), std::string::npos) << m->spiral.rejected.front();
@@ -39,19 +60,41 @@ TEST(WrapMotion, SegmentsJoinUpAreCollisionFreeAndCommandTheGripper) {
   EXPECT_EQ(segments, (std::vector<std::string>{"approach", "pick", "connect", "spiral", "release", "withdraw", "align", "home"}));
   EXPECT_EQ(m->segments[1].after, GripperCommand::kClose);
   EXPECT_EQ(m->segments[4].after, GripperCommand::kOpen);
-  EXPECT_LT((m->segments.front().trajectory.points.front().q - home).norm(), 1e-9);
+  EXPECT_LT((m->segments.front().trajectory.points.front().q - w.home).norm(), 1e-9);
   for (std::size_t i = 1; i < m->segments.size(); ++i) {
     const auto& a = m->segments[i - 1].trajectory.points.back().q;
     const auto& b = m->segments[i].trajectory.points.front().q;
     EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-3) << m->segments[i - 1].name << " -> " << m->segments[i].name;
   }
   for (const auto& s : m->segments) {
-    for (const auto& p : s.trajectory.points) EXPECT_FALSE(cc->first_contact(p.q).has_value()) << s.name;
+    for (const auto& p : s.trajectory.points) EXPECT_FALSE(w.cc->first_contact(p.q).has_value()) << s.name;
   }
   // the grasp pose puts the rope point on the grasp point
-  const Pose at_grasp = arm.fk(m->segments[1].trajectory.points.back().q);
+  const Pose at_grasp = w.arm.fk(m->segments[1].trajectory.points.back().q);
   EXPECT_LT((at_grasp.translation() - grasp).norm(), 1e-4);
   EXPECT_GT(m->duration_s(), m->segments[3].trajectory.duration_s());
+}
+
+TEST(WrapMotion, TheAlignmentPushComesToRestWhereItTurnsBack) {
+  const PlannedWrap& w = planned();
+  ASSERT_TRUE(w.motion.ok()) << w.motion.error().brief();
+  ASSERT_EQ(w.motion->segments[6].name, "align");
+  const JointTrajectory& align = w.motion->segments[6].trajectory;
+  // the push end is the sample nearest the rod's front (smallest rod-frame x)
+  std::size_t end = 0;
+  double x_min = 1e9;
+  for (std::size_t i = 0; i < align.points.size(); ++i) {
+    const double x = (w.rod.inverse() * w.arm.fk(align.points[i].q)).translation().x();
+    if (x < x_min) x_min = x, end = i;
+  }
+  EXPECT_NEAR(x_min, 0.021, 0.002);  // AuxOptions: the push ends under the rod's front face
+  ASSERT_GT(end, 0u);
+  ASSERT_LT(end + 1, align.points.size());
+  EXPECT_LT(align.points[end].qd.cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT(align.points[end].qdd.cwiseAbs().maxCoeff(), 1e-9);
+  // at rest where the path turns, not swinging through it: one spline through the reversal
+  // timed this 0.15 m out-and-back path at 8.8 s
+  EXPECT_LT(align.duration_s(), 4.0);
 }
 
 }  // namespace

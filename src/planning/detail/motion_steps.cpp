@@ -34,13 +34,40 @@ Result<std::vector<Eigen::VectorXd>> solve_poses(const IkSolver& ik, const std::
 }
 
 Result<JointTrajectory> timed_free(const IkSolver& ik, const CollisionChecker& collisions, const std::string& name,
-                                   const std::vector<Eigen::VectorXd>& knots, const FeasibilityOptions& o) {
-  auto t = time_parameterise(ik.arm().joint_names(), knots, ik.arm().max_velocity(), o.timing);
-  if (!t) return make_error(t.error().code, name + ": " + t.error().message);
-  if (auto c = first_contact_along(collisions, t.value(), o.collision_step_rad)) {
+                                   const std::vector<Eigen::VectorXd>& knots, const FeasibilityOptions& o,
+                                   const std::vector<std::size_t>& stops) {
+  std::vector<std::size_t> ends;
+  for (std::size_t k : stops) {
+    if (k == 0 || k + 1 >= knots.size() || (!ends.empty() && k <= ends.back())) {
+      return make_error(ErrorCode::kInvalidArgument, name + ": stop at knot " + std::to_string(k) +
+                                                         ", expected increasing inner knots of " +
+                                                         std::to_string(knots.size()));
+    }
+    ends.push_back(k);
+  }
+  ends.push_back(knots.empty() ? 0 : knots.size() - 1);
+  JointTrajectory joined;
+  std::size_t begin = 0;
+  for (std::size_t end : ends) {
+    const std::vector<Eigen::VectorXd> piece(knots.begin() + static_cast<std::ptrdiff_t>(begin),
+                                             knots.begin() + static_cast<std::ptrdiff_t>(end) + 1);
+    auto t = time_parameterise(ik.arm().joint_names(), piece, ik.arm().max_velocity(), o.timing);
+    if (!t) return make_error(t.error().code, name + ": " + t.error().message);
+    if (joined.points.empty()) {
+      joined = std::move(t).value();
+    } else {  // the piece starts at rest where the last one ended
+      const double t0 = joined.duration_s();
+      for (std::size_t i = 1; i < t->points.size(); ++i) {
+        joined.points.push_back(t->points[i]);
+        joined.points.back().time_s += t0;
+      }
+    }
+    begin = end;
+  }
+  if (auto c = first_contact_along(collisions, joined, o.collision_step_rad)) {
     return make_error(ErrorCode::kUnreachable, name + ": " + *c);
   }
-  return t;
+  return joined;
 }
 
 }  // namespace ropewrap::planning::detail

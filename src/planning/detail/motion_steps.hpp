@@ -24,8 +24,13 @@ Result<std::vector<Eigen::VectorXd>> solve_poses(const IkSolver& ik, const std::
                                                  int wrist_index, double max_step_rad,
                                                  const Pose& to_tip = spiral_to_tip());
 
-//! Times `knots` and checks the trajectory for contacts. Errors: kUnreachable naming the contact.
+//! Times `knots` and checks the trajectory for contacts. The arm comes to rest at the knot
+//! indices in `stops` (corners and reversals of the path: one spline through a reversal swings
+//! past it, and its curvature there times the whole path slowly): each piece between them is
+//! timed on its own and the pieces are joined. Errors: kUnreachable naming the contact,
+//! kInvalidArgument for a stop that is not an inner knot.
 Result<JointTrajectory> timed_free(const IkSolver& ik, const CollisionChecker& collisions, const std::string& name,
-                                   const std::vector<Eigen::VectorXd>& knots, const FeasibilityOptions& o);
+                                   const std::vector<Eigen::VectorXd>& knots, const FeasibilityOptions& o,
+                                   const std::vector<std::size_t>& stops = {});
 
 }  // namespace ropewrap::planning::detail
