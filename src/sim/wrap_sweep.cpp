@@ -196,20 +196,24 @@ std::string sweep_report_markdown(const std::vector<SweepRun>& runs, double tol)
     }
   }
   // verdicts
-  bool c1 = true, c2 = true;
+  // each verdict names the preset and rod cases that break it
+  std::string c1_missing, c2_missing;
+  const auto also = [](std::string& list, const std::string& item) { list += (list.empty() ? "" : ", ") + item; };
   std::set<double> rods;
   for (const auto& [key, k] : knees) {
-    c1 = c1 && k.has_value();
+    if (!k) also(c1_missing, key.first + " on the " + fmt(m_to_mm(key.second), 0) + " mm rod");
     rods.insert(key.second);
   }
   for (double rod : rods) {
     const auto kp = knees[{"paracord", rod}], ky = knees[{"yarn_light", rod}];
-    c2 = c2 && kp && ky && *kp <= *ky - 0.010 + 1e-9;
+    if (!(kp && ky && *kp <= *ky - 0.010 + 1e-9)) also(c2_missing, "the " + fmt(m_to_mm(rod), 0) + " mm rod");
   }
   md << "\nCriteria (monotonicity tolerance " << fmt(m_to_mm(tol), 1) << " mm):\n\n";
   md << "- C.1 a tight wrap exists and the gap rises monotonically above it (a* found for every preset and rod): **"
-     << (c1 ? "holds" : "fails") << "**\n";
-  md << "- C.2 a*(paracord) <= a*(yarn_light) - 10 mm on every rod: **" << (c2 ? "holds" : "fails") << "**\n";
+     << (c1_missing.empty() ? "holds" : "fails") << "**" << (c1_missing.empty() ? "" : " (no a* for " + c1_missing + ")")
+     << "\n";
+  md << "- C.2 a*(paracord) <= a*(yarn_light) - 10 mm on every rod: **" << (c2_missing.empty() ? "holds" : "fails")
+     << "**" << (c2_missing.empty() ? "" : " (not on " + c2_missing + ")") << "\n";
   md << "- C.3 sag <= 1.5 d with R = r_rod (worst " << fmt(worst_sag_ratio, 2) << " d): **"
      << (worst_sag_ratio <= 1.5 ? "holds" : "fails") << "**; R = 1.5 r_rod gives a visibly larger sag (> +0.25 d) "
      << "for at least one preset: **" << (wide_larger ? "holds" : (wide_runs.empty() ? "not run" : "fails")) << "**\n";
