@@ -6,7 +6,9 @@
 // Added to what the authors' code did: R and a are clamped to their configured bounds, and a
 // wrap whose turns cross (q_a means nothing there) backs a off by one rope diameter — unless
 // the gap ratio is large at the same time (crossed_max_q_a), which is a stiff rope's diagonal
-// strand beside an open gap, and the gap rule applies. A wrap flagged crossed never converges.
+// strand beside an open gap, and the gap rule applies. A last turn that went back over earlier
+// ones (it lies on the fixed section's side: the gap has the other sign) raises a by the gap
+// rule's own step, K_Pa·q_a, at least one diameter. A wrap flagged crossed never converges.
 // A steady q_a above zero while a sits at one of its bounds is not learnt: the bound, not the
 // rope, stopped a (`saturated`), and the session ends without convergence.
 
@@ -22,6 +24,7 @@ struct WrapFeedback {
   double height_m{0};  //!< h: the last wrap's valley below the rod's lower edge
   double q_a{0};       //!< S_g / (S_g + S_r)
   bool crossed{false};
+  bool went_back{false};  //!< crossed with the last turn on the fixed section's side of earlier ones
 };
 
 //! The controller's memory between wraps.

@@ -65,6 +65,8 @@ class Runner {
     planning::WrapPlannerOptions o;
     o.feasibility.lprime_max_m = s_.controller.lprime_max_m;
     o.feasibility.lprime_min_m = s_.controller.lprime_min_m;
+    // the radial feedback may ask for an R the arm cannot lay: climb back toward R's bound
+    o.feasibility.radius_ceiling_m = s_.controller.R0_rod_radii * est_.rod.radius_m;
     return o;
   }
 
@@ -249,7 +251,7 @@ class Runner {
     FeedbackState used = r_.feedback;
     used.radius_m = w.radius_m;
     const FeedbackStep step = feedback_step(s_.controller, est_.rod.radius_m, est_.rope.diameter_m, used,
-                                            {q->height_m, q->q_a, q->crossed});
+                                            {q->height_m, q->q_a, q->crossed, q->went_back});
     w.feedback_ms = ms_since(t0);
     write_wrap_overlays(n);
     w.note = step.note;

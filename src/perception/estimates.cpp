@@ -85,7 +85,8 @@ void to_json(nlohmann::json& j, const WrapQuality& w) {
        {"q_a", w.q_a},
        {"gap_mm", m_to_mm(w.gap_m)},
        {"gap_rows", w.gap_rows},
-       {"crossed", w.crossed}};
+       {"crossed", w.crossed},
+       {"went_back", w.went_back}};
   if (w.crossed) j["crossing_note"] = w.crossing_note;
 }
 

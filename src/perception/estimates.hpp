@@ -100,6 +100,9 @@ struct WrapQuality {
   double gap_m{0};                   //!< mean gap between the last two wraps on the rod's front
   int gap_rows{0};                   //!< rows that measured a gap (or contact)
   bool crossed{false};               //!< two wraps cross each other on the rod's front
+  //! crossed because the last wrap went back: rope on the face beyond the hanging section that
+  //! continues it, i.e. the last turn lies on the fixed section's side of earlier ones
+  bool went_back{false};
   std::string crossing_note;         //!< the evidence when `crossed`
 };
 

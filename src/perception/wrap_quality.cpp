@@ -217,6 +217,7 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, c
         m << "rope on the rod's face at column " << middle[0].centre() << " lies beyond the hanging section at "
           << hanging[0].centre() << ": the last wrap went back over earlier turns";
         out.crossed = true;
+        out.went_back = true;
         out.crossing_note = m.str();
       }
     }

@@ -1,6 +1,7 @@
 #include "planning/feasibility_search.hpp"
 
 #include <sstream>
+#include <vector>
 
 #include "core/units.hpp"
 
@@ -10,7 +11,7 @@ Result<FeasibleSpiral> find_feasible_spiral(const IkSolver& ik, const CollisionC
                                             const Pose& T_world_rod, double rod_radius_m, const SpiralParams& start,
                                             const Eigen::VectorXd& seed, const FeasibilityOptions& o) {
   if (!(rod_radius_m > 0) || !(o.lprime_min_m > 0) || o.lprime_max_m < o.lprime_min_m || !(o.lprime_step_m > 0) ||
-      !(o.radius_step_m > 0)) {
+      !(o.radius_step_m > 0) || !(o.radius_up_step_m > 0)) {
     return make_error(ErrorCode::kInvalidArgument,
                       "feasibility search: expected a rod radius > 0 and 0 < L'min <= L'max with positive steps");
   }
@@ -21,7 +22,12 @@ Result<FeasibleSpiral> find_feasible_spiral(const IkSolver& ik, const CollisionC
     s << "R " << m_to_mm(R) << " mm, L' " << m_to_mm(lp) << " mm: ";
     return s.str();
   };
-  for (double R = start.radius_m; R >= rod_radius_m - 1e-9; R -= o.radius_step_m) {
+  std::vector<double> radii;
+  for (double R = start.radius_m; R >= rod_radius_m - 1e-9; R -= o.radius_step_m) radii.push_back(R);
+  for (double R = start.radius_m + o.radius_up_step_m; R <= o.radius_ceiling_m + 1e-9; R += o.radius_up_step_m) {
+    radii.push_back(R);
+  }
+  for (const double R : radii) {
     for (double lp = o.lprime_max_m; lp >= o.lprime_min_m - 1e-9; lp -= o.lprime_step_m) {
       SpiralParams s = start;
       s.radius_m = R;
@@ -58,8 +64,13 @@ Result<FeasibleSpiral> find_feasible_spiral(const IkSolver& ik, const CollisionC
   }
   std::string all;
   for (const auto& r : out.rejected) all += "\n  " + r;
-  return make_error(ErrorCode::kUnreachable, "no feasible spiral for this rod (R from " +
-                                                 std::to_string(m_to_mm(start.radius_m)) + " mm down to r):" + all);
+  std::ostringstream range;
+  range.precision(3);
+  range << "R from " << m_to_mm(start.radius_m) << " mm down to r";
+  if (o.radius_ceiling_m > start.radius_m + o.radius_up_step_m - 1e-9) {
+    range << ", then up to " << m_to_mm(o.radius_ceiling_m) << " mm";
+  }
+  return make_error(ErrorCode::kUnreachable, "no feasible spiral for this rod (" + range.str() + "):" + all);
 }
 
 }  // namespace ropewrap::planning

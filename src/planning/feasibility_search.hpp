@@ -5,7 +5,11 @@
 // and every trajectory point is collision-free (collision_checker.hpp). For each R from the
 // requested one down by `radius_step_m` (never below the rod's radius), L′ runs from
 // `lprime_max_m` down to `lprime_min_m` by `lprime_step_m`; the first feasible pair wins.
-// Every rejected pair is reported with its reason.
+// When none is, and `radius_ceiling_m` lies above the requested R, R then climbs from the
+// requested one by `radius_up_step_m` up to the ceiling (not in the paper: its R only ever
+// fell, but the radial feedback can ask for an R below the smallest one the arm can lay, and
+// the nearest feasible R above it serves better than none). Every rejected pair is reported
+// with its reason.
 
 #include <functional>
 #include <optional>
@@ -26,6 +30,8 @@ struct FeasibilityOptions {
   double lprime_min_m{0.02};
   double lprime_step_m{0.01};
   double radius_step_m{0.005};
+  double radius_ceiling_m{0};     //!< climb up to this R when nothing below is feasible (0: never)
+  double radius_up_step_m{0.002};
   WrapPathOptions path;
   TimingOptions timing;
   double collision_step_rad{0.03};  //!< trajectories are collision-checked at least this densely

@@ -50,11 +50,14 @@ TEST_P(WrapQualityAccuracy, HeightGapAndCrossingMatchTheTruth) {
   const auto& [drape, rod, rope] = *e;
   auto q = check_wrap(after.value(), rod, rope, WrapQualityConfig{});
   ASSERT_TRUE(q.ok()) << q.error().brief();
-
   const double d = sc.rope.properties.diameter_m;
+
   ASSERT_TRUE(truth.sag_m.has_value());
   EXPECT_NEAR(q->height_m, *truth.sag_m, 0.002) << "true sag " << m_to_mm(*truth.sag_m) << " mm";
   EXPECT_EQ(q->crossed, truth.crossed) << q->crossing_note;
+  // the sign of a crossing: the last turn lies on the fixed section's side at the front
+  const bool went_back = truth.crossed && truth.gap_at_front_m && *truth.gap_at_front_m < -0.5 * d;
+  EXPECT_EQ(q->went_back, went_back) << q->crossing_note;
   if (!truth.crossed) {
     ASSERT_TRUE(truth.gap_at_front_m.has_value());
     EXPECT_NEAR(q->gap_m, std::max(0.0, *truth.gap_at_front_m), 0.5 * d)

@@ -44,6 +44,32 @@ TEST(FeasibilitySearch, FindsACollisionFreeTimedSpiralWhenTheWristClearsTheRodsE
   EXPECT_EQ(f->trajectory.joint_names.front(), "yumi_joint_1_l");
 }
 
+// The radial feedback may ask for R = r, which the gripper housing cannot lay on the 21 mm rod
+// (it meets the rod near θ = 355°): without a ceiling the search fails there, with one it
+// climbs back to the nearest feasible R above.
+TEST(FeasibilitySearch, ClimbsBackAboveTheRequestedRadiusWhenNothingBelowIsFeasible) {
+  LeftArmScene s;
+  const Pose rod = rod_frame({0.45, -0.04, 0.40}, Eigen::Vector3d::UnitY());
+  auto cc = CollisionChecker::create(s.tree, s.arm, s.right_arm_home(), {rod_body(rod, 0.021, 0.12), table_body()});
+  ASSERT_TRUE(cc.ok()) << cc.error().brief();
+  SpiralParams at_r = paper_start(0.03);
+  at_r.radius_m = 0.021;
+  auto none = find_feasible_spiral(s.ik, cc.value(), rod, 0.021, at_r, s.home);
+  ASSERT_FALSE(none.ok());
+  EXPECT_EQ(none.error().code, ErrorCode::kUnreachable);
+  EXPECT_NE(none.error().message.find("R from 21 mm down to r):"), std::string::npos) << none.error().message;
+
+  FeasibilityOptions climb;
+  climb.radius_ceiling_m = 1.5 * 0.021;
+  auto f = find_feasible_spiral(s.ik, cc.value(), rod, 0.021, at_r, s.home, climb);
+  ASSERT_TRUE(f.ok()) << f.error().brief();
+  EXPECT_GT(f->spiral.radius_m, 0.021);
+  EXPECT_LE(f->spiral.radius_m, 0.021 + 0.005 + 1e-9);  // the nearest feasible R, a few mm above r
+  ASSERT_FALSE(f->rejected.empty());
+  EXPECT_EQ(f->rejected.front().rfind("R 21 mm, L' 60 mm: ", 0), 0u) << f->rejected.front();
+  for (const auto& p : f->trajectory.points) EXPECT_FALSE(cc->first_contact(p.q).has_value()) << p.time_s;
+}
+
 // On a rod that extends under the wrist (280 mm centred at y = 0.02 m, the first scenario
 // placement) the forearm (yumi_link_4_l) crosses it in the last quarter of every spiral of the
 // search: the search says so, pair by pair.
