@@ -253,11 +253,18 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, c
   cv::findContours(kept, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
   std::vector<cv::Point> valley_path;
   if (!contours.empty()) {
+    // The largest kept piece, and every other of at least a rope width squared: a loose last
+    // turn hangs as a loop whose lower part is a piece of its own (a paracord variant's 44 mm
+    // loop read h = 2.1 mm from the largest piece alone, and converged); smaller ones are specks.
     const auto largest = std::max_element(contours.begin(), contours.end(), [](const auto& a, const auto& b) {
       return cv::contourArea(a) < cv::contourArea(b);
     });
     cv::Mat piece = cv::Mat::zeros(kept.size(), CV_8UC1);
-    cv::drawContours(piece, contours, static_cast<int>(largest - contours.begin()), 255, cv::FILLED);
+    for (std::size_t i = 0; i < contours.size(); ++i) {
+      if (contours.begin() + static_cast<std::ptrdiff_t>(i) == largest || cv::contourArea(contours[i]) >= d * d) {
+        cv::drawContours(piece, contours, static_cast<int>(i), 255, cv::FILLED);
+      }
+    }
     // The valley is the lowest point of the last wrap's centreline: the piece's lowest pixel
     // lifted by half a rope width. (The paper took the skeleton's lowest point; Zhang-Suen
     // branches run into the corners of a strand's blunt end, ~d/2 below the centreline.)

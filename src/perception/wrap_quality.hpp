@@ -6,9 +6,9 @@
 // mask. Height: rows from 2d above the lower edge to `below_rod_m` below it, scanned from the
 // right: the first d rope pixels (the hanging active section) are dropped, the next run is kept
 // (the last wrap; the paper kept it only when shorter than d, but where the last wrap passes
-// under the rod it runs sideways), the rest is dropped; the largest kept piece is thinned and its
-// lowest skeleton point below the edge is the valley; h = its distance below the edge (0 when
-// nothing of the last wrap shows below the rod). Advance: each row of the rod's face, from the
+// under the rod it runs sideways), the rest is dropped; the lowest point of the kept pieces (the
+// largest, and any other of at least d² pixels: a loose turn's loop) below the edge is the
+// valley; h = its distance below the edge (0 when nothing of the last wrap shows below the rod). Advance: each row of the rod's face, from the
 // right: the first rope run is the last wrap (S_r += d); a run longer than 1.5 d means the last
 // two wraps touch (no gap); otherwise the gap to the next run on its left is their centre
 // spacing minus d (S_g), unless the row has no second run (the rod's end). q_a = S_g / (S_g +

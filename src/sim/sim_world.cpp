@@ -396,19 +396,26 @@ Status SimWorld::restore_state(const std::string& bytes) {
   }
   std::size_t k = header.size();
   s.d->time = v[k++];
-  for (const Block& b : blocks) {
-    std::copy(v.begin() + k, v.begin() + k + b.n, b.data);
-    k += b.n;
-  }
+  const std::size_t blocks_at = k;
+  const auto copy_blocks = [&] {
+    std::size_t at = blocks_at;
+    for (const Block& b : blocks) {
+      std::copy(v.begin() + static_cast<std::ptrdiff_t>(at), v.begin() + static_cast<std::ptrdiff_t>(at + b.n), b.data);
+      at += b.n;
+    }
+    return at;
+  };
+  k = copy_blocks();
   s.rope->set_junction_rests(std::vector<double>(v.begin() + k, v.begin() + k + n_rests));
   k += n_rests;
   for (auto& [name, value] : s.joints) value = v[k++];
   set_gripper_closed(v[k++] != 0);
-  // derived quantities for rendering and metrics; mj_forward's solver overwrites the warm start,
-  // which the next step must find as it was saved
-  std::vector<mjtNum> warmstart(s.d->qacc_warmstart, s.d->qacc_warmstart + s.m->nv);
+  // derived quantities for rendering and metrics, then the saved blocks again: mj_forward
+  // renormalises the free joints' quaternions in qpos and its solver writes the warm start, and
+  // the next step must start from the bits the uninterrupted world had (renormalising twice is
+  // not exact; a resumed session drifted by millimetres over one wrap)
   mj_forward(s.m, s.d);
-  std::copy(warmstart.begin(), warmstart.end(), s.d->qacc_warmstart);
+  copy_blocks();
   return {};
 }
 

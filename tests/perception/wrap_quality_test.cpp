@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <opencv2/imgproc.hpp>
+
 #include "core/units.hpp"
 #include "perception/rod_estimation.hpp"
 #include "perception/rope_estimation.hpp"
@@ -74,6 +76,43 @@ INSTANTIATE_TEST_SUITE_P(
                       WrapCase{"chenille_a10", "rod2_rope2", 10}, WrapCase{"yarn_light_tight", "rod1_rope1", -10},
                       WrapCase{"chenille_tight", "rod2_rope2", -10}),
     [](const auto& info) { return info.param.label; });
+
+// A loose last turn hangs as a loop under the rod (a paracord variant: 44 mm, read h = 2.1 mm
+// and "converged"). A loop painted under a tight wrap, clear of the rod and left of the hanging
+// section, is the valley: h is its bottom, not the tight turn's.
+TEST(WrapQuality, ALoopHangingUnderTheRodIsTheValley) {
+  const Scenario sc = testing::paper_scenario("rod1_rope1");
+  planning::SpiralParams spiral;
+  spiral.radius_m = sc.rod.radius_m;
+  spiral.lprime_m = 0.06;
+  spiral.advance_m = -0.010;
+  auto world = sim::SimWorld::create(sc, {}, sim::InitialGrasp{true, spiral.radius_m, spiral.lprime_m});
+  ASSERT_TRUE(world.ok()) << world.error().brief();
+  ASSERT_TRUE(sim::run_scripted_wrap(*world.value(), spiral).ok());
+  auto after = world.value()->capture(sc.seed + 1);
+  ASSERT_TRUE(after.ok());
+  const auto e = testing::estimated_drape(sc, sc.seed);
+  ASSERT_TRUE(e);
+  const auto& [drape, rod, rope] = *e;
+  auto tight = check_wrap(after.value(), rod, rope, WrapQualityConfig{});
+  ASSERT_TRUE(tight.ok()) << tight.error().brief();
+  ASSERT_LT(tight->height_m, 0.006);
+
+  RgbdFrame looped = after.value();
+  looped.color = after->color.clone();
+  const double px_per_m = 1.0 / rod.front_scale_m_per_px(looped.intrinsics.fx);
+  const double edge = 0.5 * (rod.outline_px[2].y + rod.outline_px[3].y);
+  const cv::Vec3b red = after->color.at<cv::Vec3b>(cv::Point(tight->valley_px));
+  const cv::Point centre(static_cast<int>(tight->valley_px.x - 4 * rope.diameter_px),
+                         static_cast<int>(edge + 0.016 * px_per_m));
+  // the loop's lowest part, where it comes apart from the turn above it: a blob of ~2 d²
+  const cv::Size axes(static_cast<int>(0.8 * rope.diameter_px), static_cast<int>(0.8 * rope.diameter_px));
+  cv::ellipse(looped.color, centre, axes, 0, 0, 360, cv::Scalar(red[0], red[1], red[2]), cv::FILLED);
+  auto loop = check_wrap(looped, rod, rope, WrapQualityConfig{});
+  ASSERT_TRUE(loop.ok()) << loop.error().brief();
+  EXPECT_GT(loop->height_m, 0.014) << "tight turn " << m_to_mm(tight->height_m) << " mm";
+  EXPECT_LT(loop->height_m, 0.020);
+}
 
 // The arm went round but the rope stayed draped (a generated variant, r = 20.5 mm): one strand
 // on the face must not read as q_a = 0, h = 0, i.e. converged.

@@ -58,6 +58,25 @@ TEST(SimWorld, SameScenarioGivesTheSameTrajectory) {
   for (std::size_t i = 0; i < runs[0].size(); ++i) EXPECT_EQ(runs[0][i], runs[1][i]) << i;
 }
 
+// A resumed session continues from a saved state: the steps after a restore must be the steps
+// the uninterrupted world takes, bit for bit (the rope's stick-slip amplifies any difference).
+TEST(SimWorld, ARestoredStateContinuesBitForBit) {
+  auto sc = sweep_scenario("yarn_light", 0.017);
+  ASSERT_TRUE(sc.ok());
+  auto a = SimWorld::create(sc.value(), physics_only());
+  ASSERT_TRUE(a.ok());
+  ASSERT_TRUE(a.value()->advance(0.4).ok());  // the drape still settling: contacts, slip, plastic set
+  const std::string state = a.value()->save_state();
+  ASSERT_TRUE(a.value()->advance(0.3).ok());
+  auto b = SimWorld::create(sc.value(), physics_only());
+  ASSERT_TRUE(b.ok());
+  ASSERT_TRUE(b.value()->restore_state(state).ok());
+  ASSERT_TRUE(b.value()->advance(0.3).ok());
+  const auto ra = a.value()->rope_centreline(), rb = b.value()->rope_centreline();
+  ASSERT_EQ(ra.size(), rb.size());
+  for (std::size_t i = 0; i < ra.size(); ++i) EXPECT_EQ(ra[i], rb[i]) << i;
+}
+
 TEST(SimWorld, CaptureSeesTheRodWhereTheScenarioPutsIt) {
   auto sc = sweep_scenario("yarn_light", 0.021);
   ASSERT_TRUE(sc.ok());
