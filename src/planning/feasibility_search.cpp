@@ -24,6 +24,7 @@ Result<FeasibleSpiral> find_feasible_spiral(const IkSolver& ik, const CollisionC
   };
   std::vector<double> radii;
   for (double R = start.radius_m; R >= rod_radius_m - 1e-9; R -= o.radius_step_m) radii.push_back(R);
+  const std::size_t downward = radii.size();
   for (double R = start.radius_m + o.radius_up_step_m; R <= o.radius_ceiling_m + 1e-9; R += o.radius_up_step_m) {
     radii.push_back(R);
   }
@@ -67,7 +68,7 @@ Result<FeasibleSpiral> find_feasible_spiral(const IkSolver& ik, const CollisionC
   std::ostringstream range;
   range.precision(3);
   range << "R from " << m_to_mm(start.radius_m) << " mm down to r";
-  if (o.radius_ceiling_m > start.radius_m + o.radius_up_step_m - 1e-9) {
+  if (radii.size() > downward) {
     range << ", then up to " << m_to_mm(o.radius_ceiling_m) << " mm";
   }
   return make_error(ErrorCode::kUnreachable, "no feasible spiral for this rod (" + range.str() + "):" + all);

@@ -95,14 +95,12 @@ Result<WrapMotion> plan_aux_motions(const IkSolver& ik, const CollisionChecker& 
   const auto align = alignment_poses(T_world_rod, withdraw_pose(after_slide, aux), rod_radius_m,
                                      spiral.spiral.axial_origin_m, aux);
   std::vector<Pose> align_path{align[0]};
-  // the arm stops in front of the section and at the end of the push, where the path turns
-  // back (timed as one spline, the reversal made the push 8.8 s long)
-  std::vector<std::size_t> stops{1};
-  for (const auto& seg : {straight_line(align[0], align[1], aux.step_m), straight_line(align[1], align[2], aux.step_m)}) {
-    align_path.insert(align_path.end(), seg.begin() + 1, seg.end());
-    stops.push_back(align_path.size());  // knot index: the seed is knot 0
-  }
-  stops.pop_back();
+  const auto in = straight_line(align[0], align[1], aux.step_m), back_out = straight_line(align[1], align[2], aux.step_m);
+  align_path.insert(align_path.end(), in.begin() + 1, in.end());
+  // the arm stops in front of the section (knot 1: the seed is knot 0) and at the end of the
+  // push, where the path turns back (timed as one spline, the reversal made the push 8.8 s long)
+  const std::vector<std::size_t> stops{1, align_path.size()};
+  align_path.insert(align_path.end(), back_out.begin() + 1, back_out.end());
   auto push = solve_poses(ik, "align", align_path, away->back(), fixed_at(w_last), wi, wp.max_joint_step_rad);
   if (!push) return push.error();
   if (Status s = add("align", push.value(), GripperCommand::kNone, stops); !s) return s.error();

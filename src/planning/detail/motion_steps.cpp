@@ -1,5 +1,6 @@
 #include "planning/detail/motion_steps.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 #include "core/units.hpp"
@@ -49,8 +50,9 @@ Result<JointTrajectory> timed_free(const IkSolver& ik, const CollisionChecker& c
   JointTrajectory joined;
   std::size_t begin = 0;
   for (std::size_t end : ends) {
+    // (no knots: an empty piece, which time_parameterise refuses)
     const std::vector<Eigen::VectorXd> piece(knots.begin() + static_cast<std::ptrdiff_t>(begin),
-                                             knots.begin() + static_cast<std::ptrdiff_t>(end) + 1);
+                                             knots.begin() + static_cast<std::ptrdiff_t>(std::min(end + 1, knots.size())));
     auto t = time_parameterise(ik.arm().joint_names(), piece, ik.arm().max_velocity(), o.timing);
     if (!t) return make_error(t.error().code, name + ": " + t.error().message);
     if (joined.points.empty()) {
