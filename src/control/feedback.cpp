@@ -32,10 +32,8 @@ FeedbackStep feedback_step(const ControllerConfig& c, double rod_radius_m, doubl
   }
   // a crossing flag beside an open gap is a stiff rope's diagonal strand, not turns riding on
   // each other (measured: paracord, true gap 20 mm, flagged crossed): the gap rules
-  const bool crossed = w.crossed && !w.went_back && w.q_a < c.crossed_max_q_a;
-  if (w.crossed && !w.went_back && !crossed) {
-    note << "; crossing flag with q_a " << w.q_a << " >= " << c.crossed_max_q_a << ": read as a gap";
-  }
+  const bool read_as_gap = w.crossed && !w.went_back && w.q_a >= c.crossed_max_q_a;
+  if (read_as_gap) note << "; crossing flag with q_a " << w.q_a << " >= " << c.crossed_max_q_a << ": read as a gap";
   if (w.went_back) {
     // the gap lies on the fixed section's side: the paper's law with the gap's sign
     const double step = std::max(rope_diameter_m, c.K_Pa_m * w.q_a);
@@ -44,7 +42,7 @@ FeedbackStep feedback_step(const ControllerConfig& c, double rod_radius_m, doubl
     out.next.q_a_prev.reset();
     note << "; the last turn went back over earlier ones (q_a " << w.q_a << "): a " << 1e3 * s.advance_m << " -> "
          << 1e3 * out.next.advance_m << " mm";
-  } else if (crossed) {
+  } else if (w.crossed && !read_as_gap) {
     // the turns cross: the advance was too small; q_a is not defined on crossed turns
     out.next.advance_m = std::clamp(s.advance_m + rope_diameter_m, c.a_min_m, c.a_max_m);
     out.next.advance_stopped = false;

@@ -148,7 +148,7 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, c
   }
   const double total = out.gap_area_px + out.rope_area_px;
   out.q_a = total > 0 ? out.gap_area_px / total : 0.0;
-  out.gap_m = out.gap_rows > 0 ? gap_sum_px / out.gap_rows * scale : 0.0;
+  out.gap_m = gap_sum_px / out.gap_rows * scale;  // gap_rows > 0: checked above
 
   // --- crossing: link runs row to row into strands, fit lines, look for a meeting on the face
   std::vector<Strand> strands, open;
@@ -251,7 +251,6 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, c
   }
   std::vector<std::vector<cv::Point>> contours;
   cv::findContours(kept, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
-  std::vector<cv::Point> valley_path;
   if (!contours.empty()) {
     // The largest kept piece, and every other of at least a rope width squared: a loose last
     // turn hangs as a loop whose lower part is a piece of its own (a paracord variant's 44 mm
