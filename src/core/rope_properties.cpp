@@ -22,7 +22,7 @@ const std::vector<std::pair<std::string, RopeProperties>>& presets() {
   static const std::vector<std::pair<std::string, RopeProperties>> table{
       {"yarn_light", preset(0.007, 0.00101, 2e-7, 0.6, 40.0, {{200, 30, 35}})},   // Rope1, Bernat Softee Chunky
       {"yarn_heavy", preset(0.010, 0.0027, 8e-7, 0.8, 40.0, {{190, 25, 40}})},    // Rope2, Loops & Threads Chenille Home
-      {"paracord", preset(0.0032, 0.0025, 1.25e-5, 0.4, 30.0, {{210, 35, 30}})},  // Rope3, Everbilt 1/8 in.
+      {"paracord", preset(0.0032, 0.0025, 1.25e-5, 0.4, 24.0, {{210, 35, 30}})},  // Rope3, Everbilt 1/8 in.
   };
   return table;
 }

@@ -14,7 +14,10 @@ namespace {
 
 struct ArmCase {
   const char* scenario;
-  double radius_mm;   // the first feasible R of the search on this rod
+  // an R the L'/R search accepts as asked: the first feasible one from R0 for the yarns; the
+  // paracord's near the rod (r + 2 mm), where its turn lies on the rod. A loose paracord coil
+  // (R0) reacts to the alignment push, which the floating gripper's script does not make.
+  double radius_mm;
   double advance_mm;
 };
 
@@ -80,7 +83,7 @@ TEST_P(ArmWrap, MetricsMatchTheFloatingGripperWithinAThirdOfADiameter) {
 
 INSTANTIATE_TEST_SUITE_P(PaperRods, ArmWrap,
                          ::testing::Values(ArmCase{"rod1_rope1", 26.5, 20}, ArmCase{"rod1_rope2", 26.5, 10},
-                                           ArmCase{"rod2_rope3", 25.5, 10}));
+                                           ArmCase{"rod2_rope3", 19.0, 10}));
 
 // The rope hanging free and the arm at home: what a wrap starts from.
 class ArmWrapStart : public ::testing::Test {

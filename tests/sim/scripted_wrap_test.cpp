@@ -46,8 +46,22 @@ TEST_P(ScriptedWrap, GapClosesAtTheKneeAndOpensAboveIt) {
 
 INSTANTIATE_TEST_SUITE_P(Presets, ScriptedWrap,
                          ::testing::Values(Knee{"yarn_light", 10, 30}, Knee{"yarn_heavy", 20, 40},
-                                           Knee{"paracord", -10, 10}),
+                                           Knee{"paracord", 0, 20}),
                          [](const auto& info) { return std::string(info.param.preset); });
+
+// C.3: the radial controller needs a larger R to show. A stiff cord laid on the paper's
+// R0 = 1.5 r keeps part of that loose coil (its bending set), sagging well past t_R = 1.5 d,
+// where R = r_rod lays it tight.
+TEST(ScriptedWrapRadius, LooseSpiralLeavesTheStiffCordSagging) {
+  const SweepRun loose = run_sweep_case({"paracord", 0.021, 0.010, 1.5 * 0.021, 0.06});
+  const SweepRun tight = run_sweep_case({"paracord", 0.021, 0.010, 0.021, 0.06});
+  ASSERT_TRUE(loose.ok) << loose.error;
+  ASSERT_TRUE(tight.ok) << tight.error;
+  ASSERT_TRUE(loose.metrics.sag_m && tight.metrics.sag_m);
+  const double d = loose.rope_diameter_m;
+  EXPECT_GT(*loose.metrics.sag_m, 1.5 * d);
+  EXPECT_LE(*tight.metrics.sag_m, 1.5 * d);
+}
 
 TEST(ScriptedWrapFailure, SlotThatDoesNotHoldLosesTheRopeWithAReason) {
   auto sc = sweep_scenario("yarn_light", 0.021);
