@@ -34,24 +34,39 @@ FeedbackStep feedback_step(const ControllerConfig& c, double rod_radius_m, doubl
   // each other (measured: paracord, true gap 20 mm, flagged crossed): the gap rules
   const bool read_as_gap = w.crossed && !w.went_back && w.q_a >= c.crossed_max_q_a;
   if (read_as_gap) note << "; crossing flag with q_a " << w.q_a << " >= " << c.crossed_max_q_a << ": read as a gap";
-  if (w.went_back) {
-    // the gap lies on the fixed section's side: the paper's law with the gap's sign
-    const double step = std::max(rope_diameter_m, c.K_Pa_m * w.q_a);
-    out.next.advance_m = std::clamp(s.advance_m + step, c.a_min_m, c.a_max_m);
+  const bool too_small = w.went_back || (w.crossed && !read_as_gap);
+  const bool at_upper = s.advance_m >= c.a_max_m - 1e-9;
+  bool moved = false;  // a changed by a rule this wrap (the bracket may overrule the step)
+  if (too_small) {
+    out.next.advance_back_m = s.advance_m;
+    if (out.next.advance_open_m && *out.next.advance_open_m <= s.advance_m) out.next.advance_open_m.reset();
     out.next.advance_stopped = false;
     out.next.q_a_prev.reset();
-    note << "; the last turn went back over earlier ones (q_a " << w.q_a << "): a " << 1e3 * s.advance_m << " -> "
-         << 1e3 * out.next.advance_m << " mm";
-  } else if (w.crossed && !read_as_gap) {
-    // the turns cross: the advance was too small; q_a is not defined on crossed turns
-    out.next.advance_m = std::clamp(s.advance_m + rope_diameter_m, c.a_min_m, c.a_max_m);
-    out.next.advance_stopped = false;
-    out.next.q_a_prev.reset();
-    note << "; turns cross: a " << 1e3 * s.advance_m << " -> " << 1e3 * out.next.advance_m << " mm (+ d)";
+    if (at_upper) {
+      out.saturated = true;
+      note << "; the last turn " << (w.went_back ? "went back" : "crossed") << " with a at its bound "
+           << 1e3 * s.advance_m << " mm: the turns do not separate within a's bounds";
+    } else if (w.went_back) {
+      // the gap lies on the fixed section's side: the paper's law with the gap's sign
+      const double step = std::max(rope_diameter_m, c.K_Pa_m * w.q_a);
+      out.next.advance_m = std::clamp(s.advance_m + step, c.a_min_m, c.a_max_m);
+      moved = true;
+      note << "; the last turn went back over earlier ones (q_a " << w.q_a << "): a " << 1e3 * s.advance_m << " -> "
+           << 1e3 * out.next.advance_m << " mm";
+    } else {
+      // the turns cross: the advance was too small; q_a is not defined on crossed turns
+      out.next.advance_m = std::clamp(s.advance_m + rope_diameter_m, c.a_min_m, c.a_max_m);
+      moved = true;
+      note << "; turns cross: a " << 1e3 * s.advance_m << " -> " << 1e3 * out.next.advance_m << " mm (+ d)";
+    }
   } else if (!s.advance_stopped) {
     const bool zero = w.q_a <= c.q_a_zero;
     const bool steady = s.q_a_prev && std::abs(w.q_a - *s.q_a_prev) < c.t_a;
-    const bool at_bound = s.advance_m <= c.a_min_m + 1e-9 || s.advance_m >= c.a_max_m - 1e-9;
+    const bool at_bound = s.advance_m <= c.a_min_m + 1e-9 || at_upper;
+    if (!zero) {
+      out.next.advance_open_m = s.advance_m;
+      if (out.next.advance_back_m && *out.next.advance_back_m >= s.advance_m) out.next.advance_back_m.reset();
+    }
     if (!zero && steady && at_bound) {
       out.saturated = true;
       note << "; q_a " << w.q_a << " steady with a at its bound " << 1e3 * s.advance_m
@@ -61,11 +76,27 @@ FeedbackStep feedback_step(const ControllerConfig& c, double rod_radius_m, doubl
       note << "; q_a " << w.q_a << (zero ? " = 0" : " steady") << ": a learnt at " << 1e3 * s.advance_m << " mm";
     } else {
       out.next.advance_m = std::clamp(s.advance_m - c.K_Pa_m * w.q_a, c.a_min_m, c.a_max_m);
+      moved = true;
       note << "; q_a " << w.q_a << ": a " << 1e3 * s.advance_m << " -> " << 1e3 * out.next.advance_m << " mm";
     }
     out.next.q_a_prev = w.q_a;
   } else {
     note << "; a stays " << 1e3 * s.advance_m << " mm (learnt), q_a " << w.q_a;
+  }
+  if (out.next.radius_m != s.radius_m && (out.next.advance_back_m || out.next.advance_open_m)) {
+    // the bounds were seen at this R; the next wrap lays another helix
+    out.next.advance_back_m.reset();
+    out.next.advance_open_m.reset();
+    note << "; R moves: the advance's bracket is dropped";
+  }
+  if (moved && out.next.advance_back_m && out.next.advance_open_m) {
+    const double lo = *out.next.advance_back_m, hi = *out.next.advance_open_m;
+    const bool inside = out.next.advance_m > lo && out.next.advance_m < hi;
+    if (too_small || !inside) {
+      out.next.advance_m = 0.5 * (lo + hi);
+      note << "; between " << 1e3 * lo << " mm (too small) and " << 1e3 * hi << " mm (a gap): a -> "
+           << 1e3 * out.next.advance_m << " mm";
+    }
   }
   out.converged = out.radial_stop && out.next.advance_stopped && !w.crossed;
   out.note = note.str();

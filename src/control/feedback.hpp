@@ -10,7 +10,16 @@
 // ones (it lies on the fixed section's side: the gap has the other sign) raises a by the gap
 // rule's own step, K_Pa·q_a, at least one diameter. A wrap flagged crossed never converges.
 // A steady q_a above zero while a sits at one of its bounds is not learnt: the bound, not the
-// rope, stopped a (`saturated`), and the session ends without convergence.
+// rope, stopped a (`saturated`), and the session ends without convergence; so is a turn that
+// went back or crossed with a already at its upper bound.
+// The advance is also bracketed by what the wraps showed: the last a whose turn left an open gap
+// (too large) and the last a whose turn crossed or went back (too small). Between them, a step
+// of the paper's law that would leave the bracket, and every crossing or went-back step (those
+// are this project's rules, not the paper's), go to the bracket's middle instead: a stiff rope
+// whose gap jumps with a (paracord: q_a 0.92 at a = 20 mm) made the law's 37 mm steps swing
+// between an open gap and a turn gone back. Evidence against a bound (a gap at or below the
+// too-small a, or the reverse) replaces it, and both are dropped when the radial rule moves R
+// (they were seen on another helix).
 
 #include <optional>
 #include <string>
@@ -33,13 +42,15 @@ struct FeedbackState {
   double advance_m{0};           //!< a for the next wrap
   std::optional<double> q_a_prev;
   bool advance_stopped{false};   //!< a is learnt (latched)
+  std::optional<double> advance_open_m;  //!< the last a whose turn left an open gap (a too large)
+  std::optional<double> advance_back_m;  //!< the last a whose turn crossed or went back (a too small)
 };
 
 struct FeedbackStep {
   FeedbackState next;
   bool radial_stop{false};   //!< h ≤ t_R on this wrap
   bool converged{false};     //!< both stop rules hold and the turns do not cross
-  bool saturated{false};     //!< q_a steady above q_a_zero with a at a bound: the gap does not close
+  bool saturated{false};     //!< a at a bound and the rope asks to go past it: the gap does not close
   std::string note;          //!< what changed and why, for the log
 };
 

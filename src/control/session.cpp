@@ -200,26 +200,37 @@ class Runner {
     (void)perception::check_wrap(frame_, est_.rod, est_.rope, s_.perception.wrap, &debug);
   }
 
+  // resets the rope to its initial drape before wrap w, as the paper's authors did by hand
+  Status unwrap(WrapRecord& w, const std::string& why) {
+    log("wrap " + std::to_string(w.index) + ": " + why + " -> unwrapping the rope to its initial drape (learnt R and a kept)");
+    progress(w.index, "unwrap");
+    if (Status st = s_.robot->reset_rope(); !st) return st;
+    ++r_.unwraps;
+    r_.wraps_since_unwrap = 0;
+    w.unwrapped_before = true;
+    auto f = capture(wrap_frame_name(w.index) + "_unwrapped");
+    if (!f) return f.error();
+    frame_ = std::move(f).value();
+    return {};
+  }
+
   Result<bool> one_wrap(int n) {
     WrapRecord w;
     w.index = n;
     w.radius_m = r_.feedback.radius_m;
     w.advance_m = r_.feedback.advance_m;
+    // a last turn that went back leaves the section hanging on the fixed section's side of the
+    // turns, where the next spiral would start (B): every turn from there goes back too
+    // (paracord, a from 1 to 18 mm over five wraps), so it is undone first
+    if (r_.wraps_since_unwrap > 0 && !r_.wraps.empty() && r_.wraps.back().went_back) {
+      if (Status st = unwrap(w, "the last turn went back over earlier ones"); !st) return st.error();
+    }
     progress(n, "grasp point + plan");
     auto motion = plan(w);
     if (!motion && r_.wraps_since_unwrap > 0 &&
         (motion.error().code == ErrorCode::kUnreachable || motion.error().code == ErrorCode::kNotVisible)) {
       // the active section ran short, or the wrap zone left the reachable part of the rod
-      log("wrap " + std::to_string(n) + ": " + motion.error().brief() +
-          " -> unwrapping the rope to its initial drape (learnt R and a kept)");
-      progress(n, "unwrap");
-      if (Status st = s_.robot->reset_rope(); !st) return st.error();
-      ++r_.unwraps;
-      r_.wraps_since_unwrap = 0;
-      w.unwrapped_before = true;
-      auto f = capture(wrap_frame_name(n) + "_unwrapped");
-      if (!f) return f.error();
-      frame_ = std::move(f).value();
+      if (Status st = unwrap(w, motion.error().brief()); !st) return st.error();
       motion = plan(w);
     }
     if (!motion) return motion.error();
@@ -247,6 +258,7 @@ class Runner {
     w.q_a = q->q_a;
     w.gap_m = q->gap_m;
     w.crossed = q->crossed;
+    w.went_back = q->went_back;
     // the feedback acts on the R the wrap used (the search may have lowered it)
     FeedbackState used = r_.feedback;
     used.radius_m = w.radius_m;
@@ -271,8 +283,9 @@ class Runner {
     } else if (step.saturated) {
       std::ostringstream why;
       why.precision(3);
-      why << "advance_saturated: a = " << m_to_mm(w.advance_m) << " mm is a bound of a and q_a " << w.q_a
-          << " no longer changes: the gap does not close within a's bounds (wrap " << n << ")";
+      why << "advance_saturated: a = " << m_to_mm(w.advance_m) << " mm is a bound of a and wrap " << n
+          << " asks to move a past it (q_a " << w.q_a << (w.crossed ? ", crossed" : "")
+          << "): the turns do not come tight within a's bounds";
       r_.finished = true;
       r_.stop_reason = why.str();
       log("session stopped: " + r_.stop_reason);

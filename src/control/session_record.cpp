@@ -50,7 +50,9 @@ std::string session_to_json(const SessionRecord& r) {
   j["feedback"] = {{"radius_m", r.feedback.radius_m},
                    {"advance_m", r.feedback.advance_m},
                    {"q_a_prev", opt(r.feedback.q_a_prev)},
-                   {"advance_stopped", r.feedback.advance_stopped}};
+                   {"advance_stopped", r.feedback.advance_stopped},
+                   {"advance_open_m", opt(r.feedback.advance_open_m)},
+                   {"advance_back_m", opt(r.feedback.advance_back_m)}};
   j["wraps_since_unwrap"] = r.wraps_since_unwrap;
   j["unwraps"] = r.unwraps;
   j["captures"] = r.captures;
@@ -59,7 +61,7 @@ std::string session_to_json(const SessionRecord& r) {
     json jw = {{"index", w.index},         {"advance_m", w.advance_m},     {"radius_m", w.radius_m},
                {"lprime_m", w.lprime_m},   {"axial_origin_m", w.axial_origin_m},
                {"height_px", w.height_px}, {"height_m", w.height_m},       {"q_a", w.q_a},
-               {"gap_m", w.gap_m},         {"crossed", w.crossed},         {"grasp_ms", w.grasp_ms},
+               {"gap_m", w.gap_m},         {"crossed", w.crossed},         {"went_back", w.went_back},     {"grasp_ms", w.grasp_ms},
                {"motion_ms", w.motion_ms}, {"feedback_ms", w.feedback_ms}, {"sim_wall_s", w.sim_wall_s},
                {"unwrapped_before", w.unwrapped_before}, {"pairs_rejected", w.pairs_rejected},
                {"note", w.note}};
@@ -96,6 +98,8 @@ Result<SessionRecord> session_from_json(const std::string& text) {
     r.feedback.advance_m = fb.at("advance_m").get<double>();
     r.feedback.q_a_prev = opt_in(fb.at("q_a_prev"));
     r.feedback.advance_stopped = fb.at("advance_stopped").get<bool>();
+    r.feedback.advance_open_m = opt_in(fb.at("advance_open_m"));
+    r.feedback.advance_back_m = opt_in(fb.at("advance_back_m"));
     r.wraps_since_unwrap = j.at("wraps_since_unwrap").get<int>();
     r.unwraps = j.at("unwraps").get<int>();
     r.captures = j.at("captures").get<int>();
@@ -111,6 +115,7 @@ Result<SessionRecord> session_from_json(const std::string& text) {
       w.q_a = jw.at("q_a").get<double>();
       w.gap_m = jw.at("gap_m").get<double>();
       w.crossed = jw.at("crossed").get<bool>();
+      w.went_back = jw.at("went_back").get<bool>();
       w.grasp_ms = jw.at("grasp_ms").get<double>();
       w.motion_ms = jw.at("motion_ms").get<double>();
       w.feedback_ms = jw.at("feedback_ms").get<double>();

@@ -29,6 +29,7 @@ struct WrapRecord {
   double axial_origin_m{0};    //!< rod-frame y of the spiral's start (the grasped section's)
   double height_px{0}, height_m{0}, q_a{0}, gap_m{0};  //!< measured by perception
   bool crossed{false};
+  bool went_back{false};       //!< the last turn lay on the fixed section's side of earlier ones
   std::optional<TruthSample> truth;
   double grasp_ms{0}, motion_ms{0}, feedback_ms{0}, sim_wall_s{0};
   bool unwrapped_before{false};  //!< the rope was reset to its initial drape before this wrap

@@ -113,10 +113,28 @@ TEST_F(SessionCli, ACorruptSessionFileIsRefusedAndLeftAsItWas) {
   EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "{\"scenario\": \"rod1_rope1\", \"wraps\": [");
 }
 
+// The paracord on the 17 mm rod: its third turn (R 19 mm, a = -30 mm) lies on the fixed
+// section's side of the earlier ones, where the section then hangs and the next spiral would
+// start; the session takes it off before the next wrap.
+TEST_F(SessionCli, ATurnThatWentBackIsUnwrappedBeforeTheNextWrap) {
+  const fs::path out = dir_ / "p";
+  const auto r = testing::run_cli("sim --quiet --scenario " + paper("rod2_rope3") + " --max-wraps 4 --out " + out.string());
+  ASSERT_TRUE(r.code == 0 || r.code == 1) << r.output;
+  const auto wraps = read_json(out / "session.json")["wraps"];
+  std::size_t back = 0;
+  while (back + 1 < wraps.size() && !wraps[back]["went_back"].get<bool>()) ++back;
+  ASSERT_LT(back + 1, wraps.size()) << "no turn went back before the last wrap: " << wraps.dump();
+  EXPECT_TRUE(wraps[back + 1]["unwrapped_before"].get<bool>());
+  std::ifstream in(out / "session.log");
+  const std::string log(std::istreambuf_iterator<char>(in), {});
+  EXPECT_NE(log.find("the last turn went back over earlier ones -> unwrapping the rope"), std::string::npos) << log;
+  EXPECT_TRUE(fs::exists(out / ("wrap_0" + std::to_string(back + 2) + "_unwrapped") / "color.png"));
+}
+
 // Issue 5's acceptance on scenes the controller must handle: a paper scenario and generated
 // variants nobody tuned on (other rod radius, yaw, colours, camera pose). Converged within 5
 // wraps, and at convergence the simulator's truth: the gap the camera faces <= 0.5 d, the sag
-// <= 1.5 d, no crossing. (The paracord scenes do not converge: docs/control.md.)
+// <= 1.5 d, no crossing. (The paracord scenes take 7 wraps or do not converge: docs/control.md.)
 struct ConvergenceCase {
   std::string label;
   std::string scenario_yaml;  // a paper file's text or a generated variant

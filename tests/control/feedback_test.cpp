@@ -129,6 +129,85 @@ TEST(Feedback, ASteadyGapWithTheAdvanceAtItsBoundIsSaturationNotConvergence) {
   EXPECT_TRUE(inside.converged);
 }
 
+// rod1_rope3 with κ_y 30: a = 20 mm left q_a 0.92, the law's step to -16.8 mm made a turn that
+// went back, and its own step (+34.7 mm) went back up to 17.9 mm, where the turn sprang again
+TEST(Feedback, ATurnThatWentBackBetweenAGapAndItsAdvanceBisectsTheBracket) {
+  const ControllerConfig c;
+  FeedbackState s = initial_feedback_state(c, kRod);
+  const FeedbackStep gap = feedback_step(c, kRod, kRope, s, {0.002, 0.92, false});
+  EXPECT_NEAR(gap.next.advance_m, 0.020 - 0.04 * 0.92, 1e-12);  // the paper's step: no bracket yet
+  ASSERT_TRUE(gap.next.advance_open_m.has_value());
+  EXPECT_NEAR(*gap.next.advance_open_m, 0.020, 1e-12);
+  EXPECT_FALSE(gap.next.advance_back_m.has_value());
+
+  const FeedbackStep back = feedback_step(c, kRod, kRope, gap.next, {0.005, 0.87, true, true});
+  ASSERT_TRUE(back.next.advance_back_m.has_value());
+  EXPECT_NEAR(*back.next.advance_back_m, 0.020 - 0.04 * 0.92, 1e-12);
+  EXPECT_NEAR(back.next.advance_m, 0.5 * (0.020 + 0.020 - 0.04 * 0.92), 1e-12);
+  EXPECT_NE(back.note.find("between"), std::string::npos) << back.note;
+}
+
+// the controller at advance a with a bracket (too small, a gap) from earlier wraps at this R
+FeedbackState bracketed(const ControllerConfig& c, double a, double back, double open) {
+  FeedbackState s = initial_feedback_state(c, kRod);
+  s.advance_m = a;
+  s.advance_back_m = back;
+  s.advance_open_m = open;
+  return s;
+}
+
+TEST(Feedback, TheGapRulesStepStaysInsideTheBracket) {
+  const ControllerConfig c;
+  const FeedbackState s = bracketed(c, 0.002, -0.015, 0.020);
+  // a small step lands inside: the paper's law as it is
+  const FeedbackStep small = feedback_step(c, kRod, kRope, s, {0.005, 0.2, false});
+  EXPECT_NEAR(small.next.advance_m, 0.002 - 0.04 * 0.2, 1e-12);
+  EXPECT_NEAR(*small.next.advance_open_m, 0.002, 1e-12);
+  // the law's step to -18 mm passes the too-small -15 mm: the middle of (-15, 2) instead
+  const FeedbackStep big = feedback_step(c, kRod, kRope, s, {0.005, 0.5, false});
+  EXPECT_NEAR(big.next.advance_m, 0.5 * (-0.015 + 0.002), 1e-12);
+  EXPECT_FALSE(big.converged);
+}
+
+TEST(Feedback, EvidenceAgainstABracketBoundReplacesIt) {
+  const ControllerConfig c;
+  // an earlier wrap went back at -10 mm; this one, at -20 mm, left a gap
+  const FeedbackState s = bracketed(c, -0.020, -0.010, 0.020);
+  const FeedbackStep gap = feedback_step(c, kRod, kRope, s, {0.005, 0.15, false});
+  EXPECT_FALSE(gap.next.advance_back_m.has_value());
+  EXPECT_NEAR(*gap.next.advance_open_m, -0.020, 1e-12);
+  EXPECT_NEAR(gap.next.advance_m, -0.020 - 0.04 * 0.15, 1e-12);  // one bound left: the law alone
+}
+
+// rod2_rope3: a crossing read as a gap at a = -17.8 mm with R 25.5 mm kept a below it after the
+// radial rule had moved R to 19 mm, where every turn at -30 to -21 mm went back
+TEST(Feedback, TheBracketIsDroppedWhenTheRadialRuleMovesR) {
+  const ControllerConfig c;
+  const FeedbackState s = bracketed(c, 0.0, -0.015, 0.020);
+  const FeedbackStep moved = feedback_step(c, kRod, kRope, s, {0.020, 0.3, false});  // h 20 mm
+  EXPECT_LT(moved.next.radius_m, s.radius_m);
+  EXPECT_FALSE(moved.next.advance_open_m.has_value());
+  EXPECT_FALSE(moved.next.advance_back_m.has_value());
+  EXPECT_NEAR(moved.next.advance_m, -0.04 * 0.3, 1e-12);
+  const FeedbackStep kept = feedback_step(c, kRod, kRope, s, {0.005, 0.3, false});  // R stays
+  EXPECT_TRUE(kept.next.advance_back_m.has_value());
+  EXPECT_NEAR(*kept.next.advance_open_m, 0.0, 1e-12);
+}
+
+// rod1_rope3 with κ_y 30: every wrap at a = 40 mm went back and a stayed at its bound
+TEST(Feedback, ATurnThatWentBackWithTheAdvanceAtItsUpperBoundIsSaturation) {
+  const ControllerConfig c;
+  FeedbackState s = initial_feedback_state(c, kRod);
+  s.advance_m = c.a_max_m;
+  const FeedbackStep step = feedback_step(c, kRod, kRope, s, {0.005, 0.88, true, true});
+  EXPECT_TRUE(step.saturated);
+  EXPECT_FALSE(step.converged);
+  EXPECT_NEAR(step.next.advance_m, c.a_max_m, 1e-12);
+  // one below the bound still raises a
+  s.advance_m = c.a_max_m - 0.010;
+  EXPECT_FALSE(feedback_step(c, kRod, kRope, s, {0.005, 0.88, true, true}).saturated);
+}
+
 TEST(Feedback, AdvanceIsClampedToItsBounds) {
   ControllerConfig c;
   FeedbackState s = initial_feedback_state(c, kRod);

@@ -15,7 +15,7 @@ TEST(SessionRecord, RoundTripsThroughJson) {
   r.rod_center_m = {0.45, -0.04, 0.4};
   r.hue_lo = 175.9;
   r.hue_hi = 4.86;
-  r.feedback = {0.0265, 0.0132, 0.164, true};
+  r.feedback = {0.0265, 0.0132, 0.164, true, 0.02, -0.0168};
   r.captures = 4;
   r.unwraps = 1;
   WrapRecord w;
@@ -33,6 +33,8 @@ TEST(SessionRecord, RoundTripsThroughJson) {
   ASSERT_TRUE(back.ok()) << back.error().brief();
   EXPECT_EQ(session_to_json(back.value()), session_to_json(r));
   EXPECT_EQ(back->feedback.q_a_prev, 0.164);
+  EXPECT_EQ(back->feedback.advance_open_m, 0.02);
+  EXPECT_EQ(back->feedback.advance_back_m, -0.0168);
   EXPECT_TRUE(back->wraps[0].truth.has_value());
   EXPECT_FALSE(back->wraps[1].truth.has_value());
 }
