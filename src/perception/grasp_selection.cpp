@@ -178,6 +178,18 @@ Result<RopeSections> find_rope_sections(const RgbdFrame& frame, const RodEstimat
   loose.hi = std::fmod(loose.hi + cfg.loose_hue_margin, 180.0);
   cv::Mat m2 = hue_range_mask(hsv, loose, cfg.loose_gate);
   cv::morphologyEx(m2, m2, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, {5, 5}));
+  // M2 only bridges gaps along a hanging section: a loose-hue region much wider than the rope
+  // is something else (the table's beige under a red cord) and would carry the line off it
+  const int widest = std::max(3, static_cast<int>(std::lround(cfg.loose_max_width_diameters * rope.diameter_px)));
+  for (int v = 0; v < m2.rows; ++v) {
+    std::uint8_t* row = m2.ptr<std::uint8_t>(v);
+    for (int u = 0; u < m2.cols;) {
+      int e = u;
+      while (e < m2.cols && row[e]) ++e;
+      if (e - u > widest) std::fill(row + u, row + e, std::uint8_t{0});
+      u = std::max(e, u + 1);
+    }
+  }
   // fusion: a vertical run of M2 that touches M1 joins M1
   cv::Mat fused = m1.clone();
   for (int u = 0; u < m2.cols; ++u) {

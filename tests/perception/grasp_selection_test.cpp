@@ -92,6 +92,45 @@ TEST(GraspSelection, HangingSectionSwungTowardTheCameraIsPlacedFromDepth) {
   }
 }
 
+// The table's beige lies inside a red cord's loose hue range (hue 9-20, saturation 32-39): where
+// a section ran slanted over it (a paracord's end bent onto the table), every column the cord
+// crossed joined a block of table to the mask, the line wandered through it and the pick landed
+// 17 mm off the cord (variant_1_2: the gripper closed on nothing). Here the hanging section
+// bends onto a slant over a 90 x 90 px patch of that beige and ends there; the line stays on the
+// cord.
+TEST(GraspSelection, ALooseHueRegionWiderThanTheRopeDoesNotCarryTheLineOffIt) {
+  const Scenario sc = testing::paper_scenario("rod1_rope3");
+  const auto e = testing::estimated_drape(sc, 3);
+  ASSERT_TRUE(e);
+  const auto& [drape, rod, rope] = *e;
+  RgbdFrame f = drape.frame;
+  const Eigen::Vector3d top = testing::true_point_below_rod(drape.world->rope_centreline(), sc.rod, 0.10);
+  const Eigen::Vector2d t = f.intrinsics.project(f.T_world_camera->inverse() * top);
+  const cv::Point a(static_cast<int>(t.x()), static_cast<int>(t.y())), b = a + cv::Point(60, 80);
+  const cv::Vec3b cord = f.color.at<cv::Vec3b>(a.y - 4, a.x);
+  ASSERT_TRUE(cv::Rect(0, 0, f.color.cols, f.color.rows).contains(b + cv::Point(20, 10)));
+  // the section ends on the slant: below the patch its pixels take the colour beside them
+  for (int v = b.y + 10; v < f.color.rows; ++v) {
+    for (int u = a.x - 15; u <= a.x + 15; ++u) f.color.at<cv::Vec3b>(v, u) = f.color.at<cv::Vec3b>(v, a.x - 25);
+  }
+  f.color(cv::Rect(a + cv::Point(-15, 0), b + cv::Point(15, 10))).setTo(cv::Scalar(146, 152, 167));  // hsv (9, 32, 167)
+  cv::line(f.color, a, b, cv::Scalar(cord[0], cord[1], cord[2]), std::max(3, static_cast<int>(rope.diameter_px)));
+
+  const HueSegmenter segmenter(rope.hue, RopeEstimationConfig{}.gate);
+  auto sections = find_rope_sections(f, rod, rope, GraspSelectionConfig{}, segmenter);
+  ASSERT_TRUE(sections.ok()) << sections.error().brief();
+  const Eigen::Vector2d ab(b.x - a.x, b.y - a.y);
+  int on_slant = 0;
+  for (const cv::Point& p : sections->active_px) {
+    if (p.y < a.y + 5 || p.y > b.y - 5) continue;
+    const Eigen::Vector2d ap(p.x - a.x, p.y - a.y);
+    const double off = std::abs(ab.x() * ap.y() - ab.y() * ap.x()) / ab.norm();
+    EXPECT_LE(off, 3.0) << "line pixel (" << p.x << ", " << p.y << ")";
+    ++on_slant;
+  }
+  EXPECT_GT(on_slant, 60);  // the line follows the slant down, not only to its top
+}
+
 // The session finds the sections once per frame and asks for points at many l_gp (one per
 // candidate L'): the points are select_grasp's, and a bad l_gp or line is named.
 TEST(GraspSelection, PointsOnFoundSectionsAreSelectGraspsPoints) {
