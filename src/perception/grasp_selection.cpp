@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 #include <opencv2/imgproc.hpp>
 
 #include <Eigen/Eigenvalues>
@@ -178,15 +179,30 @@ Result<RopeSections> find_rope_sections(const RgbdFrame& frame, const RodEstimat
   loose.hi = std::fmod(loose.hi + cfg.loose_hue_margin, 180.0);
   cv::Mat m2 = hue_range_mask(hsv, loose, cfg.loose_gate);
   cv::morphologyEx(m2, m2, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, {5, 5}));
-  // M2 only bridges gaps along a hanging section: a loose-hue region much wider than the rope
-  // is something else (the table's beige under a red cord) and would carry the line off it
+  // M2 only bridges gaps along a hanging section: of a loose-hue run much wider than the rope
+  // (the table's beige under a red cord) only what lies within a rope diameter of M1 in the same
+  // row is kept, or the run would carry the line off the cord
   const int widest = std::max(3, static_cast<int>(std::lround(cfg.loose_max_width_diameters * rope.diameter_px)));
+  const int near = std::max(1, static_cast<int>(std::lround(rope.diameter_px)));
   for (int v = 0; v < m2.rows; ++v) {
     std::uint8_t* row = m2.ptr<std::uint8_t>(v);
+    const std::uint8_t* core = m1.ptr<std::uint8_t>(v);
     for (int u = 0; u < m2.cols;) {
       int e = u;
       while (e < m2.cols && row[e]) ++e;
-      if (e - u > widest) std::fill(row + u, row + e, std::uint8_t{0});
+      if (e - u > widest) {
+        int last = -(1 << 20);  // distance to the nearest M1 pixel on the left, then on the right
+        std::vector<int> left(static_cast<std::size_t>(e - u));
+        for (int x = u; x < e; ++x) {
+          if (core[x]) last = x;
+          left[static_cast<std::size_t>(x - u)] = x - last;
+        }
+        last = 1 << 20;
+        for (int x = e - 1; x >= u; --x) {
+          if (core[x]) last = x;
+          if (std::min(left[static_cast<std::size_t>(x - u)], last - x) > near) row[x] = 0;
+        }
+      }
       u = std::max(e, u + 1);
     }
   }

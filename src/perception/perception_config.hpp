@@ -50,8 +50,9 @@ struct GraspSelectionConfig {
   int side_margin_px{120};      //!< sub-image: the rod box widened by this on each side
   int loose_hue_margin{6};      //!< M2 = hue range widened by this [hue units]
   ChromaGate loose_gate{30, 25};
-  //! M2's horizontal runs wider than this many rope diameters are not rope (the table's beige
-  //! beside an orange or red cord: a 60 px block carried the line off a paracord)
+  //! of M2's horizontal runs wider than this many rope diameters only the pixels within one
+  //! diameter of M1 in the same row are kept (the table's beige beside an orange or red cord:
+  //! a 60 px block carried the line off a paracord)
   double loose_max_width_diameters{3.0};
   int min_line_px{40};          //!< shorter skeleton lines are not rope sections
   int extrapolate_fit_px{60};   //!< a line ending before l_gp is extrapolated along its last part
