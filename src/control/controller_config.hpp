@@ -18,6 +18,7 @@ struct ControllerConfig {
   double t_a{0.05};
   double q_a_zero{0.09};        //!< q_a at or below this counts as 0 (a gap under ~0.1 d)
   double crossed_max_q_a{0.25};  //!< a crossing flag with q_a at or above this is read as a gap
+  double steady_max_q_a{0.5};    //!< a steady q_a above this (a gap wider than the rope) is not learnt
   double a0_m{0.02};
   double R0_rod_radii{1.5};
   double R_min_rod_radii{1.0};

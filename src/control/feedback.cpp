@@ -61,7 +61,9 @@ FeedbackStep feedback_step(const ControllerConfig& c, double rod_radius_m, doubl
     }
   } else if (!s.advance_stopped) {
     const bool zero = w.q_a <= c.q_a_zero;
-    const bool steady = s.q_a_prev && std::abs(w.q_a - *s.q_a_prev) < c.t_a;
+    // the paper's t_a rule learns a when the gap stops changing; a gap wider than the rope that
+    // stops changing (paracord at R0: q_a 0.93 twice, a 40 mm gap) is not a wrap to keep
+    const bool steady = s.q_a_prev && std::abs(w.q_a - *s.q_a_prev) < c.t_a && w.q_a <= c.steady_max_q_a;
     const bool at_bound = s.advance_m <= c.a_min_m + 1e-9 || at_upper;
     if (!zero) {
       out.next.advance_open_m = s.advance_m;
@@ -83,8 +85,9 @@ FeedbackStep feedback_step(const ControllerConfig& c, double rod_radius_m, doubl
   } else {
     note << "; a stays " << 1e3 * s.advance_m << " mm (learnt), q_a " << w.q_a;
   }
-  if (out.next.radius_m != s.radius_m && (out.next.advance_back_m || out.next.advance_open_m)) {
-    // the bounds were seen at this R; the next wrap lays another helix
+  if (std::abs(out.next.radius_m - s.radius_m) > rope_diameter_m &&
+      (out.next.advance_back_m || out.next.advance_open_m)) {
+    // the bounds were seen at this R; the next wrap lays a helix more than a rope wider or narrower
     out.next.advance_back_m.reset();
     out.next.advance_open_m.reset();
     note << "; R moves: the advance's bracket is dropped";

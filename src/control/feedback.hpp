@@ -2,7 +2,8 @@
 // The paper's feedback controller (§IV-D), one wrap at a time:
 //   R_{n+1} = R_n − K_PR·(h − t_R), radial stop when h ≤ t_R (t_R = 1.5 d);
 //   a_{n+1} = a_n − K_Pa·q_a, advance stop when q_a = 0 or |q_a,n − q_a,n−1| < t_a, after which
-//   a is no longer updated.
+//   a is no longer updated — the latter only for q_a ≤ steady_max_q_a (a gap no wider than the
+//   rope): a wide gap that stops changing is not a learnt advance.
 // Added to what the authors' code did: R and a are clamped to their configured bounds, and a
 // wrap whose turns cross (q_a means nothing there) backs a off by one rope diameter — unless
 // the gap ratio is large at the same time (crossed_max_q_a), which is a stiff rope's diagonal
@@ -19,7 +20,7 @@
 // whose gap jumps with a (paracord: q_a 0.92 at a = 20 mm) made the law's 37 mm steps swing
 // between an open gap and a turn gone back. Evidence against a bound (a gap at or below the
 // too-small a, or the reverse) replaces it, and both are dropped when the radial rule moves R
-// (they were seen on another helix).
+// by more than a rope diameter (they were seen on another helix).
 
 #include <optional>
 #include <string>

@@ -109,6 +109,21 @@ TEST(Feedback, ALastTurnThatWentBackRaisesTheAdvanceByTheGapRulesStep) {
   EXPECT_NEAR(small.next.advance_m, c.a_min_m + kRope, 1e-12);
 }
 
+// paracord at R0 (rod1_rope3): q_a 0.933 after 0.929, a gap of ~40 mm that a did not change
+TEST(Feedback, ASteadyGapWiderThanTheRopeIsNotALearntAdvance) {
+  const ControllerConfig c;
+  FeedbackState s = initial_feedback_state(c, kRod);
+  s.advance_m = -0.00942;
+  s.q_a_prev = 0.929;
+  const FeedbackStep wide = feedback_step(c, kRod, kRope, s, {0.005, 0.933, false});
+  EXPECT_FALSE(wide.next.advance_stopped);
+  EXPECT_FALSE(wide.converged);
+  EXPECT_NEAR(wide.next.advance_m, c.a_min_m, 1e-12);  // the law's step, to a's bound
+  // steady at most steady_max_q_a (a gap up to the rope's width) is the paper's rule
+  s.q_a_prev = 0.47;
+  EXPECT_TRUE(feedback_step(c, kRod, kRope, s, {0.005, 0.45, false}).next.advance_stopped);
+}
+
 // a pinned at its bound with the gap still open (a generated variant: q_a 0.46 then 0.44 at
 // a = -30 mm, true gap 5.7 mm) is not a learnt advance
 TEST(Feedback, ASteadyGapWithTheAdvanceAtItsBoundIsSaturationNotConvergence) {
@@ -189,9 +204,11 @@ TEST(Feedback, TheBracketIsDroppedWhenTheRadialRuleMovesR) {
   EXPECT_FALSE(moved.next.advance_open_m.has_value());
   EXPECT_FALSE(moved.next.advance_back_m.has_value());
   EXPECT_NEAR(moved.next.advance_m, -0.04 * 0.3, 1e-12);
-  const FeedbackStep kept = feedback_step(c, kRod, kRope, s, {0.005, 0.3, false});  // R stays
-  EXPECT_TRUE(kept.next.advance_back_m.has_value());
-  EXPECT_NEAR(*kept.next.advance_open_m, 0.0, 1e-12);
+  // R moves by 3.5 mm, half a rope diameter: the same helix within a strand, the bracket holds
+  const FeedbackStep near = feedback_step(c, kRod, kRope, s, {0.014, 0.3, false});
+  EXPECT_NEAR(near.next.radius_m, s.radius_m - 0.0035, 1e-12);
+  EXPECT_TRUE(near.next.advance_back_m.has_value());
+  EXPECT_NEAR(*near.next.advance_open_m, 0.0, 1e-12);
 }
 
 // rod1_rope3 with κ_y 30: every wrap at a = 40 mm went back and a stayed at its bound
