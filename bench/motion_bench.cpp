@@ -14,7 +14,9 @@
 namespace ropewrap::planning {
 namespace {
 
-void BM_MotionGeneration(benchmark::State& state) {
+// One wrap's motion on the benchmark rod, the search starting at `radius_m` and allowed to climb
+// back up to R0 = 1.5 r (what the session asks for).
+void plan_motion_repeatedly(benchmark::State& state, double radius_m) {
   const auto urdf = data_path("robots/yumi/yumi.urdf");
   auto arm = ArmModel::load(urdf, {"world", "gripper_l_rope"});
   auto tree = RobotTree::load(urdf.string());
@@ -28,25 +30,38 @@ void BM_MotionGeneration(benchmark::State& state) {
   const Pose rod = rod_frame({0.45, -0.04, 0.40}, Eigen::Vector3d::UnitY());
   auto cc = CollisionChecker::create(tree.value(), arm.value(), home_joints, {rod_body(rod, 0.021, 0.12), table_body()});
   SpiralParams start;
-  start.radius_m = 0.0315;
+  start.radius_m = radius_m;
   start.lprime_m = 0.06;
   start.advance_m = 0.02;
   start.axial_origin_m = 0.03;
+  FeasibilityOptions search;
+  search.radius_ceiling_m = 1.5 * 0.021;
   const auto grasp_at = [&](const SpiralParams& s) { return geometric_grasp_point(rod, 0.021, 0.007, s); };
   int pairs = 0;
+  double R = 0;
   for (auto _ : state) {
-    auto f = plan_wrap_motion(ik, cc.value(), rod, 0.021, start, home, grasp_at);
+    auto f = plan_wrap_motion(ik, cc.value(), rod, 0.021, start, home, grasp_at, search);
     if (!f) {
       state.SkipWithError(f.error().brief().c_str());
       return;
     }
     pairs = static_cast<int>(f->spiral.rejected.size()) + 1;
+    R = f->spiral.spiral.radius_m;
     benchmark::DoNotOptimize(f);
   }
   state.counters["pairs_tried"] = pairs;
+  state.counters["R_mm"] = 1e3 * R;
   state.counters["paper_ms"] = 2300;
 }
+
+// From the paper's first guess R0 = 1.5 r, L' = 60 mm.
+void BM_MotionGeneration(benchmark::State& state) { plan_motion_repeatedly(state, 1.5 * 0.021); }
 BENCHMARK(BM_MotionGeneration)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+
+// The radial rule asked for R = r: nothing from r down is feasible, the search climbs back in
+// 2 mm steps (docs/control.md) — the slowest request a session makes.
+void BM_MotionGenerationClimb(benchmark::State& state) { plan_motion_repeatedly(state, 0.021); }
+BENCHMARK(BM_MotionGenerationClimb)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 
 }  // namespace
 }  // namespace ropewrap::planning
