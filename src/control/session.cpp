@@ -132,8 +132,7 @@ class Runner {
     // a line extrapolated past a rope end the camera sees (not past the image's edge) means the
     // active section is shorter than l_gp
     const auto& line = g->line_px;
-    const int bottom_margin_px = 10;
-    if (g->extrapolated && !line.empty() && line.back().y < frame_.color.rows - bottom_margin_px) {
+    if (g->extrapolated && !line.empty() && line.back().y < frame_.color.rows - s_.perception.grasp.image_bottom_margin_px) {
       std::ostringstream m;
       m.precision(3);
       m << "the active section ends " << m_to_mm(g->line_length_m) << " mm below the rod, short of the "

@@ -56,6 +56,9 @@ struct GraspSelectionConfig {
   double loose_max_width_diameters{3.0};
   int min_line_px{40};          //!< shorter skeleton lines are not rope sections
   int extrapolate_fit_px{60};   //!< a line ending before l_gp is extrapolated along its last part
+  //! a line ending at least this far above the image's bottom edge ends where the rope does
+  //! (the section is shorter than l_gp), not where the camera's view does
+  int image_bottom_margin_px{10};
   //! depth farther than this from the rope plane is ignored; a stiff cord's hanging section
   //! swings ~30-40 mm toward the camera after a wrap (15 mm placed the paracord's pick on the
   //! plane, 30 mm behind the cord)
