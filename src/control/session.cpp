@@ -132,7 +132,8 @@ class Runner {
     // a line extrapolated past a rope end the camera sees (not past the image's edge) means the
     // active section is shorter than l_gp
     const auto& line = g->line_px;
-    if (g->extrapolated && !line.empty() && line.back().y < frame_.color.rows - s_.perception.grasp.image_bottom_margin_px) {
+    const int last_row = frame_.color.rows - s_.perception.grasp.image_bottom_margin_px;
+    if (g->extrapolated && !line.empty() && line.back().y < last_row) {
       std::ostringstream m;
       m.precision(3);
       m << "the active section ends " << m_to_mm(g->line_length_m) << " mm below the rod, short of the "
@@ -201,7 +202,8 @@ class Runner {
 
   // resets the rope to its initial drape before wrap w, as the paper's authors did by hand
   Status unwrap(WrapRecord& w, const std::string& why) {
-    log("wrap " + std::to_string(w.index) + ": " + why + " -> unwrapping the rope to its initial drape (learnt R and a kept)");
+    log("wrap " + std::to_string(w.index) + ": " + why +
+        " -> unwrapping the rope to its initial drape (learnt R and a kept)");
     progress(w.index, "unwrap");
     if (Status st = s_.robot->reset_rope(); !st) return st;
     ++r_.unwraps;

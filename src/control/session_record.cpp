@@ -61,8 +61,9 @@ std::string session_to_json(const SessionRecord& r) {
     json jw = {{"index", w.index},         {"advance_m", w.advance_m},     {"radius_m", w.radius_m},
                {"lprime_m", w.lprime_m},   {"axial_origin_m", w.axial_origin_m},
                {"height_px", w.height_px}, {"height_m", w.height_m},       {"q_a", w.q_a},
-               {"gap_m", w.gap_m},         {"crossed", w.crossed},         {"went_back", w.went_back},     {"grasp_ms", w.grasp_ms},
-               {"motion_ms", w.motion_ms}, {"feedback_ms", w.feedback_ms}, {"sim_wall_s", w.sim_wall_s},
+               {"gap_m", w.gap_m},         {"crossed", w.crossed},         {"went_back", w.went_back},
+               {"grasp_ms", w.grasp_ms},   {"motion_ms", w.motion_ms},     {"feedback_ms", w.feedback_ms},
+               {"sim_wall_s", w.sim_wall_s},
                {"unwrapped_before", w.unwrapped_before}, {"pairs_rejected", w.pairs_rejected},
                {"note", w.note}};
     jw["truth"] = w.truth ? truth_json(*w.truth) : json(nullptr);

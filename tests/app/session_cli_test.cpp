@@ -118,7 +118,8 @@ TEST_F(SessionCli, ACorruptSessionFileIsRefusedAndLeftAsItWas) {
 // start; the session takes it off before the next wrap.
 TEST_F(SessionCli, ATurnThatWentBackIsUnwrappedBeforeTheNextWrap) {
   const fs::path out = dir_ / "p";
-  const auto r = testing::run_cli("sim --quiet --scenario " + paper("rod2_rope3") + " --max-wraps 4 --out " + out.string());
+  const auto r =
+      testing::run_cli("sim --quiet --scenario " + paper("rod2_rope3") + " --max-wraps 4 --out " + out.string());
   ASSERT_TRUE(r.code == 0 || r.code == 1) << r.output;
   const auto wraps = read_json(out / "session.json")["wraps"];
   std::size_t back = 0;
