@@ -135,7 +135,7 @@ TEST_F(SessionCli, ATurnThatWentBackIsUnwrappedBeforeTheNextWrap) {
 // Issue 5's acceptance on scenes the controller must handle: a paper scenario and generated
 // variants nobody tuned on (other rod radius, yaw, colours, camera pose). Converged within 5
 // wraps, and at convergence the simulator's truth: the gap the camera faces <= 0.5 d, the sag
-// <= 1.5 d, no crossing. (The paracord scenes take 7 wraps or do not converge: docs/control.md.)
+// <= 1.5 d, no crossing. (The paracord takes 7-8 wraps, or does not converge: below and docs/control.md.)
 struct ConvergenceCase {
   std::string label;
   std::string scenario_yaml;  // a paper file's text or a generated variant
@@ -172,6 +172,25 @@ INSTANTIATE_TEST_SUITE_P(
                       ConvergenceCase{"variant_1_1_yarn_heavy", variant_scenario_yaml(1, 1)},
                       ConvergenceCase{"variant_1_3_yarn_light", variant_scenario_yaml(1, 3)}),
     [](const auto& info) { return info.param.label; });
+
+// The paper's Table III: the stiff cord converged at a lower advance than the yarns (Rod1:
+// paracord -21.0 mm, light yarn -2.7 mm). Here: the paracord on Rod1 within the session's wrap
+// limit (8; it takes more than the paper's 5, docs/control.md), tight by the simulator's truth,
+// at a negative advance, below the light yarn's on the same rod (5.2 mm in its session).
+TEST_F(SessionCli, TheParacordConvergesAtALowerAdvanceThanTheYarn) {
+  const fs::path out = dir_ / "p";
+  const auto r = testing::run_cli("sim --quiet --scenario " + paper("rod1_rope3") + " --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto j = read_json(out / "result.json");
+  ASSERT_TRUE(j["converged"].get<bool>()) << j["stop_reason"];
+  const double d_mm = j["truth"]["rope_diameter_mm"].get<double>();
+  const auto& last = j["wraps"].back();
+  EXPECT_LT(last["advance_mm"].get<double>(), 0.0);
+  EXPECT_LE(last["truth"]["gap_at_front_mm"].get<double>(), 0.5 * d_mm) << last.dump();
+  EXPECT_LE(std::abs(last["truth"]["gap_mm"].get<double>()), 0.5 * d_mm) << last.dump();
+  EXPECT_LE(last["truth"]["sag_mm"].get<double>(), 1.5 * d_mm) << last.dump();
+  EXPECT_FALSE(last["truth"]["crossed"].get<bool>()) << last.dump();
+}
 
 TEST_F(SessionCli, SimWithoutAScenarioIsBadInput) {
   const auto r = testing::run_cli("sim --out " + (dir_ / "x").string());
