@@ -22,6 +22,7 @@ TEST(ControllerConfig, TheDefaultFileHoldsThePapersValues) {
   EXPECT_EQ(c->R0_rod_radii, 1.5);
   EXPECT_NEAR(c->lprime_min_m, 0.020, 1e-12);
   EXPECT_NEAR(c->lprime_max_m, 0.060, 1e-12);
+  EXPECT_EQ(c->steady_max_q_a, 0.5);  // this project's: a steady gap no wider than the rope
 }
 
 TEST(ControllerConfig, ScenarioOverridesReplaceKeys) {
@@ -49,6 +50,11 @@ TEST(ControllerConfig, OutOfRangeAndNonNumericValuesAreRejected) {
   auto a0 = load_controller_config(data_path("config/default.yaml"), {{"a0_mm", "90"}});
   ASSERT_FALSE(a0.ok());
   EXPECT_NE(a0.error().message.find("a0_mm"), std::string::npos) << a0.error().brief();
+  // a steady-gap limit at or below q_a_zero (0.09) would learn nothing the zero rule does not
+  auto steady = load_controller_config(data_path("config/default.yaml"), {{"steady_max_q_a", "0.05"}});
+  ASSERT_FALSE(steady.ok());
+  EXPECT_NE(steady.error().message.find("steady_max_q_a must lie in (q_a_zero, 1]"), std::string::npos)
+      << steady.error().brief();
 }
 
 TEST(ControllerConfig, AMissingKeyIsNamed) {
