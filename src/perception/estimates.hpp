@@ -97,7 +97,9 @@ struct WrapQuality {
   double rope_area_px{0};            //!< S_r
   double gap_area_px{0};             //!< S_g
   double q_a{0};                     //!< S_g / (S_g + S_r); 0 when both are 0
-  double gap_m{0};                   //!< mean gap between the last two wraps on the rod's front
+  //! mean gap between the last two wraps on the rod's front; when the last wrap went back, minus
+  //! the hanging section's distance from the earlier turns (centre spacing − d), the truth's sign
+  double gap_m{0};
   int gap_rows{0};                   //!< rows that measured a gap (or contact)
   bool crossed{false};               //!< two wraps cross each other on the rod's front
   //! crossed because the last wrap went back: rope on the face beyond the hanging section that

@@ -17,7 +17,8 @@
 // Crossing: the rope runs on the rod's face are linked row to row into strands; two strands
 // whose fitted lines meet on the rod's face with slopes differing by more than
 // `crossing_min_slope_diff` cross; and rope on the rod's face beyond the hanging active
-// section (which continues the last wrap) means the last wrap went back over earlier turns.
+// section (which continues the last wrap) means the last wrap went back over earlier turns,
+// and the gap is then minus the hanging section's distance from them.
 // As in the paper, the advance runs toward the image's right.
 
 #include "core/rgbd_frame.hpp"
