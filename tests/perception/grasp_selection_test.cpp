@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <optional>
 
 #include "core/units.hpp"
 #include "perception/rod_estimation.hpp"
@@ -44,20 +45,31 @@ TEST_P(GraspAccuracy, ActivePointWithinFiveMillimetresOfTheTrueRopeAtLgp) {
 
 INSTANTIATE_TEST_SUITE_P(Presets, GraspAccuracy, ::testing::Values("rod1_rope1", "rod1_rope2", "rod2_rope3"));
 
+// The paracord's drape (rod1_rope3, noise seed 3) and its estimates, settled once for the tests
+// that edit a copy of its frame.
+class StiffCordDrape : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    sc_ = testing::paper_scenario("rod1_rope3");
+    drape_ = testing::estimated_drape(sc_, 3);
+  }
+  static void TearDownTestSuite() { drape_.reset(); }
+  static inline Scenario sc_;
+  static inline std::optional<testing::EstimatedDrape> drape_;
+};
+
 // A stiff cord's hanging section does not stay in the plane tangent to the rod: after a wrap the
 // paracord hung ~30 mm toward the camera and a pick placed on that plane closed on nothing. Here
 // the drape's hanging section is tilted 17 degrees toward the camera about the rod's lower edge:
 // each true centreline point and each rope pixel (and its edge pixels) comes nearer along its camera ray
 // by 0.3 x its height below the edge, capped at 45 mm (what a pendulum swing does to the depth).
-TEST(GraspSelection, HangingSectionSwungTowardTheCameraIsPlacedFromDepth) {
-  const Scenario sc = testing::paper_scenario("rod1_rope3");
-  const auto e = testing::estimated_drape(sc, 3);
-  ASSERT_TRUE(e);
-  const auto& [drape, rod, rope] = *e;
+TEST_F(StiffCordDrape, HangingSectionSwungTowardTheCameraIsPlacedFromDepth) {
+  ASSERT_TRUE(drape_);
+  const auto& [drape, rod, rope] = *drape_;
   RgbdFrame f = drape.frame;
   const Pose& T_wc = *f.T_world_camera;
   const Eigen::Vector3d o = T_wc.translation();
-  const double edge_z = sc.rod.center_m.z() - sc.rod.radius_m;
+  const double edge_z = sc_.rod.center_m.z() - sc_.rod.radius_m;
   const auto nearer_m = [&](const Eigen::Vector3d& p) { return std::clamp(0.3 * (edge_z - p.z()), 0.0, 0.045); };
   const auto swung = [&](const Eigen::Vector3d& p) {
     const double z = (T_wc.inverse() * p).z();
@@ -66,7 +78,7 @@ TEST(GraspSelection, HangingSectionSwungTowardTheCameraIsPlacedFromDepth) {
 
   const std::vector<Eigen::Vector3d> centreline = drape.world->rope_centreline();
   // the true rope discs, grown to the mask's edge pixels (the background behind them is far)
-  cv::Mat rope_px = testing::true_rope_pixels(centreline, sc.rope.properties.diameter_m, f, T_wc);
+  cv::Mat rope_px = testing::true_rope_pixels(centreline, sc_.rope.properties.diameter_m, f, T_wc);
   cv::dilate(rope_px, rope_px, cv::getStructuringElement(cv::MORPH_ELLIPSE, {7, 7}));
   for (int v = 0; v < f.depth.rows; ++v) {
     for (int u = 0; u < f.depth.cols; ++u) {
@@ -85,7 +97,7 @@ TEST(GraspSelection, HangingSectionSwungTowardTheCameraIsPlacedFromDepth) {
     request.l_gp_active_m = l;
     auto g = select_grasp(f, rod, rope, request, GraspSelectionConfig{}, segmenter);
     ASSERT_TRUE(g.ok()) << g.error().brief();
-    const Eigen::Vector3d truth = testing::true_point_below_rod(swung_centreline, sc.rod, l);
+    const Eigen::Vector3d truth = testing::true_point_below_rod(swung_centreline, sc_.rod, l);
     EXPECT_TRUE(g->active.from_depth) << m_to_mm(l);
     EXPECT_LT((g->active.point_world - truth).norm(), 0.005)
         << "l_gp " << m_to_mm(l) << " mm: " << g->active.point_world.transpose() << " vs " << truth.transpose();
@@ -98,13 +110,11 @@ TEST(GraspSelection, HangingSectionSwungTowardTheCameraIsPlacedFromDepth) {
 // 17 mm off the cord (variant_1_2: the gripper closed on nothing). Here the hanging section
 // bends onto a slant over a 90 x 90 px patch of that beige and ends there; the line stays on the
 // cord.
-TEST(GraspSelection, ALooseHueRegionWiderThanTheRopeDoesNotCarryTheLineOffIt) {
-  const Scenario sc = testing::paper_scenario("rod1_rope3");
-  const auto e = testing::estimated_drape(sc, 3);
-  ASSERT_TRUE(e);
-  const auto& [drape, rod, rope] = *e;
+TEST_F(StiffCordDrape, ALooseHueRegionWiderThanTheRopeDoesNotCarryTheLineOffIt) {
+  ASSERT_TRUE(drape_);
+  const auto& [drape, rod, rope] = *drape_;
   RgbdFrame f = drape.frame;
-  const Eigen::Vector3d top = testing::true_point_below_rod(drape.world->rope_centreline(), sc.rod, 0.10);
+  const Eigen::Vector3d top = testing::true_point_below_rod(drape.world->rope_centreline(), sc_.rod, 0.10);
   const Eigen::Vector2d t = f.intrinsics.project(f.T_world_camera->inverse() * top);
   const cv::Point a(static_cast<int>(t.x()), static_cast<int>(t.y())), b = a + cv::Point(60, 80);
   const cv::Vec3b cord = f.color.at<cv::Vec3b>(a.y - 4, a.x);
