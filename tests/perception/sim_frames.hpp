@@ -147,8 +147,6 @@ inline std::optional<std::pair<perception::RodEstimate, perception::RopeEstimate
   return std::make_pair(rod.value(), rope.value());
 }
 
-//! Fixture: the settled drape of the paper scenario named by the parameter, one frame of it
-//! (noise seed = the scenario's) and its default rod and rope estimates.
 //! A drape of `sc` and the rod and rope estimated on its frame (defaults); empty, with a failed
 //! expectation naming the step, when one fails.
 struct EstimatedDrape {
@@ -169,6 +167,8 @@ inline std::optional<EstimatedDrape> estimated_drape(const Scenario& sc, std::ui
   return out;
 }
 
+//! Fixture: the settled drape of the paper scenario named by the parameter, one frame of it
+//! (noise seed = the scenario's) and its default rod and rope estimates.
 class PaperDrapeTest : public ::testing::TestWithParam<std::string> {
  protected:
   void SetUp() override {
