@@ -219,11 +219,11 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, c
         out.crossed = true;
         out.went_back = true;
         out.crossing_note = m.str();
-        // the gap is then minus the hanging section's distance from the earlier turns, the
-        // truth's sign (the row rule measured between two earlier turns: +2 mm where the last
-        // turn lay 27 mm on the fixed section's side; this reads 4-8 mm short of the truth's
-        // front gap on the paracord's turns, docs/perception.md)
-        out.gap_m = -(middle[0].centre() - hanging[0].centre() - d) * scale;
+        // the gap is then the truth's, last turn minus previous turn minus d, with the hanging
+        // section standing for the last turn and the face's rightmost run for the previous one
+        // (the row rule measured between two earlier turns: +2 mm where the last turn lay 27 mm
+        // on the fixed section's side). A turn laid exactly over the previous one reads -d.
+        out.gap_m = -(middle[0].centre() - hanging[0].centre() + d) * scale;
       }
     }
   }

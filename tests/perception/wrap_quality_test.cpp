@@ -61,10 +61,11 @@ TEST_P(WrapQualityAccuracy, HeightGapAndCrossingMatchTheTruth) {
   const bool went_back = truth.crossed && truth.gap_at_front_m && *truth.gap_at_front_m < -0.5 * d;
   EXPECT_EQ(q->went_back, went_back) << q->crossing_note;
   if (went_back) {
-    // how far back, with the truth's sign; it reads short (here 12.3 against 16.8 mm; 4-8 mm on
-    // the sessions' turns that went back), so the bound is 2.5 d, not the 0.5 d of a gap
+    // how far back, with the truth's sign and definition (last minus previous turn minus d):
+    // here 18.7 against 16.8 mm, the hanging section standing for the last turn's front pass
+    // (the sessions' turns that went back 17-33 mm: within 2.4 mm), so 0.75 d, not 0.5 d
     EXPECT_LT(q->gap_m, 0.0);
-    EXPECT_NEAR(q->gap_m, *truth.gap_at_front_m, 2.5 * d) << "true front gap " << m_to_mm(*truth.gap_at_front_m);
+    EXPECT_NEAR(q->gap_m, *truth.gap_at_front_m, 0.75 * d) << "true front gap " << m_to_mm(*truth.gap_at_front_m);
   }
   if (!truth.crossed) {
     ASSERT_TRUE(truth.gap_at_front_m.has_value());
