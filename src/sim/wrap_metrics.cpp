@@ -12,7 +12,7 @@ namespace {
 
 struct Polar {
   double phi, rho, y, z;
-  bool touching;
+  bool on_rod, touching;
 };
 
 // y of a turn at angle phi, interpolated; nullopt outside the turn's angle range
@@ -51,7 +51,7 @@ WrapMetrics compute_wrap_metrics(const std::vector<Eigen::Vector3d>& c, const Ro
     prev = phi;
     const double rho = std::hypot(q.x(), q.z());
     const bool on_rod = std::abs(q.y()) <= 0.5 * rod.length_m;
-    p[i] = {phi, rho, q.y(), q.z(), on_rod && rho <= touch};
+    p[i] = {phi, rho, q.y(), q.z(), on_rod, on_rod && rho <= touch};
     if (on_rod) m.min_clearance_m = std::min(m.min_clearance_m, rho - rod.radius_m - r);
   }
   if (m.min_clearance_m > 1e8) m.min_clearance_m = 0;
@@ -62,19 +62,27 @@ WrapMetrics compute_wrap_metrics(const std::vector<Eigen::Vector3d>& c, const Ro
   std::vector<double> front_axial;
   const double contact = 0.001 + 0.1 * d;  // lift that still counts as lying on the rod
   for (std::size_t i = 0; i + 1 < p.size(); ++i) {
-    if (!(p[i].touching && p[i + 1].touching)) continue;
+    const double a = p[i].phi, b = p[i + 1].phi;
+    const bool touching = p[i].touching && p[i + 1].touching;
+    // front passes (φ = 2πk, the camera's side of the rod): on the rod, or the front pass of a
+    // turn whose top crossing (φ = 2πk − π/2) lay on it, however far that turn sprang off (a
+    // paracord turn 11 mm off the rod's face: leaving it out measured between earlier turns)
+    if (p[i].on_rod && p[i + 1].on_rod && b > a) {
+      // φ in (a, b]: a pass exactly on a node counts once, with the segment that ends there
+      for (double k = std::floor(a / (2 * kPi)) + 1; k <= std::floor(b / (2 * kPi)); ++k) {
+        const bool turn_on_rod =
+            !crossing_phi.empty() && std::abs(crossing_phi.back() - (2 * kPi * k - 0.5 * kPi)) < 1e-9;
+        if (!touching && !turn_on_rod) continue;
+        const double t = (2 * kPi * k - a) / (b - a);
+        front_axial.push_back(p[i].y + t * (p[i + 1].y - p[i].y));
+      }
+    }
+    if (!touching) continue;
     if (p[i].rho - rod.radius_m - r <= contact && p[i + 1].rho - rod.radius_m - r <= contact) {
       m.winding_rad += std::abs(p[i + 1].phi - p[i].phi);
     }
-    const double a = p[i].phi, b = p[i + 1].phi;
     const double k_lo = std::ceil((std::min(a, b) - 1.5 * kPi) / (2 * kPi));
     const double k_hi = std::floor((std::max(a, b) - 1.5 * kPi) / (2 * kPi));
-    // front passes (φ = 2πk, the camera's side of the rod)
-    for (double k = std::ceil(std::min(a, b) / (2 * kPi)); k <= std::floor(std::max(a, b) / (2 * kPi)); ++k) {
-      if (b <= a) continue;
-      const double t = (2 * kPi * k - a) / (b - a);
-      front_axial.push_back(p[i].y + t * (p[i + 1].y - p[i].y));
-    }
     for (double k = k_lo; k <= k_hi; ++k) {
       const double target = 1.5 * kPi + 2 * kPi * k;
       if (b <= a) continue;  // count forward (wrapping) crossings only

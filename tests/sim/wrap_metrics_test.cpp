@@ -17,6 +17,8 @@ struct Shape {
   double pitch{kD};             // axial advance per turn
   double last_pitch{kD};        // pitch of the last turn
   double last_sag{0};           // extra radius at the bottom of the last turn [m]
+  double last_lift{0};          // radius gained from the last top crossing to the front [m]
+  double last_slide{0};         // axial distance gained there: a turn that sprang along [m]
   Pose T_world_rod{pose_from_xyz_rpy({0.45, 0.02, 0.40}, {0, 0, 0})};
 };
 
@@ -35,10 +37,12 @@ std::vector<Eigen::Vector3d> centreline(const Shape& s) {
     const double pitch = phi > end - 4 * kPi ? s.last_pitch : s.pitch;
     double rr = rho;
     if (phi > end - 2.5 * kPi) rr += s.last_sag * std::max(0.0, std::sin(phi));  // bottom: sin φ = 1
-    p.emplace_back(rr * std::cos(phi), y, -rr * std::sin(phi));
+    const double spring = std::max(0.0, phi - (end - 0.5 * kPi)) / (0.5 * kPi);  // 0 at the top, 1 at the front
+    rr += s.last_lift * spring;
+    p.emplace_back(rr * std::cos(phi), y + s.last_slide * spring, -rr * std::sin(phi));
     y += pitch * step / (2 * kPi);
   }
-  for (double z = 0; z > -0.2; z -= 0.005) p.emplace_back(rho, y, z);
+  for (double z = 0; z > -0.2; z -= 0.005) p.emplace_back(rho + s.last_lift, y + s.last_slide, z);
   for (auto& q : p) q = s.T_world_rod * q;
   return p;
 }
@@ -69,6 +73,20 @@ TEST(WrapMetrics, GapIsTheAxialSpacingOfTheLastTwoTurnsMinusTheDiameter) {
   const WrapMetrics m = measure(s);
   ASSERT_TRUE(m.gap_m);
   EXPECT_NEAR(*m.gap_m, 0.005, 2e-4);
+  EXPECT_FALSE(m.crossed);
+}
+
+// A paracord turn laid over the top that sprang along the rod and off it on its way down the
+// front (the sessions': 44 mm along, 11 mm off the face): the camera sees that gap, and the
+// truth measured it between two earlier turns (0) while it left untouching passes out.
+TEST(WrapMetrics, FrontGapCountsALastTurnThatSprangOffTheRod) {
+  Shape s;
+  s.last_lift = 0.011;
+  s.last_slide = 0.030;
+  const WrapMetrics m = measure(s);
+  ASSERT_TRUE(m.gap_at_front_m && m.gap_at_top_m);
+  EXPECT_NEAR(*m.gap_at_front_m, 0.030, 2e-4);
+  EXPECT_NEAR(*m.gap_at_top_m, 0.0, 2e-4);  // it still crossed the top against the turn before
   EXPECT_FALSE(m.crossed);
 }
 
