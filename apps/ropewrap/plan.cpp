@@ -130,7 +130,8 @@ int run_plan(const PlanArgs& a) {
     return planning::geometric_grasp_point(T_world_rod, rod.radius_m, rope_d, s);
   };
   // the right arm holds the fixed section first (behind the rod, where the rope first meets it)
-  auto hold = planner->hold_fixed_section(rope_d, start.axial_origin_m - 0.5 * rope_d);
+  auto hold = planner->hold_fixed_section(
+      rope_d, planning::fixed_section_axial_m(start.axial_origin_m, rope_d, sc->rope.prewraps));
   if (!hold) return report_failure(hold.error());
   auto motion = planner->plan(start, grasp_at);
   if (!motion) return report_failure(motion.error());

@@ -9,6 +9,10 @@
 
 namespace ropewrap::planning {
 
+double fixed_section_axial_m(double departure_axial_m, double rope_diameter_m, int prewraps) {
+  return departure_axial_m - (prewraps + 0.5) * rope_diameter_m;
+}
+
 Result<FixedSectionHold> plan_fixed_section_hold(const IkSolver& ik, const CollisionChecker& collisions,
                                                  const Pose& T_world_rod, double r, double d, double axial_m,
                                                  const Eigen::VectorXd& q_start, const HoldOptions& o,

@@ -42,6 +42,11 @@ struct FixedSectionHold {
   std::vector<std::string> rejected;   //!< every direction tried before, with its reason
 };
 
+//! Rod-frame y of the fixed section (where the rope meets the rod's back, A) from the
+//! departure point B where the active section leaves its front: the operator's drape lays
+//! prewraps + ½ turns from A to B, touching, one rope diameter along the axis per turn.
+double fixed_section_axial_m(double departure_axial_m, double rope_diameter_m, int prewraps);
+
 //! `ik` is the right arm's (tip at the finger tips); `collisions` moves that arm. `axial_m` is
 //! the section's rod-frame y. Errors: kInvalidArgument (a non-finite rod pose, radius or
 //! diameter <= 0, a start of the wrong size), kUnreachable listing each direction's failure.

@@ -7,6 +7,7 @@
 #include <opencv2/aruco.hpp>
 
 #include "core/units.hpp"
+#include "planning/fixed_section_hold.hpp"
 #include "sim/wrap_sweep.hpp"
 
 namespace ropewrap::sim {
@@ -43,6 +44,25 @@ TEST_P(SimWorldPreset, SettlesWithThePreWrapOnTheRodAndTheRopeInTheSlot) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Presets, SimWorldPreset, ::testing::Values("yarn_light", "yarn_heavy", "paracord"));
+
+// The right arm's hold is planned from the departure point B the camera sees: the drape puts
+// the fixed section prewraps + ½ turns before it (planning::fixed_section_axial_m), within a
+// quarter diameter (the simulated drape lays its turns 0.5 mm apart; `plan` used B − d/2,
+// a diameter off with one pre-wrap).
+TEST(SimWorld, TheFixedSectionLiesPrewrapsAndAHalfTurnsBeforeTheDeparturePoint) {
+  for (int prewraps : {0, 1, 2}) {
+    auto sc = sweep_scenario("yarn_light", 0.021);
+    ASSERT_TRUE(sc.ok());
+    sc->rope.prewraps = prewraps;
+    auto world = SimWorld::create(sc.value(), physics_only());
+    ASSERT_TRUE(world.ok()) << world.error().brief();
+    const double d = sc->rope.properties.diameter_m;
+    const double fixed_y = (sc->rod.T_world_rod().inverse() * world.value()->rope_centreline().front()).y();
+    EXPECT_NEAR(planning::fixed_section_axial_m(world.value()->axial_departure_m(), d, prewraps), fixed_y,
+                0.25 * d)
+        << prewraps << " pre-wraps";
+  }
+}
 
 TEST(SimWorld, SameScenarioGivesTheSameTrajectory) {
   auto sc = sweep_scenario("yarn_light", 0.017);
