@@ -90,10 +90,10 @@ struct GraspSelection {
 };
 
 struct WrapQuality {
-  double height_px{0};               //!< h: valley of the last wrap below the rod's lower edge
+  double height_px{0};               //!< h: valley of the last wrap below the rod's lower edge, >= d/2
   double height_m{0};
   cv::Point2f valley_px{0, 0};
-  bool last_wrap_found{false};       //!< false: nothing of the last wrap below the rod (h = 0)
+  bool last_wrap_found{false};       //!< false: nothing of the last wrap below the rod (h = d/2)
   double rope_area_px{0};            //!< S_r
   double gap_area_px{0};             //!< S_g
   double q_a{0};                     //!< S_g / (S_g + S_r); 0 when both are 0

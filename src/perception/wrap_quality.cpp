@@ -280,9 +280,11 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, c
     }
     const double h = lowest + 0.5 - 0.5 * d;  // pixel centre to its lower edge, minus the radius
     out.last_wrap_found = lowest > 0;
-    out.height_px = std::max(0.0, h);
+    out.height_px = h;
     out.valley_px.y -= static_cast<float>(0.5 * d - 0.5);
   }
+  // a turn under the rod has its centreline at least a rope radius below the edge
+  out.height_px = std::max(out.height_px, 0.5 * d);
   out.height_m = out.height_px * scale;
   if (out.last_wrap_found) {  // back to the unrotated image
     cv::Mat Minv;

@@ -8,7 +8,9 @@
 // (the last wrap; the paper kept it only when shorter than d, but where the last wrap passes
 // under the rod it runs sideways), the rest is dropped; the lowest point of the kept pieces (the
 // largest, and any other of at least d² pixels: a loose turn's loop) below the edge is the
-// valley; h = its distance below the edge (0 when nothing of the last wrap shows below the rod). Advance: each row of the rod's face, from the
+// valley; h = its distance below the edge, at least d/2: a turn passing under the rod has its
+// centreline a rope radius below the edge, and a valley read higher (or nothing of the last wrap
+// below the rod) means its lowest part was hidden. Advance: each row of the rod's face, from the
 // right: the first rope run is the last wrap (S_r += d); a run longer than 1.5 d means the last
 // two wraps touch (no gap); otherwise the gap to the next run on its left is their centre
 // spacing minus d (S_g), unless the row has no second run (the rod's end). q_a = S_g / (S_g +

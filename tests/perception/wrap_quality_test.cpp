@@ -84,41 +84,76 @@ INSTANTIATE_TEST_SUITE_P(
                       WrapCase{"chenille_tight", "rod2_rope2", -10}),
     [](const auto& info) { return info.param.label; });
 
+// A tight light-yarn wrap (a = -10 mm on the 21 mm rod), simulated once for the tests that
+// edit its frame.
+class TightYarnWrap : public ::testing::Test {
+ protected:
+  struct Shared {
+    RgbdFrame after;
+    RodEstimate rod;
+    RopeEstimate rope;
+    WrapQuality tight;
+  };
+  static void SetUpTestSuite() {
+    const Scenario sc = testing::paper_scenario("rod1_rope1");
+    planning::SpiralParams spiral;
+    spiral.radius_m = sc.rod.radius_m;
+    spiral.lprime_m = 0.06;
+    spiral.advance_m = -0.010;
+    auto world = sim::SimWorld::create(sc, {}, sim::InitialGrasp{true, spiral.radius_m, spiral.lprime_m});
+    if (!world || !sim::run_scripted_wrap(*world.value(), spiral).ok()) return;
+    auto after = world.value()->capture(sc.seed + 1);
+    const auto e = testing::estimated_drape(sc, sc.seed);
+    if (!after || !e) return;
+    const auto& [drape, rod, rope] = *e;
+    auto tight = check_wrap(after.value(), rod, rope, WrapQualityConfig{});
+    if (!tight) return;
+    shared_ = new Shared{after.value(), rod, rope, tight.value()};
+  }
+  static void TearDownTestSuite() {
+    delete shared_;
+    shared_ = nullptr;
+  }
+  void SetUp() override { ASSERT_NE(shared_, nullptr) << "the tight wrap could not be simulated and checked"; }
+  static Shared* shared_;
+};
+TightYarnWrap::Shared* TightYarnWrap::shared_ = nullptr;
+
 // A loose last turn hangs as a loop under the rod (a paracord variant: 44 mm, read h = 2.1 mm
 // and "converged"). A loop painted under a tight wrap, clear of the rod and left of the hanging
 // section, is the valley: h is its bottom, not the tight turn's.
-TEST(WrapQuality, ALoopHangingUnderTheRodIsTheValley) {
-  const Scenario sc = testing::paper_scenario("rod1_rope1");
-  planning::SpiralParams spiral;
-  spiral.radius_m = sc.rod.radius_m;
-  spiral.lprime_m = 0.06;
-  spiral.advance_m = -0.010;
-  auto world = sim::SimWorld::create(sc, {}, sim::InitialGrasp{true, spiral.radius_m, spiral.lprime_m});
-  ASSERT_TRUE(world.ok()) << world.error().brief();
-  ASSERT_TRUE(sim::run_scripted_wrap(*world.value(), spiral).ok());
-  auto after = world.value()->capture(sc.seed + 1);
-  ASSERT_TRUE(after.ok());
-  const auto e = testing::estimated_drape(sc, sc.seed);
-  ASSERT_TRUE(e);
-  const auto& [drape, rod, rope] = *e;
-  auto tight = check_wrap(after.value(), rod, rope, WrapQualityConfig{});
-  ASSERT_TRUE(tight.ok()) << tight.error().brief();
-  ASSERT_LT(tight->height_m, 0.006);
-
-  RgbdFrame looped = after.value();
-  looped.color = after->color.clone();
+TEST_F(TightYarnWrap, ALoopHangingUnderTheRodIsTheValley) {
+  const auto& [after, rod, rope, tight] = *shared_;
+  ASSERT_LT(tight.height_m, 0.006);
+  RgbdFrame looped = after;
+  looped.color = after.color.clone();
   const double px_per_m = 1.0 / rod.front_scale_m_per_px(looped.intrinsics.fx);
   const double edge = 0.5 * (rod.outline_px[2].y + rod.outline_px[3].y);
-  const cv::Vec3b red = after->color.at<cv::Vec3b>(cv::Point(tight->valley_px));
-  const cv::Point centre(static_cast<int>(tight->valley_px.x - 4 * rope.diameter_px),
+  const cv::Vec3b red = after.color.at<cv::Vec3b>(cv::Point(tight.valley_px));
+  const cv::Point centre(static_cast<int>(tight.valley_px.x - 4 * rope.diameter_px),
                          static_cast<int>(edge + 0.016 * px_per_m));
   // the loop's lowest part, where it comes apart from the turn above it: a blob of ~2 d²
   const cv::Size axes(static_cast<int>(0.8 * rope.diameter_px), static_cast<int>(0.8 * rope.diameter_px));
   cv::ellipse(looped.color, centre, axes, 0, 0, 360, cv::Scalar(red[0], red[1], red[2]), cv::FILLED);
   auto loop = check_wrap(looped, rod, rope, WrapQualityConfig{});
   ASSERT_TRUE(loop.ok()) << loop.error().brief();
-  EXPECT_GT(loop->height_m, 0.014) << "tight turn " << m_to_mm(tight->height_m) << " mm";
+  EXPECT_GT(loop->height_m, 0.014) << "tight turn " << m_to_mm(tight.height_m) << " mm";
   EXPECT_LT(loop->height_m, 0.020);
+}
+
+// Nothing of the last turn below the rod (its lowest part hidden): h is a rope radius, the
+// least a turn passing under the rod can have, not 0 (which read 1.7 mm under the truth on a
+// paracord turn that went back).
+TEST_F(TightYarnWrap, ALastTurnHiddenBelowTheRodReadsARopeRadius) {
+  const auto& [after, rod, rope, tight] = *shared_;
+  RgbdFrame hidden = after;
+  hidden.color = after.color.clone();
+  const int edge = static_cast<int>(std::ceil(std::max(rod.outline_px[2].y, rod.outline_px[3].y))) + 1;
+  const cv::Vec3b wall = after.color.at<cv::Vec3b>(edge + 5, static_cast<int>(rod.outline_px[3].x) + 2);
+  hidden.color.rowRange(edge, hidden.color.rows).setTo(cv::Scalar(wall[0], wall[1], wall[2]));
+  auto q = check_wrap(hidden, rod, rope, WrapQualityConfig{});
+  ASSERT_TRUE(q.ok()) << q.error().brief();
+  EXPECT_NEAR(q->height_m, 0.5 * rope.diameter_m, 1e-4) << "tight turn " << m_to_mm(tight.height_m) << " mm";
 }
 
 // The arm went round but the rope stayed draped (a generated variant, r = 20.5 mm): one strand
