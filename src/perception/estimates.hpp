@@ -97,8 +97,9 @@ struct WrapQuality {
   double rope_area_px{0};            //!< S_r
   double gap_area_px{0};             //!< S_g
   double q_a{0};                     //!< S_g / (S_g + S_r); 0 when both are 0
-  //! mean gap between the last two wraps on the rod's front; when the last wrap went back, minus
-  //! the hanging section's distance from the earlier turns (centre spacing − d), the truth's sign
+  //! mean gap between the last two wraps on the rod's front; when the last wrap went back, the
+  //! hanging section's signed distance from the rightmost earlier turn minus d (< 0, as the
+  //! truth's front gap: a turn laid exactly over the previous one reads −d)
   double gap_m{0};
   int gap_rows{0};                   //!< rows that measured a gap (or contact)
   bool crossed{false};               //!< two wraps cross each other on the rod's front

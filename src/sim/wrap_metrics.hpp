@@ -33,6 +33,8 @@ struct WrapMetrics {
   std::optional<double> gap_at_top_m;       //!< the same at the top only: last two crossings' Δy − d
   std::optional<double> gap_at_front_m;     //!< the same at the front (φ = 2πk, the camera's side):
                                             //!< the last two front passes' Δy − d, what a camera sees
+                                            //!< (passes on the rod, and that of a turn whose top
+                                            //!< crossing lay on it however far it sprang off)
   std::optional<double> sag_m;              //!< rod's lower edge to the last wrap's lowest
                                             //!< centreline point (paper's h; tight = r)
   std::optional<double> max_radial_gap_m;   //!< last wrap's largest lift off the rod
