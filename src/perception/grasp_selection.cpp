@@ -184,6 +184,7 @@ Result<RopeSections> find_rope_sections(const RgbdFrame& frame, const RodEstimat
   // row is kept, or the run would carry the line off the cord
   const int widest = std::max(3, static_cast<int>(std::lround(cfg.loose_max_width_diameters * rope.diameter_px)));
   const int near = std::max(1, static_cast<int>(std::lround(rope.diameter_px)));
+  std::vector<int> left(static_cast<std::size_t>(m2.cols));  // per column of a wide run
   for (int v = 0; v < m2.rows; ++v) {
     std::uint8_t* row = m2.ptr<std::uint8_t>(v);
     const std::uint8_t* core = m1.ptr<std::uint8_t>(v);
@@ -192,15 +193,14 @@ Result<RopeSections> find_rope_sections(const RgbdFrame& frame, const RodEstimat
       while (e < m2.cols && row[e]) ++e;
       if (e - u > widest) {
         int last = -(1 << 20);  // distance to the nearest M1 pixel on the left, then on the right
-        std::vector<int> left(static_cast<std::size_t>(e - u));
         for (int x = u; x < e; ++x) {
           if (core[x]) last = x;
-          left[static_cast<std::size_t>(x - u)] = x - last;
+          left[static_cast<std::size_t>(x)] = x - last;
         }
         last = 1 << 20;
         for (int x = e - 1; x >= u; --x) {
           if (core[x]) last = x;
-          if (std::min(left[static_cast<std::size_t>(x - u)], last - x) > near) row[x] = 0;
+          if (std::min(left[static_cast<std::size_t>(x)], last - x) > near) row[x] = 0;
         }
       }
       u = std::max(e, u + 1);
