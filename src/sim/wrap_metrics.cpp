@@ -56,8 +56,9 @@ WrapMetrics compute_wrap_metrics(const std::vector<Eigen::Vector3d>& c, const Ro
   }
   if (m.min_clearance_m > 1e8) m.min_clearance_m = 0;
 
-  // winding and top crossings (φ = 3π/2 + 2πk), recording the segment index of each
-  std::vector<double> crossing_phi;
+  // winding and top crossings (φ = 3π/2 + 2πk), recording the segment index of each and the
+  // turn number k of the last
+  std::optional<double> last_crossing_k;
   std::vector<int> crossing_seg;
   std::vector<double> front_axial;
   const double contact = 0.001 + 0.1 * d;  // lift that still counts as lying on the rod
@@ -70,8 +71,7 @@ WrapMetrics compute_wrap_metrics(const std::vector<Eigen::Vector3d>& c, const Ro
     if (p[i].on_rod && p[i + 1].on_rod && b > a) {
       // φ in (a, b]: a pass exactly on a node counts once, with the segment that ends there
       for (double k = std::floor(a / (2 * kPi)) + 1; k <= std::floor(b / (2 * kPi)); ++k) {
-        const bool turn_on_rod =
-            !crossing_phi.empty() && std::abs(crossing_phi.back() - (2 * kPi * k - 0.5 * kPi)) < 1e-9;
+        const bool turn_on_rod = last_crossing_k == k - 1;  // whole numbers: exact
         if (!touching && !turn_on_rod) continue;
         const double t = (2 * kPi * k - a) / (b - a);
         front_axial.push_back(p[i].y + t * (p[i + 1].y - p[i].y));
@@ -88,7 +88,7 @@ WrapMetrics compute_wrap_metrics(const std::vector<Eigen::Vector3d>& c, const Ro
       if (b <= a) continue;  // count forward (wrapping) crossings only
       const double t = (target - a) / (b - a);
       m.crossing_axial_m.push_back(p[i].y + t * (p[i + 1].y - p[i].y));
-      crossing_phi.push_back(target);
+      last_crossing_k = k;
       crossing_seg.push_back(static_cast<int>(i));
     }
   }
