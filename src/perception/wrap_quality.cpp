@@ -16,6 +16,14 @@ struct Run {
   int length() const { return end - start; }
 };
 
+//! The centre of the rightmost strand of `run`: a run wider than `merged_px` holds two touching
+//! strands (the previous turn and the one before it), and its right strand is `strand_px` wide
+//! (a strand's edge pixels blend with the rod, so its run is thinner than d). The pair's centre
+//! read a paracord's 50 mm gap 1.9 mm wide.
+double right_strand_centre(const Run& run, int strand_px, double merged_px) {
+  return run.length() > merged_px ? run.end - 1 - 0.5 * (strand_px - 1) : run.centre();
+}
+
 //! Rope runs of one row between columns [u0, u1], right to left.
 std::vector<Run> runs_right_to_left(const cv::Mat& mask, int v, int u0, int u1) {
   std::vector<Run> out;
@@ -122,7 +130,7 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, c
       continue;
     }
     if (runs.size() < 2) continue;  // the background reaches the rod's end: no previous wrap in this row
-    const double gap = std::max(0.0, last.centre() - runs[1].centre() - d);
+    const double gap = std::max(0.0, last.centre() - right_strand_centre(runs[1], last.length(), cfg.contact_runs * d) - d);
     if (debug) {
       face_paint(cv::Range(v, v + 1), cv::Range(last.start, last.end)).setTo(cv::Scalar(255, 0, 0));
       if (runs[1].end < last.start) {
@@ -223,7 +231,19 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, c
         // section standing for the last turn and the face's rightmost run for the previous one
         // (the row rule measured between two earlier turns: +2 mm where the last turn lay 27 mm
         // on the fixed section's side). A turn laid exactly over the previous one reads -d.
-        out.gap_m = -(middle[0].centre() - hanging[0].centre() + d) * scale;
+        // The last turn is placed where it crosses the middle row, at the single strand there
+        // nearest the hanging section if one lies within d of it: the section slants, and its
+        // column below the rod read a turn that went back 44 mm as 46.
+        const double hang = hanging[0].centre();
+        Run last = hanging[0];
+        double nearest = d;
+        for (const Run& run : middle) {
+          if (std::abs(run.centre() - hang) <= nearest && run.length() <= cfg.contact_runs * d) {
+            nearest = std::abs(run.centre() - hang);
+            last = run;
+          }
+        }
+        out.gap_m = -(middle[0].centre() - last.centre() + d) * scale;
       }
     }
   }

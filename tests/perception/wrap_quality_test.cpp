@@ -156,6 +156,34 @@ TEST_F(TightYarnWrap, ALastTurnHiddenBelowTheRodReadsARopeRadius) {
   EXPECT_NEAR(q->height_m, 0.5 * rope.diameter_m, 1e-4) << "tight turn " << m_to_mm(tight.height_m) << " mm";
 }
 
+// A turn beside a previous turn that touches the one before it: the previous turn's run is
+// then two strands wide, and the gap is measured from its right strand, not the pair's centre
+// (which read a paracord's 52 mm gap 1.9 mm wide, half a strand too much). Painted right of the
+// tight wrap: a touching pair and, 2 d beyond it, a last strand continuing down as the hanging
+// section.
+TEST_F(TightYarnWrap, AGapIsMeasuredFromTheRightStrandOfTwoTouchingTurns) {
+  const auto& [after, rod, rope, tight] = *shared_;
+  RgbdFrame painted = after;
+  painted.color = after.color.clone();
+  const cv::Vec3b red = after.color.at<cv::Vec3b>(cv::Point(tight.valley_px));
+  const cv::Scalar rope_colour(red[0], red[1], red[2]);
+  const int w = static_cast<int>(std::lround(rope.diameter_px));
+  const int gap_px = 2 * w;
+  const int x0 = static_cast<int>(tight.valley_px.x + 2.5 * w);
+  const int top = static_cast<int>(std::ceil(std::max(rod.outline_px[0].y, rod.outline_px[1].y))) + 2;
+  const int bottom = static_cast<int>(std::floor(std::min(rod.outline_px[2].y, rod.outline_px[3].y))) - 2;
+  ASSERT_LT(x0 + 3 * w + gap_px, std::min(rod.outline_px[1].x, rod.outline_px[2].x));
+  cv::rectangle(painted.color, cv::Rect(x0, top, 2 * w, bottom - top), rope_colour, cv::FILLED);  // the pair
+  const int last = x0 + 2 * w + gap_px;
+  cv::rectangle(painted.color, cv::Rect(last, top, w, painted.color.rows - top), rope_colour, cv::FILLED);
+  auto q = check_wrap(painted, rod, rope, WrapQualityConfig{});
+  ASSERT_TRUE(q.ok()) << q.error().brief();
+  EXPECT_FALSE(q->went_back) << q->crossing_note;
+  // centre spacing gap_px + w, minus d (w is d rounded to a pixel)
+  const double expected = (gap_px + w - rope.diameter_px) * rod.front_scale_m_per_px(painted.intrinsics.fx);
+  EXPECT_NEAR(q->gap_m, expected, 0.1 * rope.diameter_m) << "expected " << m_to_mm(expected) << " mm";
+}
+
 // The arm went round but the rope stayed draped (a generated variant, r = 20.5 mm): one strand
 // on the face must not read as q_a = 0, h = 0, i.e. converged.
 TEST(WrapQuality, TheUnwrappedDrapeIsAFailedWrap) {
