@@ -24,6 +24,9 @@ const std::vector<Key>& keys() {
       {"q_a_zero", [](ControllerConfig& c, double v) { c.q_a_zero = v; }},
       {"crossed_max_q_a", [](ControllerConfig& c, double v) { c.crossed_max_q_a = v; }},
       {"steady_max_q_a", [](ControllerConfig& c, double v) { c.steady_max_q_a = v; }},
+      {"sprung_gap_excess_rope_diameters",
+       [](ControllerConfig& c, double v) { c.sprung_gap_excess_rope_diameters = v; }},
+      {"R_sprung_step_mm", [](ControllerConfig& c, double v) { c.R_sprung_step_m = 1e-3 * v; }},
       {"a0_mm", [](ControllerConfig& c, double v) { c.a0_m = 1e-3 * v; }},
       {"R0_rod_radii", [](ControllerConfig& c, double v) { c.R0_rod_radii = v; }},
       {"R_min_rod_radii", [](ControllerConfig& c, double v) { c.R_min_rod_radii = v; }},
@@ -62,6 +65,8 @@ Status validate(const ControllerConfig& c, const std::string& source) {
   if (!(c.q_a_zero >= 0 && c.q_a_zero < 1)) bad << "q_a_zero must lie in [0, 1); ";
   if (!(c.crossed_max_q_a > 0 && c.crossed_max_q_a <= 1)) bad << "crossed_max_q_a must lie in (0, 1]; ";
   if (!(c.steady_max_q_a > c.q_a_zero && c.steady_max_q_a <= 1)) bad << "steady_max_q_a must lie in (q_a_zero, 1]; ";
+  if (!(c.sprung_gap_excess_rope_diameters > 0)) bad << "sprung_gap_excess_rope_diameters must be > 0; ";
+  if (!(c.R_sprung_step_m >= 0 && c.R_sprung_step_m <= 0.02)) bad << "R_sprung_step_mm must lie in [0, 20]; ";
   if (!(c.R_min_rod_radii >= 1 && c.R_min_rod_radii <= c.R0_rod_radii && c.R0_rod_radii <= 3)) {
     bad << "expected 1 <= R_min_rod_radii <= R0_rod_radii <= 3; ";
   }

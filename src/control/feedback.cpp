@@ -30,6 +30,15 @@ FeedbackStep feedback_step(const ControllerConfig& c, double rod_radius_m, doubl
     note << "h " << 1e3 * w.height_m << " mm > t_R " << 1e3 * t_R << " mm: R " << 1e3 * s.radius_m << " -> "
          << 1e3 * out.next.radius_m << " mm";
   }
+  // a turn laid farther from the previous one than the spiral's advance can put it sprang off a
+  // helix too loose to hold it (paracord at R = 1.26 r: 47 mm at a = 20 mm, 2.6 mm at R = r)
+  const bool sprung = !w.crossed && !w.went_back &&
+                      w.gap_m > std::max(s.advance_m, 0.0) + c.sprung_gap_excess_rope_diameters * rope_diameter_m;
+  if (sprung) {
+    out.next.radius_m = std::clamp(std::min(out.next.radius_m, s.radius_m - c.R_sprung_step_m), R_min, R_max);
+    note << "; the turn sprang (gap " << 1e3 * w.gap_m << " mm at a " << 1e3 * s.advance_m << " mm): R -> "
+         << 1e3 * out.next.radius_m << " mm";
+  }
   // a crossing flag beside an open gap is a stiff rope's diagonal strand, not turns riding on
   // each other (measured: paracord, true gap 20 mm, flagged crossed): the gap rules
   const bool read_as_gap = w.crossed && !w.went_back && w.q_a >= c.crossed_max_q_a;
@@ -101,7 +110,7 @@ FeedbackStep feedback_step(const ControllerConfig& c, double rod_radius_m, doubl
            << 1e3 * out.next.advance_m << " mm";
     }
   }
-  out.converged = out.radial_stop && out.next.advance_stopped && !w.crossed;
+  out.converged = out.radial_stop && out.next.advance_stopped && !w.crossed && !sprung;
   out.note = note.str();
   return out;
 }

@@ -12,7 +12,10 @@
 // rule's own step, K_Pa·q_a, at least one diameter. A wrap flagged crossed never converges.
 // A steady q_a above zero while a sits at one of its bounds is not learnt: the bound, not the
 // rope, stopped a (`saturated`), and the session ends without convergence; so is a turn that
-// went back or crossed with a already at its upper bound.
+// went back or crossed with a already at its upper bound. A turn laid farther from the
+// previous one than the spiral could put it (gap > max(a, 0) + sprung_gap_excess · d) sprang
+// off a helix too loose to hold it: R steps down by R_sprung_step (the paper's 5 mm), and the
+// wrap does not converge.
 // The advance is also bracketed by what the wraps showed: the last a whose turn left an open gap
 // (too large) and the last a whose turn crossed or went back (too small). Between them, a step
 // of the paper's law that would leave the bracket, and every crossing or went-back step (those
@@ -35,6 +38,7 @@ struct WrapFeedback {
   double q_a{0};       //!< S_g / (S_g + S_r)
   bool crossed{false};
   bool went_back{false};  //!< crossed with the last turn on the fixed section's side of earlier ones
+  double gap_m{0};        //!< the measured gap between the last two turns (negative: went back)
 };
 
 //! The controller's memory between wraps.

@@ -264,7 +264,7 @@ class Runner {
     FeedbackState used = r_.feedback;
     used.radius_m = w.radius_m;
     const FeedbackStep step = feedback_step(s_.controller, est_.rod.radius_m, est_.rope.diameter_m, used,
-                                            {q->height_m, q->q_a, q->crossed, q->went_back});
+                                            {q->height_m, q->q_a, q->crossed, q->went_back, q->gap_m});
     w.feedback_ms = ms_since(t0);
     write_wrap_overlays(n);
     w.note = step.note;

@@ -23,6 +23,8 @@ TEST(ControllerConfig, TheDefaultFileHoldsThePapersValues) {
   EXPECT_NEAR(c->lprime_min_m, 0.020, 1e-12);
   EXPECT_NEAR(c->lprime_max_m, 0.060, 1e-12);
   EXPECT_EQ(c->steady_max_q_a, 0.5);  // this project's: a steady gap no wider than the rope
+  EXPECT_EQ(c->sprung_gap_excess_rope_diameters, 2.0);  // this project's: a turn that sprang
+  EXPECT_NEAR(c->R_sprung_step_m, 0.005, 1e-12);        // the paper's R step
 }
 
 TEST(ControllerConfig, ScenarioOverridesReplaceKeys) {
@@ -55,6 +57,10 @@ TEST(ControllerConfig, OutOfRangeAndNonNumericValuesAreRejected) {
   ASSERT_FALSE(steady.ok());
   EXPECT_NE(steady.error().message.find("steady_max_q_a must lie in (q_a_zero, 1]"), std::string::npos)
       << steady.error().brief();
+  auto step = load_controller_config(data_path("config/default.yaml"), {{"R_sprung_step_mm", "-5"}});
+  ASSERT_FALSE(step.ok());
+  EXPECT_NE(step.error().message.find("R_sprung_step_mm must lie in [0, 20]"), std::string::npos)
+      << step.error().brief();
 }
 
 TEST(ControllerConfig, AMissingKeyIsNamed) {

@@ -225,6 +225,29 @@ TEST(Feedback, ATurnThatWentBackWithTheAdvanceAtItsUpperBoundIsSaturation) {
   EXPECT_FALSE(feedback_step(c, kRod, kRope, s, {0.005, 0.88, true, true}).saturated);
 }
 
+// rod1_rope3 at R 26.5 mm (1.26 r): a = 20 mm laid the turn 47 mm from the previous one; at R = r
+// the same a leaves 6.5 mm (docs/simulation.md's sweep)
+TEST(Feedback, ATurnFartherOutThanTheAdvanceCanLayItLowersRByTheStep) {
+  const ControllerConfig c;
+  const double paracord = 0.0032;
+  const FeedbackState s = initial_feedback_state(c, kRod);
+  const FeedbackStep sprung = feedback_step(c, kRod, paracord, s, {0.004, 0.94, false, false, 0.047});
+  EXPECT_TRUE(sprung.radial_stop);  // h 4 mm is radially tight: the paper's rule keeps R
+  EXPECT_NEAR(sprung.next.radius_m, 0.0315 - 0.005, 1e-12);
+  EXPECT_NEAR(sprung.next.advance_m, 0.020 - 0.04 * 0.94, 1e-12);  // the gap rule still acts
+  EXPECT_NE(sprung.note.find("sprang"), std::string::npos) << sprung.note;
+  // 2 d beyond the advance is the limit: 26.3 mm at a = 20 mm is a gap the helix laid
+  const FeedbackStep laid = feedback_step(c, kRod, paracord, s, {0.004, 0.89, false, false, 0.0263});
+  EXPECT_NEAR(laid.next.radius_m, s.radius_m, 1e-12);
+  // at a negative advance the limit is 2 d itself, and R stops at its lower bound
+  FeedbackState low = s;
+  low.advance_m = -0.008;
+  low.radius_m = kRod + 0.002;
+  const FeedbackStep floor = feedback_step(c, kRod, paracord, low, {0.004, 0.88, false, false, 0.0236});
+  EXPECT_NEAR(floor.next.radius_m, kRod, 1e-12);
+  EXPECT_FALSE(floor.converged);
+}
+
 TEST(Feedback, AdvanceIsClampedToItsBounds) {
   ControllerConfig c;
   FeedbackState s = initial_feedback_state(c, kRod);
