@@ -9,6 +9,7 @@
 #include "perception/rod_estimation.hpp"
 #include "perception/rope_estimation.hpp"
 #include "perception/wrap_quality.hpp"
+#include "planning/trajectory.hpp"
 #include "planning/wrap_planner.hpp"
 
 namespace ropewrap::control {
@@ -173,23 +174,29 @@ class Runner {
     return motion;
   }
 
-  Status execute(const planning::WrapMotion& motion, int n) {
-    for (const planning::MotionSegment& seg : motion.segments) {
+  // Runs the motion; false when the gripper closed on nothing: the rope was not where the frame
+  // showed it, and the arm has opened and backed out along the way it came (the same path
+  // reversed, collision-free by construction) to its start, out of the camera's view.
+  Result<bool> execute(const planning::WrapMotion& motion, int n) {
+    for (std::size_t i = 0; i < motion.segments.size(); ++i) {
+      const planning::MotionSegment& seg = motion.segments[i];
       progress(n, seg.name);
-      if (Status st = s_.robot->execute(seg.trajectory); !st) return st;
+      if (Status st = s_.robot->execute(seg.trajectory); !st) return st.error();
       if (seg.after == planning::GripperCommand::kNone) continue;
       const bool close = seg.after == planning::GripperCommand::kClose;
-      if (Status st = s_.robot->set_gripper(robot::Arm::kLeft, close); !st) return st;
-      if (close) {
-        auto held = s_.robot->holding(robot::Arm::kLeft);
-        if (!held) return held.error();
-        if (!held.value()) {
-          return make_error(ErrorCode::kRopeLost, "the left gripper closed on nothing after the '" + seg.name +
-                                                      "' segment (wrap " + std::to_string(n) + ")");
-        }
+      if (Status st = s_.robot->set_gripper(robot::Arm::kLeft, close); !st) return st.error();
+      if (!close) continue;
+      auto held = s_.robot->holding(robot::Arm::kLeft);
+      if (!held) return held.error();
+      if (held.value()) continue;
+      progress(n, "back out");
+      if (Status st = s_.robot->set_gripper(robot::Arm::kLeft, false); !st) return st.error();
+      for (std::size_t k = i + 1; k-- > 0;) {
+        if (Status st = s_.robot->execute(planning::reversed(motion.segments[k].trajectory)); !st) return st.error();
       }
+      return false;
     }
-    return {};
+    return true;
   }
 
   // perception's overlays of the wrap-quality check, outside the timed feedback (writing PNGs
@@ -235,11 +242,31 @@ class Runner {
       motion = plan(w);
     }
     if (!motion) return motion.error();
+    const auto sim0 = std::chrono::steady_clock::now();
+    auto picked = execute(motion.value(), n);
+    if (!picked) return picked.error();
+    std::string retry;
+    if (!picked.value()) {
+      // the approaching arm can move a hanging section (a paracord pushed 16 mm toward the
+      // camera after a frame that placed the grasp within 2 mm): look again and plan again, once
+      retry = "the pick closed on nothing: backed out, looked again, planned again";
+      log("wrap " + std::to_string(n) + ": " + retry);
+      auto f = capture(wrap_frame_name(n) + "_repick");
+      if (!f) return f.error();
+      frame_ = std::move(f).value();
+      progress(n, "grasp point + plan");
+      motion = plan(w);
+      if (!motion) return motion.error();
+      picked = execute(motion.value(), n);
+      if (!picked) return picked.error();
+      if (!picked.value()) {
+        return make_error(ErrorCode::kRopeLost, "the left gripper closed on nothing at the pick twice, on two looks "
+                                                "at the rope (wrap " + std::to_string(n) + ")");
+      }
+    }
     w.radius_m = motion->spiral.spiral.radius_m;
     w.lprime_m = motion->spiral.spiral.lprime_m;
     w.pairs_rejected = static_cast<int>(motion->spiral.rejected.size());
-    const auto sim0 = std::chrono::steady_clock::now();
-    if (Status st = execute(motion.value(), n); !st) return st.error();
     w.sim_wall_s = 1e-3 * ms_since(sim0);
     ++r_.wraps_since_unwrap;
 
@@ -267,7 +294,7 @@ class Runner {
                                             {q->height_m, q->q_a, q->crossed, q->went_back, q->gap_m});
     w.feedback_ms = ms_since(t0);
     write_wrap_overlays(n);
-    w.note = step.note;
+    w.note = retry.empty() ? step.note : retry + "; " + step.note;
     r_.feedback = step.next;
     r_.wraps.push_back(w);
     std::ostringstream m;

@@ -51,6 +51,17 @@ std::vector<std::size_t> points_to_check(const JointTrajectory& t, double max_st
   return out;
 }
 
+JointTrajectory reversed(const JointTrajectory& t) {
+  JointTrajectory out;
+  out.joint_names = t.joint_names;
+  const double T = t.duration_s();
+  out.points.reserve(t.points.size());
+  for (auto p = t.points.rbegin(); p != t.points.rend(); ++p) {
+    out.points.push_back({T - p->time_s, p->q, -p->qd, p->qdd});
+  }
+  return out;
+}
+
 Eigen::VectorXd position_at(const JointTrajectory& t, double t_s) {
   const auto& pts = t.points;
   if (t_s <= pts.front().time_s) return pts.front().q;

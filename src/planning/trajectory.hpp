@@ -48,6 +48,11 @@ std::vector<std::size_t> points_to_check(const JointTrajectory& trajectory, doub
 //! least one point.
 Eigen::VectorXd position_at(const JointTrajectory& trajectory, double t_s);
 
+//! The same path run backwards in the same time: q(T − t), velocities negated, accelerations
+//! kept (the second derivative of q(T − t) is q̈(T − t)). It stays inside the limits and the
+//! collision checks of the forward motion, so it is the safe way back from where that motion ended.
+JointTrajectory reversed(const JointTrajectory& trajectory);
+
 //! Errors: kInvalidArgument (fewer than 2 knots, sizes that disagree with the names or limits,
 //! non-finite knots, a speed scale outside (0, 1], non-positive limits).
 Result<JointTrajectory> time_parameterise(const std::vector<std::string>& joint_names,

@@ -107,6 +107,28 @@ TEST(Trajectory, PositionAtMeetsThePointsAndFollowsTheMotionBetweenThem) {
   EXPECT_EQ(position_at(a.value(), a->duration_s() + 1.0), a->points.back().q);
 }
 
+TEST(Trajectory, ReversedRunsThePathBackwardsInTheSameTime) {
+  const Eigen::Vector3d vmax(3.14, 3.14, 6.98);
+  auto t = time_parameterise(kNames, wiggly_knots(), vmax);
+  ASSERT_TRUE(t.ok());
+  const JointTrajectory r = reversed(t.value());
+  EXPECT_EQ(r.joint_names, t->joint_names);
+  ASSERT_EQ(r.points.size(), t->points.size());
+  EXPECT_EQ(r.points.front().time_s, 0.0);
+  EXPECT_NEAR(r.duration_s(), t->duration_s(), 1e-12);
+  EXPECT_EQ(r.points.front().q, t->points.back().q);
+  EXPECT_EQ(r.points.back().q, t->points.front().q);
+  for (double s : {0.1, 0.37, 0.5, 0.81}) {
+    const double at = s * t->duration_s();
+    EXPECT_LT((position_at(r, at) - position_at(t.value(), t->duration_s() - at)).norm(), 1e-9) << s;
+  }
+  const std::size_t mid = t->points.size() / 3;
+  const TrajectoryPoint& f = t->points[mid];
+  const TrajectoryPoint& b = r.points[r.points.size() - 1 - mid];
+  EXPECT_EQ(b.qd, -f.qd);
+  EXPECT_EQ(b.qdd, f.qdd);
+}
+
 TEST(Trajectory, BadInputIsRejected) {
   EXPECT_FALSE(time_parameterise(kNames, {Eigen::Vector3d::Zero()}, Eigen::Vector3d::Ones()).ok());
   EXPECT_FALSE(time_parameterise(kNames, wiggly_knots(), Eigen::Vector3d(1, 0, 1)).ok());
