@@ -135,7 +135,8 @@ TEST_F(SessionCli, ATurnThatWentBackIsUnwrappedBeforeTheNextWrap) {
 // Issue 5's acceptance on scenes the controller must handle: a paper scenario and generated
 // variants nobody tuned on (other rod radius, yaw, colours, camera pose). Converged within 5
 // wraps, and at convergence the simulator's truth: the gap the camera faces <= 0.5 d, the sag
-// <= 1.5 d, no crossing. (The paracord takes 7-8 wraps, or does not converge: below and docs/control.md.)
+// <= 1.5 d, no crossing. (The paracord on Rod1: below; on Rod2 it takes 8 wraps, and one
+// generated paracord variant does not converge: docs/control.md.)
 struct ConvergenceCase {
   std::string label;
   std::string scenario_yaml;  // a paper file's text or a generated variant
@@ -174,15 +175,17 @@ INSTANTIATE_TEST_SUITE_P(
     [](const auto& info) { return info.param.label; });
 
 // The paper's Table III: the stiff cord converged at a lower advance than the yarns (Rod1:
-// paracord -21.0 mm, light yarn -2.7 mm). Here: the paracord on Rod1 within the session's wrap
-// limit (8; it takes more than the paper's 5, docs/control.md), tight by the simulator's truth,
-// at a negative advance, below the light yarn's on the same rod (5.2 mm in its session).
+// paracord -21.0 mm in 5 wraps, light yarn -2.7 mm). Here: the paracord on Rod1 within the
+// paper's 5 wraps (its first turn springs 47 mm off the first feasible R, 26.5 mm, which the
+// sprung-turn rule lowers), tight by the simulator's truth, at a negative advance, below the
+// light yarn's on the same rod (5.2 mm in its session).
 TEST_F(SessionCli, TheParacordConvergesAtALowerAdvanceThanTheYarn) {
   const fs::path out = dir_ / "p";
   const auto r = testing::run_cli("sim --quiet --scenario " + paper("rod1_rope3") + " --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.output;
   const auto j = read_json(out / "result.json");
   ASSERT_TRUE(j["converged"].get<bool>()) << j["stop_reason"];
+  EXPECT_LE(j["wraps_to_converge"].get<int>(), 5);
   const double d_mm = j["truth"]["rope_diameter_mm"].get<double>();
   const auto& last = j["wraps"].back();
   EXPECT_LT(last["advance_mm"].get<double>(), 0.0);
