@@ -56,8 +56,9 @@ FeedbackStep feedback_step(const ControllerConfig& c, double rod_radius_m, doubl
       note << "; the last turn " << (w.went_back ? "went back" : "crossed") << " with a at its bound "
            << 1e3 * s.advance_m << " mm: the turns do not separate within a's bounds";
     } else if (w.went_back) {
-      // the gap lies on the fixed section's side: the paper's law with the gap's sign
-      const double step = std::max(rope_diameter_m, c.K_Pa_m * w.q_a);
+      // the turn lies -gap_m behind where a turn laid beside the previous one would: move the
+      // next one forward by that, at least a diameter
+      const double step = std::max(rope_diameter_m, -w.gap_m);
       out.next.advance_m = std::clamp(s.advance_m + step, c.a_min_m, c.a_max_m);
       moved = true;
       note << "; the last turn went back over earlier ones (q_a " << w.q_a << "): a " << 1e3 * s.advance_m << " -> "

@@ -8,8 +8,8 @@
 // wrap whose turns cross (q_a means nothing there) backs a off by one rope diameter — unless
 // the gap ratio is large at the same time (crossed_max_q_a), which is a stiff rope's diagonal
 // strand beside an open gap, and the gap rule applies. A last turn that went back over earlier
-// ones (it lies on the fixed section's side: the gap has the other sign) raises a by the gap
-// rule's own step, K_Pa·q_a, at least one diameter. A wrap flagged crossed never converges.
+// ones (it lies on the fixed section's side: the measured gap is negative) raises a by how far
+// it went back, −gap, at least one diameter. A wrap flagged crossed never converges.
 // A steady q_a above zero while a sits at one of its bounds is not learnt: the bound, not the
 // rope, stopped a (`saturated`), and the session ends without convergence; so is a turn that
 // went back or crossed with a already at its upper bound. A turn laid farther from the

@@ -91,21 +91,23 @@ TEST(Feedback, ACrossingFlagBesideAnOpenGapIsReadAsAGap) {
   EXPECT_NE(step.note.find("read as a gap"), std::string::npos) << step.note;
 }
 
-// the paracord on the 17 mm rod (R 19 mm, a = -30 mm): the last turn lay 8 mm on the fixed
-// section's side, perception saw rope on the face beyond the hanging section
-TEST(Feedback, ALastTurnThatWentBackRaisesTheAdvanceByTheGapRulesStep) {
+// the paracord on the 17 mm rod (R 19 mm, a = -30 mm): the last turn lay 27 mm on the fixed
+// section's side, perception saw rope on the face beyond the hanging section. The paper's
+// step, K_Pa q_a (q_a 0.70: +28 mm), carried rod2_rope3's a from -17.7 mm to +10.5, where the
+// turn sprang 22 mm forward
+TEST(Feedback, ALastTurnThatWentBackRaisesTheAdvanceByHowFarItWentBack) {
   const ControllerConfig c;
   FeedbackState s = initial_feedback_state(c, kRod);
   s.advance_m = c.a_min_m;
   s.q_a_prev = 0.39;
-  const FeedbackStep step = feedback_step(c, kRod, kRope, s, {0.002, 0.39, true, true});
-  EXPECT_NEAR(step.next.advance_m, c.a_min_m + 0.04 * 0.39, 1e-12);
+  const FeedbackStep step = feedback_step(c, kRod, kRope, s, {0.002, 0.39, true, true, -0.0277});
+  EXPECT_NEAR(step.next.advance_m, c.a_min_m + 0.0277, 1e-12);
   EXPECT_FALSE(step.saturated);
   EXPECT_FALSE(step.converged);
   EXPECT_FALSE(step.next.q_a_prev.has_value());
   EXPECT_NE(step.note.find("went back"), std::string::npos) << step.note;
-  // a small ratio still moves a by at least one diameter
-  const FeedbackStep small = feedback_step(c, kRod, kRope, s, {0.002, 0.05, true, true});
+  // a turn laid over the previous one (gap -d) or less far back still moves a by a diameter
+  const FeedbackStep small = feedback_step(c, kRod, kRope, s, {0.002, 0.05, true, true, -0.005});
   EXPECT_NEAR(small.next.advance_m, c.a_min_m + kRope, 1e-12);
 }
 
