@@ -135,8 +135,8 @@ TEST_F(SessionCli, ATurnThatWentBackIsUnwrappedBeforeTheNextWrap) {
 // Issue 5's acceptance on scenes the controller must handle: a paper scenario and generated
 // variants nobody tuned on (other rod radius, yaw, colours, camera pose). Converged within 5
 // wraps, and at convergence the simulator's truth: the gap the camera faces <= 0.5 d, the sag
-// <= 1.5 d, no crossing. (The paracord on Rod1: below; on Rod2 it takes 8 wraps, and one
-// generated paracord variant does not converge: docs/control.md.)
+// <= 1.5 d, no crossing. (The paracord on Rod1: below; on Rod2 it takes 7 wraps:
+// docs/control.md.)
 struct ConvergenceCase {
   std::string label;
   std::string scenario_yaml;  // a paper file's text or a generated variant
@@ -171,12 +171,13 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(ConvergenceCase{"rod1_rope1", file_text(paper("rod1_rope1"))},
                       ConvergenceCase{"variant_1_0_yarn_light", variant_scenario_yaml(1, 0)},
                       ConvergenceCase{"variant_1_1_yarn_heavy", variant_scenario_yaml(1, 1)},
-                      ConvergenceCase{"variant_1_3_yarn_light", variant_scenario_yaml(1, 3)}),
+                      ConvergenceCase{"variant_1_3_yarn_light", variant_scenario_yaml(1, 3)},
+                      ConvergenceCase{"variant_1_2_paracord", variant_scenario_yaml(1, 2)}),
     [](const auto& info) { return info.param.label; });
 
 // The paper's Table III: the stiff cord converged at a lower advance than the yarns (Rod1:
 // paracord -21.0 mm in 5 wraps, light yarn -2.7 mm). Here: the paracord on Rod1 within the
-// paper's 5 wraps (its first turn springs 47 mm off the first feasible R, 26.5 mm, which the
+// paper's 5 wraps (3: its first turn springs 46 mm off the first feasible R, 26.5 mm, which the
 // sprung-turn rule lowers), tight by the simulator's truth, at a negative advance, below the
 // light yarn's on the same rod (5.2 mm in its session).
 TEST_F(SessionCli, TheParacordConvergesAtALowerAdvanceThanTheYarn) {
