@@ -61,7 +61,7 @@ FeedbackStep feedback_step(const ControllerConfig& c, double rod_radius_m, doubl
       const double step = std::max(rope_diameter_m, -w.gap_m);
       out.next.advance_m = std::clamp(s.advance_m + step, c.a_min_m, c.a_max_m);
       moved = true;
-      note << "; the last turn went back over earlier ones (q_a " << w.q_a << "): a " << 1e3 * s.advance_m << " -> "
+      note << "; the last turn went back over earlier ones (gap " << 1e3 * w.gap_m << " mm): a " << 1e3 * s.advance_m << " -> "
            << 1e3 * out.next.advance_m << " mm";
     } else {
       // the turns cross: the advance was too small; q_a is not defined on crossed turns

@@ -255,7 +255,10 @@ class Runner {
       if (!f) return f.error();
       frame_ = std::move(f).value();
       progress(n, "grasp point + plan");
+      const double first_grasp_ms = w.grasp_ms, first_motion_ms = w.motion_ms;
       motion = plan(w);
+      w.grasp_ms += first_grasp_ms;  // the wrap's computation: both plans
+      w.motion_ms += first_motion_ms;
       if (!motion) return motion.error();
       picked = execute(motion.value(), n);
       if (!picked) return picked.error();
