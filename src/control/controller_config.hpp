@@ -35,7 +35,8 @@ struct ControllerConfig {
 //! Reads `path` (every key required), then applies `overrides` (key → YAML scalar text).
 //! Errors: kFileNotFound, kParseError, kUnknownKey / kMissingKey naming the key,
 //! kInvalidArgument (a value of the wrong type or out of range: gains > 0, 0 < t_a < 1,
-//! R_min <= R0, a_min < a0 < a_max, 0 < L'min <= L'max, 1 <= max_wraps <= 50).
+//! R_min <= R0, a_min < a0 < a_max, 0 < L'min <= L'max, 1 <= max_wraps <= 50, a sprung-gap
+//! excess > 0, 0 <= R_sprung_step_mm <= 20).
 Result<ControllerConfig> load_controller_config(const std::filesystem::path& path,
                                                 const std::map<std::string, std::string>& overrides = {});
 
