@@ -22,8 +22,8 @@
 // are this project's rules, not the paper's), go to the bracket's middle instead: a stiff rope
 // whose gap jumps with a (paracord: q_a 0.92 at a = 20 mm) made the law's 37 mm steps swing
 // between an open gap and a turn gone back. Evidence against a bound (a gap at or below the
-// too-small a, or the reverse) replaces it, and both are dropped when the radial rule moves R
-// by more than a rope diameter (they were seen on another helix).
+// too-small a, or the reverse) replaces it, and both are dropped when R moves by more than a
+// rope diameter, by the radial rule or after a turn that sprang (they were seen on another helix).
 
 #include <optional>
 #include <string>
