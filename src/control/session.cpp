@@ -243,10 +243,15 @@ class Runner {
     }
     if (!motion) return motion.error();
     const auto sim0 = std::chrono::steady_clock::now();
-    auto picked = execute(motion.value(), n);
-    if (!picked) return picked.error();
     std::string retry;
-    if (!picked.value()) {
+    for (int look = 1;; ++look) {
+      auto picked = execute(motion.value(), n);
+      if (!picked) return picked.error();
+      if (picked.value()) break;
+      if (look == 2) {
+        return make_error(ErrorCode::kRopeLost, "the left gripper closed on nothing at the pick twice, on two looks "
+                                                "at the rope (wrap " + std::to_string(n) + ")");
+      }
       // the approaching arm can move a hanging section (a paracord pushed 16 mm toward the
       // camera after a frame that placed the grasp within 2 mm): look again and plan again, once
       retry = "the pick closed on nothing: backed out, looked again, planned again";
@@ -260,12 +265,6 @@ class Runner {
       w.grasp_ms += first_grasp_ms;  // the wrap's computation: both plans
       w.motion_ms += first_motion_ms;
       if (!motion) return motion.error();
-      picked = execute(motion.value(), n);
-      if (!picked) return picked.error();
-      if (!picked.value()) {
-        return make_error(ErrorCode::kRopeLost, "the left gripper closed on nothing at the pick twice, on two looks "
-                                                "at the rope (wrap " + std::to_string(n) + ")");
-      }
     }
     w.radius_m = motion->spiral.spiral.radius_m;
     w.lprime_m = motion->spiral.spiral.lprime_m;
