@@ -67,7 +67,7 @@ struct GraspSelectionConfig {
 
 struct WrapQualityConfig {
   double below_rod_m{0.03};     //!< height region: the rod box extended this far below (paper: 30 px)
-  double contact_runs{1.5};     //!< a first run longer than this many d = wraps in contact (paper)
+  double contact_runs{1.5};     //!< a first run longer than this many d = wraps in contact (paper; also one wider than a strand by d/2)
   double edge_margin{0.15};     //!< rows this fraction of the rod's image height from its edges are skipped
   double crossing_min_slope_diff{0.25};  //!< strand slopes [px/px] differing by more = crossing candidates
 };

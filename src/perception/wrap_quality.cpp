@@ -20,8 +20,22 @@ struct Run {
 //! strands (the previous turn and the one before it), and its right strand is `strand_px` wide
 //! (a strand's edge pixels blend with the rod, so its run is thinner than d). The pair's centre
 //! read a paracord's 50 mm gap 1.9 mm wide.
-double right_strand_centre(const Run& run, int strand_px, double merged_px) {
+double right_strand_centre(const Run& run, double strand_px, double merged_px) {
   return run.length() > merged_px ? run.end - 1 - 0.5 * (strand_px - 1) : run.centre();
+}
+
+//! The median width of the runs no wider than `max_px` over `rows`: one strand's run, which is
+//! thinner than d because its edge pixels blend with the rod; `max_px` when there is none.
+double single_strand_px(const std::vector<std::vector<Run>>& rows, double max_px) {
+  std::vector<int> widths;
+  for (const auto& runs : rows) {
+    for (const Run& run : runs) {
+      if (run.length() <= max_px) widths.push_back(run.length());
+    }
+  }
+  if (widths.empty()) return max_px;
+  std::nth_element(widths.begin(), widths.begin() + widths.size() / 2, widths.end());
+  return widths[widths.size() / 2];
 }
 
 //! Rope runs of one row between columns [u0, u1], right to left.
@@ -114,23 +128,31 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, c
   int rope_rows = 0;
   std::vector<std::vector<Run>> face_runs;
   std::vector<int> face_rows;
-  cv::Mat face_paint = debug ? cv::Mat::zeros(mask.size(), CV_8UC3) : cv::Mat();  // S_r blue, S_g red
   for (int v = std::max(0, face_lo); v <= std::min(H - 1, face_hi); ++v) {
-    const auto runs = runs_right_to_left(mask, v, u_left, u_right);
-    face_runs.push_back(runs);
+    face_runs.push_back(runs_right_to_left(mask, v, u_left, u_right));
     face_rows.push_back(v);
+  }
+  const double strand_px = single_strand_px(face_runs, cfg.contact_runs * d);
+  // Two strands in contact: wider than one strand by half a rope width (an overlapping pair is
+  // narrower than 1.5 d: a paracord turn laid 1.1 mm onto the previous one made a 7 px run,
+  // 3 px strands and d = 4.8 px, and read as one strand 2.8 mm from the pair before it).
+  const double merged_px = std::min(cfg.contact_runs * d, strand_px + 0.5 * d);
+  cv::Mat face_paint = debug ? cv::Mat::zeros(mask.size(), CV_8UC3) : cv::Mat();  // S_r blue, S_g red
+  for (std::size_t r = 0; r < face_runs.size(); ++r) {
+    const auto& runs = face_runs[r];
+    const int v = face_rows[r];
     if (runs.empty()) continue;
     ++rope_rows;
     const Run& last = runs[0];
     // Areas in rope widths: a run's edge pixels blend with the rod's colour and fall outside the
     // hue range, so a strand measures ~2 px thin; centre spacing minus d does not.
     out.rope_area_px += d;
-    if (last.length() > cfg.contact_runs * d) {  // the last two wraps touch
+    if (last.length() > merged_px) {  // the last two wraps touch
       ++out.gap_rows;
       continue;
     }
     if (runs.size() < 2) continue;  // the background reaches the rod's end: no previous wrap in this row
-    const double gap = std::max(0.0, last.centre() - right_strand_centre(runs[1], last.length(), cfg.contact_runs * d) - d);
+    const double gap = std::max(0.0, last.centre() - right_strand_centre(runs[1], strand_px, merged_px) - d);
     if (debug) {
       face_paint(cv::Range(v, v + 1), cv::Range(last.start, last.end)).setTo(cv::Scalar(255, 0, 0));
       if (runs[1].end < last.start) {

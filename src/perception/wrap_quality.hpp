@@ -11,8 +11,9 @@
 // valley; h = its distance below the edge, at least d/2: a turn passing under the rod has its
 // centreline a rope radius below the edge, and a valley read higher (or nothing of the last wrap
 // below the rod) means its lowest part was hidden. Advance: each row of the rod's face, from the
-// right: the first rope run is the last wrap (S_r += d); a run longer than 1.5 d means the last
-// two wraps touch (no gap); otherwise the gap to the next run on its left is their centre
+// right: the first rope run is the last wrap (S_r += d); a run longer than 1.5 d (the paper's
+// rule) or wider than one strand's run (the face's median) by more than d/2 means the last two
+// wraps touch or overlap (no gap); otherwise the gap to the next run on its left is their centre
 // spacing minus d (S_g), unless the row has no second run (the rod's end). q_a = S_g / (S_g +
 // S_r). Widths come from d and centres rather than the paper's raw run lengths because a
 // strand's edge pixels blend with the rod's colour and leave the hue range (~2 px per strand).

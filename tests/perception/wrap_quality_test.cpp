@@ -184,6 +184,33 @@ TEST_F(TightYarnWrap, AGapIsMeasuredFromTheRightStrandOfTwoTouchingTurns) {
   EXPECT_NEAR(q->gap_m, expected, 0.1 * rope.diameter_m) << "expected " << m_to_mm(expected) << " mm";
 }
 
+// A last turn laid partly onto the previous one: the two make a run no wider than 1.5 d but
+// wider than one strand by more than d/2, and they touch (a paracord turn laid 1.1 mm onto the
+// previous one read as one strand 2.8 mm from the turn before). Painted right of the tight
+// wrap: an earlier strand and, 2 d beyond it, a pair overlapping by 0.4 d continuing down as
+// the hanging section, each 2 px narrower than it is, as rendered strands are (their edge
+// pixels blend with the rod).
+TEST_F(TightYarnWrap, ALastTurnLaidOntoThePreviousOneLeavesNoGap) {
+  const auto& [after, rod, rope, tight] = *shared_;
+  RgbdFrame painted = after;
+  painted.color = after.color.clone();
+  const cv::Vec3b red = after.color.at<cv::Vec3b>(cv::Point(tight.valley_px));
+  const cv::Scalar rope_colour(red[0], red[1], red[2]);
+  const int w = static_cast<int>(std::lround(rope.diameter_px));
+  const int pair = static_cast<int>(std::lround(1.6 * rope.diameter_px)) - 2;
+  ASSERT_LE(pair, 1.5 * rope.diameter_px) << "the paper's rule would read the pair as touching";
+  const int x0 = static_cast<int>(tight.valley_px.x + 2.5 * w);
+  const int top = static_cast<int>(std::ceil(std::max(rod.outline_px[0].y, rod.outline_px[1].y))) + 2;
+  const int bottom = static_cast<int>(std::floor(std::min(rod.outline_px[2].y, rod.outline_px[3].y))) - 2;
+  ASSERT_LT(x0 + 3 * w + pair, std::min(rod.outline_px[1].x, rod.outline_px[2].x));
+  cv::rectangle(painted.color, cv::Rect(x0, top, w - 2, bottom - top), rope_colour, cv::FILLED);
+  cv::rectangle(painted.color, cv::Rect(x0 + 3 * w, top, pair, painted.color.rows - top), rope_colour, cv::FILLED);
+  auto q = check_wrap(painted, rod, rope, WrapQualityConfig{});
+  ASSERT_TRUE(q.ok()) << q.error().brief();
+  EXPECT_FALSE(q->went_back) << q->crossing_note;
+  EXPECT_LT(q->gap_m, 0.1 * rope.diameter_m) << "a pair " << pair << " px wide, d " << rope.diameter_px << " px, read as one strand";
+}
+
 // The arm went round but the rope stayed draped (a generated variant, r = 20.5 mm): one strand
 // on the face must not read as q_a = 0, h = 0, i.e. converged.
 TEST(WrapQuality, TheUnwrappedDrapeIsAFailedWrap) {
