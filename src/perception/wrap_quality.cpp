@@ -55,6 +55,20 @@ std::vector<Run> runs_right_to_left(const cv::Mat& mask, int v, int u0, int u1) 
   return out;
 }
 
+//! The row of the rotated image (`M`) where a strand on the rod's front meridian (the side
+//! facing the camera, level with the axis: where the truth measures the front gap) crosses the
+//! rod's middle: the camera looks down on the rod, so this lies below the face's middle row.
+double front_row(const RgbdFrame& frame, const RodEstimate& rod, double rope_d_m, const cv::Mat& M) {
+  const Eigen::Vector3d axis = rod.axis_world.normalized();
+  Eigen::Vector3d n = Eigen::Vector3d::UnitZ().cross(axis).normalized();
+  if (n.dot(rod.T_world_camera.translation() - rod.center_world) < 0) n = -n;
+  const Eigen::Vector3d p = rod.center_world + (rod.radius_m + 0.5 * rope_d_m) * n;
+  const Eigen::Vector2d px = frame.intrinsics.project(rod.T_world_camera.inverse() * p);
+  std::vector<cv::Point2f> q{cv::Point2f(static_cast<float>(px.x()), static_cast<float>(px.y()))}, r;
+  cv::transform(q, r, M);
+  return r[0].y;
+}
+
 struct Strand {
   std::vector<double> v, u;  // row and run centre
   double slope{0}, intercept{0};
@@ -238,13 +252,18 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, c
   if (!out.crossed && !face_runs.empty()) {
     const int probe = static_cast<int>(std::lround(v_bottom + 4 * d));
     if (probe < H) {
-      const auto hanging = runs_right_to_left(mask, probe, std::max(0, u_left - 2 * static_cast<int>(d)),
-                                              std::min(W - 1, u_right + 2 * static_cast<int>(d)));
-      const auto& middle = face_runs[face_runs.size() / 2];
-      if (!hanging.empty() && !middle.empty() && middle[0].centre() > hanging[0].centre() + d) {
+      const int lo = std::max(0, u_left - 2 * static_cast<int>(d)), hi = std::min(W - 1, u_right + 2 * static_cast<int>(d));
+      const auto hanging = runs_right_to_left(mask, probe, lo, hi);
+      // the row where a strand crosses the rod's front meridian, as the truth measures it: the
+      // camera looks down on the rod, and on the sessions' slanted turns the face's middle row
+      // read a turn that went back 13.6 mm as 11.1
+      const std::size_t fi = static_cast<std::size_t>(std::clamp<long>(
+          std::lround(front_row(frame, rod, d * scale, M)) - face_rows[0], 0, static_cast<long>(face_rows.size()) - 1));
+      const auto& front = face_runs[fi];
+      if (!hanging.empty() && !front.empty() && front[0].centre() > hanging[0].centre() + d) {
         std::ostringstream m;
         m.precision(4);
-        m << "rope on the rod's face at column " << middle[0].centre() << " lies beyond the hanging section at "
+        m << "rope on the rod's face at column " << front[0].centre() << " lies beyond the hanging section at "
           << hanging[0].centre() << ": the last wrap went back over earlier turns";
         out.crossed = true;
         out.went_back = true;
@@ -253,19 +272,19 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, c
         // section standing for the last turn and the face's rightmost run for the previous one
         // (the row rule measured between two earlier turns: +2 mm where the last turn lay 27 mm
         // on the fixed section's side). A turn laid exactly over the previous one reads -d.
-        // The last turn is placed where it crosses the middle row, at the single strand there
+        // The last turn is placed where it crosses the front row, at the single strand there
         // nearest the hanging section if one lies within d of it: the section slants, and its
         // column below the rod read a turn that went back 44 mm as 46.
         const double hang = hanging[0].centre();
         Run last = hanging[0];
         double nearest = d;
-        for (const Run& run : middle) {
+        for (const Run& run : front) {
           if (std::abs(run.centre() - hang) <= nearest && run.length() <= cfg.contact_runs * d) {
             nearest = std::abs(run.centre() - hang);
             last = run;
           }
         }
-        out.gap_m = -(middle[0].centre() - last.centre() + d) * scale;
+        out.gap_m = -(front[0].centre() - last.centre() + d) * scale;
       }
     }
   }

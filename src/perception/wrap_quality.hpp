@@ -22,7 +22,8 @@
 // `crossing_min_slope_diff` cross; and rope on the rod's face beyond the hanging active
 // section (which continues the last wrap) means the last wrap went back over earlier turns,
 // and the gap is then the hanging section's signed distance from the rightmost of them minus d
-// (the truth's front gap: a turn laid exactly over the previous one reads −d).
+// (the truth's front gap: a turn laid exactly over the previous one reads −d), measured in the
+// row where the rod's front meridian (level with its axis, facing the camera) lies.
 // As in the paper, the advance runs toward the image's right.
 
 #include "core/rgbd_frame.hpp"
