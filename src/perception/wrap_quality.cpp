@@ -58,9 +58,12 @@ std::vector<Run> runs_right_to_left(const cv::Mat& mask, int v, int u0, int u1) 
 //! The row of the rotated image (`M`) where a strand on the rod's front meridian (the side
 //! facing the camera, level with the axis: where the truth measures the front gap) crosses the
 //! rod's middle: the camera looks down on the rod, so this lies below the face's middle row.
-double front_row(const RgbdFrame& frame, const RodEstimate& rod, double rope_d_m, const cv::Mat& M) {
+//! `fallback` for a rod standing upright, which has no level front.
+double front_row(const RgbdFrame& frame, const RodEstimate& rod, double rope_d_m, const cv::Mat& M, double fallback) {
   const Eigen::Vector3d axis = rod.axis_world.normalized();
-  Eigen::Vector3d n = Eigen::Vector3d::UnitZ().cross(axis).normalized();
+  Eigen::Vector3d n = Eigen::Vector3d::UnitZ().cross(axis);
+  if (!(n.norm() > 1e-6)) return fallback;
+  n.normalize();
   if (n.dot(rod.T_world_camera.translation() - rod.center_world) < 0) n = -n;
   const Eigen::Vector3d p = rod.center_world + (rod.radius_m + 0.5 * rope_d_m) * n;
   const Eigen::Vector2d px = frame.intrinsics.project(rod.T_world_camera.inverse() * p);
@@ -258,7 +261,8 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, c
       // camera looks down on the rod, and on the sessions' slanted turns the face's middle row
       // read a turn that went back 13.6 mm as 11.1
       const std::size_t fi = static_cast<std::size_t>(std::clamp<long>(
-          std::lround(front_row(frame, rod, d * scale, M)) - face_rows[0], 0, static_cast<long>(face_rows.size()) - 1));
+          std::lround(front_row(frame, rod, d * scale, M, face_rows[face_rows.size() / 2])) - face_rows[0], 0,
+          static_cast<long>(face_rows.size()) - 1));
       const auto& front = face_runs[fi];
       if (!hanging.empty() && !front.empty() && front[0].centre() > hanging[0].centre() + d) {
         std::ostringstream m;
