@@ -31,10 +31,13 @@ struct WrapPlannerOptions {
   std::string tip_link{"gripper_l_rope"};  //!< the arm's rope point
   std::string hold_tip_link{"gripper_r_tip"};  //!< the holding arm's grasp frame (its finger tips)
   HoldOptions hold{};
+  //! The IK's own 5 ms deadline: a seeded solve along a path that succeeds does so in its first
+  //! or second attempt (876 in three sessions: at most 2 attempts, 0.93 ms); one that has not
+  //! by then does not, and the 20 ms this was before cost a first wrap's search 20 ms on one
+  //! unreachable connection waypoint.
   IkOptions ik{};
   FeasibilityOptions feasibility{};
   AuxOptions aux{};
-  WrapPlannerOptions() { ik.timeout_s = 0.02; }  // planning is not a control loop
 };
 
 class WrapPlanner {

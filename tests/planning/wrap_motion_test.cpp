@@ -19,9 +19,7 @@ struct PlannedWrap {
   PlannedWrap()
       : arm(ArmModel::load(data_path("robots/yumi/yumi.urdf"), {"world", "gripper_l_rope"}).value()),
         tree(RobotTree::load(data_path("robots/yumi/yumi.urdf").string()).value()) {
-    IkOptions io;
-    io.timeout_s = 0.02;
-    const IkSolver ik(arm, io);
+    const IkSolver ik(arm);  // the 5 ms deadline the planner uses
     const auto home_joints = load_joint_values(data_path("robots/yumi/home.yaml")).value();  // right arm stays
     cc = CollisionChecker::create(tree, arm, home_joints, {rod_body(rod, 0.021, 0.12), table_body()}).value();
     home = select_joints(home_joints, arm.joint_names()).value();
