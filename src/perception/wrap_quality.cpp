@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
@@ -53,6 +54,29 @@ std::vector<Run> runs_right_to_left(const cv::Mat& mask, int v, int u0, int u1) 
     u = e;
   }
   return out;
+}
+
+//! The column where the strand through `run` at row `v0` crosses row `v1` < `v0`, followed up
+//! row by row: at each row the run nearest the column predicted from the strand's slope over
+//! the last d rows, within d/2 of it; through a run wider than `merged_px` (strands touching)
+//! the prediction is kept. NaN when the strand ends before `v1`.
+double follow_up(const cv::Mat& mask, const Run& run, int v0, int v1, int u0, int u1, double d, double merged_px) {
+  std::vector<double> track{run.centre()};
+  const std::size_t window = static_cast<std::size_t>(std::max(2.0, std::ceil(d)));
+  for (int v = v0 - 1; v >= v1; --v) {
+    const std::size_t k = std::min(window, track.size() - 1);
+    const double slope = k > 0 ? (track.back() - track[track.size() - 1 - k]) / static_cast<double>(k) : 0.0;
+    const double predicted = track.back() + slope;
+    const auto runs = runs_right_to_left(mask, v, u0, u1);
+    const Run* best = nullptr;
+    for (const Run& r : runs) {
+      if (predicted < r.start - 0.5 * d || predicted > r.end - 1 + 0.5 * d) continue;
+      if (!best || std::abs(r.centre() - predicted) < std::abs(best->centre() - predicted)) best = &r;
+    }
+    if (!best) return std::numeric_limits<double>::quiet_NaN();
+    track.push_back(best->length() > merged_px ? predicted : best->centre());
+  }
+  return track.back();
 }
 
 //! The row of the rotated image (`M`) where a strand on the rod's front meridian (the side
@@ -264,7 +288,13 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, c
           std::lround(front_row(frame, rod, d * scale, M, face_rows[face_rows.size() / 2])) - face_rows[0], 0,
           static_cast<long>(face_rows.size()) - 1));
       const auto& front = face_runs[fi];
-      if (!hanging.empty() && !front.empty() && front[0].centre() > hanging[0].centre() + d) {
+      // A turn that sprang forward leaves the hanging section slanting back under the rod: there
+      // it lies left of the face's rightmost strand, but followed up it is that strand (three
+      // paracord turns that sprang 13-37 mm read as gone back).
+      const double followed = hanging.empty() ? std::numeric_limits<double>::quiet_NaN()
+                                              : follow_up(mask, hanging[0], probe, face_rows[fi], lo, hi, d, merged_px);
+      const bool hanging_is_rightmost = !front.empty() && followed >= front[0].start - 0.5 * d;  // false for NaN
+      if (!hanging.empty() && !front.empty() && front[0].centre() > hanging[0].centre() + d && !hanging_is_rightmost) {
         std::ostringstream m;
         m.precision(4);
         m << "rope on the rod's face at column " << front[0].centre() << " lies beyond the hanging section at "

@@ -211,6 +211,31 @@ TEST_F(TightYarnWrap, ALastTurnLaidOntoThePreviousOneLeavesNoGap) {
   EXPECT_LT(q->gap_m, 0.1 * rope.diameter_m) << "a pair " << pair << " px wide, d " << rope.diameter_px << " px, read as one strand";
 }
 
+// A turn that sprang forward: its hanging section slants back under the rod, so below the rod
+// it lies left of the face's rightmost strand, which is its own front pass. Followed up, the
+// section is that strand: the turn did not go back (three paracord turns that sprang 13-37 mm
+// read as gone back). Painted right of the tight wrap: a strand 5 d beyond it down the face,
+// then slanting back 3 d over 8 d below the rod.
+TEST_F(TightYarnWrap, AHangingSectionSlantingBackUnderTheRodIsNotATurnThatWentBack) {
+  const auto& [after, rod, rope, tight] = *shared_;
+  RgbdFrame painted = after;
+  painted.color = after.color.clone();
+  const cv::Vec3b red = after.color.at<cv::Vec3b>(cv::Point(tight.valley_px));
+  const cv::Scalar rope_colour(red[0], red[1], red[2]);
+  const double d = rope.diameter_px;
+  const int w = static_cast<int>(std::lround(d));
+  const int x = static_cast<int>(tight.valley_px.x + 5 * w);
+  const int top = static_cast<int>(std::ceil(std::max(rod.outline_px[0].y, rod.outline_px[1].y))) + 2;
+  const int edge = static_cast<int>(std::lround(0.5 * (rod.outline_px[2].y + rod.outline_px[3].y)));
+  ASSERT_LT(x + w, std::min(rod.outline_px[1].x, rod.outline_px[2].x));
+  cv::line(painted.color, {x, top}, {x, edge}, rope_colour, w - 2);
+  cv::line(painted.color, {x, edge}, {static_cast<int>(x - 3 * d), static_cast<int>(edge + 8 * d)}, rope_colour, w - 2);
+  auto q = check_wrap(painted, rod, rope, WrapQualityConfig{});
+  ASSERT_TRUE(q.ok()) << q.error().brief();
+  EXPECT_FALSE(q->went_back) << q->crossing_note;
+  EXPECT_GT(q->gap_m, 2 * rope.diameter_m) << "the painted strand lies ~5 d right of the tight wrap's last turn";
+}
+
 // The arm went round but the rope stayed draped (a generated variant, r = 20.5 mm): one strand
 // on the face must not read as q_a = 0, h = 0, i.e. converged.
 TEST(WrapQuality, TheUnwrappedDrapeIsAFailedWrap) {
