@@ -34,6 +34,7 @@ FeedbackStep feedback_step(const ControllerConfig& c, double rod_radius_m, doubl
   // helix too loose to hold it (paracord at R = 1.26 r: 47 mm at a = 20 mm, 2.6 mm at R = r)
   const bool sprung = !w.crossed && !w.went_back &&
                       w.gap_m > std::max(s.advance_m, 0.0) + c.sprung_gap_excess_rope_diameters * rope_diameter_m;
+  out.sprung = sprung;
   if (sprung) {
     out.next.radius_m = std::clamp(std::min(out.next.radius_m, s.radius_m - c.R_sprung_step_m), R_min, R_max);
     note << "; the turn sprang (gap " << 1e3 * w.gap_m << " mm at a " << 1e3 * s.advance_m << " mm): R -> "

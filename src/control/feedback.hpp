@@ -56,6 +56,7 @@ struct FeedbackStep {
   bool radial_stop{false};   //!< h ≤ t_R on this wrap
   bool converged{false};     //!< both stop rules hold and the turns do not cross
   bool saturated{false};     //!< a at a bound and the rope asks to go past it: the gap does not close
+  bool sprung{false};        //!< the turn sprang off a helix too loose to hold it (R stepped down)
   std::string note;          //!< what changed and why, for the log
 };
 

@@ -229,9 +229,15 @@ class Runner {
     w.advance_m = r_.feedback.advance_m;
     // a last turn that went back leaves the section hanging on the fixed section's side of the
     // turns, where the next spiral would start (B): every turn from there goes back too
-    // (paracord, a from 1 to 18 mm over five wraps), so it is undone first
-    if (r_.wraps_since_unwrap > 0 && !r_.wraps.empty() && r_.wraps.back().went_back) {
-      if (Status st = unwrap(w, "the last turn went back over earlier ones"); !st) return st.error();
+    // (paracord, a from 1 to 18 mm over five wraps), so it is undone first. So is one that
+    // sprang: the next turn would start from its loose coil and spring again (paracord at R
+    // 19.9 mm, a -30 mm, four wraps), and the section hanging from it was missed at the pick.
+    if (r_.wraps_since_unwrap > 0 && !r_.wraps.empty() && (r_.wraps.back().went_back || r_.wraps.back().sprung)) {
+      const bool back = r_.wraps.back().went_back;
+      if (Status st = unwrap(w, back ? "the last turn went back over earlier ones" : "the last turn sprang off its helix");
+          !st) {
+        return st.error();
+      }
     }
     progress(n, "grasp point + plan");
     auto motion = plan(w);
@@ -295,6 +301,7 @@ class Runner {
     const FeedbackStep step = feedback_step(s_.controller, est_.rod.radius_m, est_.rope.diameter_m, used,
                                             {q->height_m, q->q_a, q->crossed, q->went_back, q->gap_m});
     w.feedback_ms = ms_since(t0);
+    w.sprung = step.sprung;
     write_wrap_overlays(n);
     w.note = retry.empty() ? step.note : retry + "; " + step.note;
     r_.feedback = step.next;

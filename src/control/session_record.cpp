@@ -62,6 +62,7 @@ std::string session_to_json(const SessionRecord& r) {
                {"lprime_m", w.lprime_m},   {"axial_origin_m", w.axial_origin_m},
                {"height_px", w.height_px}, {"height_m", w.height_m},       {"q_a", w.q_a},
                {"gap_m", w.gap_m},         {"crossed", w.crossed},         {"went_back", w.went_back},
+               {"sprung", w.sprung},
                {"grasp_ms", w.grasp_ms},   {"motion_ms", w.motion_ms},     {"feedback_ms", w.feedback_ms},
                {"sim_wall_s", w.sim_wall_s},
                {"unwrapped_before", w.unwrapped_before}, {"pairs_rejected", w.pairs_rejected},
@@ -117,6 +118,7 @@ Result<SessionRecord> session_from_json(const std::string& text) {
       w.gap_m = jw.at("gap_m").get<double>();
       w.crossed = jw.at("crossed").get<bool>();
       w.went_back = jw.at("went_back").get<bool>();
+      w.sprung = jw.at("sprung").get<bool>();
       w.grasp_ms = jw.at("grasp_ms").get<double>();
       w.motion_ms = jw.at("motion_ms").get<double>();
       w.feedback_ms = jw.at("feedback_ms").get<double>();

@@ -30,6 +30,7 @@ struct WrapRecord {
   double height_px{0}, height_m{0}, q_a{0}, gap_m{0};  //!< measured by perception
   bool crossed{false};
   bool went_back{false};       //!< the last turn lay on the fixed section's side of earlier ones
+  bool sprung{false};          //!< the feedback found the turn sprang off its helix
   std::optional<TruthSample> truth;
   double grasp_ms{0}, motion_ms{0}, feedback_ms{0}, sim_wall_s{0};
   bool unwrapped_before{false};  //!< the rope was reset to its initial drape before this wrap

@@ -135,8 +135,7 @@ TEST_F(SessionCli, ATurnThatWentBackIsUnwrappedBeforeTheNextWrap) {
 // Issue 5's acceptance on scenes the controller must handle: a paper scenario and generated
 // variants nobody tuned on (other rod radius, yaw, colours, camera pose). Converged within 5
 // wraps, and at convergence the simulator's truth: the gap the camera faces <= 0.5 d, the sag
-// <= 1.5 d, no crossing. (The paracord on Rod1: below; on Rod2 it takes 7 wraps:
-// docs/control.md.)
+// <= 1.5 d, no crossing. (The paracord on Rod1: below.)
 struct ConvergenceCase {
   std::string label;
   std::string scenario_yaml;  // a paper file's text or a generated variant
@@ -172,14 +171,15 @@ INSTANTIATE_TEST_SUITE_P(
                       ConvergenceCase{"variant_1_0_yarn_light", variant_scenario_yaml(1, 0)},
                       ConvergenceCase{"variant_1_1_yarn_heavy", variant_scenario_yaml(1, 1)},
                       ConvergenceCase{"variant_1_3_yarn_light", variant_scenario_yaml(1, 3)},
-                      ConvergenceCase{"variant_1_2_paracord", variant_scenario_yaml(1, 2)}),
+                      ConvergenceCase{"variant_1_2_paracord", variant_scenario_yaml(1, 2)},
+                      ConvergenceCase{"rod2_rope3", file_text(paper("rod2_rope3"))}),
     [](const auto& info) { return info.param.label; });
 
 // The paper's Table III: the stiff cord converged at a lower advance than the yarns (Rod1:
 // paracord -21.0 mm in 5 wraps, light yarn -2.7 mm). Here: the paracord on Rod1 within the
-// paper's 5 wraps (3: its first turn springs 46 mm off the first feasible R, 26.5 mm, which the
-// sprung-turn rule lowers), tight by the simulator's truth, at a negative advance, below the
-// light yarn's on the same rod (5.2 mm in its session).
+// paper's 5 wraps (4: its first turn springs 46 mm off the first feasible R, 26.5 mm, which the
+// sprung-turn rule lowers, and is unwrapped before the second), tight by the simulator's
+// truth, at a negative advance, below the light yarn's on the same rod (5.2 mm in its session).
 TEST_F(SessionCli, TheParacordConvergesAtALowerAdvanceThanTheYarn) {
   const fs::path out = dir_ / "p";
   const auto r = testing::run_cli("sim --quiet --scenario " + paper("rod1_rope3") + " --out " + out.string());
@@ -194,6 +194,14 @@ TEST_F(SessionCli, TheParacordConvergesAtALowerAdvanceThanTheYarn) {
   EXPECT_LE(std::abs(last["truth"]["gap_mm"].get<double>()), 0.5 * d_mm) << last.dump();
   EXPECT_LE(last["truth"]["sag_mm"].get<double>(), 1.5 * d_mm) << last.dump();
   EXPECT_FALSE(last["truth"]["crossed"].get<bool>()) << last.dump();
+  // a turn that sprang is taken off before the next wrap, which would start from its loose coil
+  const auto wraps = read_json(out / "session.json")["wraps"];
+  ASSERT_GE(wraps.size(), 2u);
+  EXPECT_TRUE(wraps[0]["sprung"].get<bool>()) << wraps[0].dump();
+  EXPECT_TRUE(wraps[1]["unwrapped_before"].get<bool>()) << wraps[1].dump();
+  std::ifstream in(out / "session.log");
+  const std::string log(std::istreambuf_iterator<char>(in), {});
+  EXPECT_NE(log.find("the last turn sprang off its helix -> unwrapping the rope"), std::string::npos) << log;
 }
 
 TEST_F(SessionCli, SimWithoutAScenarioIsBadInput) {

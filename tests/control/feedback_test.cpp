@@ -238,9 +238,11 @@ TEST(Feedback, ATurnFartherOutThanTheAdvanceCanLayItLowersRByTheStep) {
   EXPECT_NEAR(sprung.next.radius_m, 0.0315 - 0.005, 1e-12);
   EXPECT_NEAR(sprung.next.advance_m, 0.020 - 0.04 * 0.94, 1e-12);  // the gap rule still acts
   EXPECT_NE(sprung.note.find("sprang"), std::string::npos) << sprung.note;
+  EXPECT_TRUE(sprung.sprung);  // the session unwraps it before the next wrap
   // 2 d beyond the advance is the limit: 26.3 mm at a = 20 mm is a gap the helix laid
   const FeedbackStep laid = feedback_step(c, kRod, paracord, s, {0.004, 0.89, false, false, 0.0263});
   EXPECT_NEAR(laid.next.radius_m, s.radius_m, 1e-12);
+  EXPECT_FALSE(laid.sprung);
   // at a negative advance the limit is 2 d itself, and R stops at its lower bound
   FeedbackState low = s;
   low.advance_m = -0.008;
