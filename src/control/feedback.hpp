@@ -14,8 +14,8 @@
 // rope, stopped a (`saturated`), and the session ends without convergence; so is a turn that
 // went back or crossed with a already at its upper bound. A turn laid farther from the
 // previous one than the spiral could put it (gap > max(a, 0) + sprung_gap_excess · d) sprang
-// off a helix too loose to hold it: R steps down by R_sprung_step (the paper's 5 mm), and the
-// wrap does not converge.
+// off a helix too loose to hold it: R steps down by R_sprung_step (the paper's 5 mm), the
+// wrap does not converge, and `sprung` tells the session to unwrap it.
 // The advance is also bracketed by what the wraps showed: the last a whose turn left an open gap
 // (too large) and the last a whose turn crossed or went back (too small). Between them, a step
 // of the paper's law that would leave the bracket, and every crossing or went-back step (those

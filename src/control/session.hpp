@@ -3,8 +3,9 @@
 // estimation → per wrap { grasp point → plan with the L′/R search → pick, spiral, release,
 // align → capture → wrap quality → feedback } until both stop rules hold or the wrap limit is
 // hit. Between wraps the record is checkpointed; when the active section runs short (no
-// feasible plan or no grasp point after some wraps), or the last turn went back over earlier
-// ones (the next spiral would start on the fixed section's side), the rope is unwrapped to its
+// feasible plan or no grasp point after some wraps), the last turn went back over earlier
+// ones (the next spiral would start on the fixed section's side), or it sprang off its helix
+// (the next spiral would start from its loose coil), the rope is unwrapped to its
 // initial drape through Robot::reset_rope, keeping what was learnt, and the log says so.
 //
 // The session acts only on what perception measures from the camera's frames; `truth` (the

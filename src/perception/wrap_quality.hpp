@@ -20,7 +20,9 @@
 // Crossing: the rope runs on the rod's face are linked row to row into strands; two strands
 // whose fitted lines meet on the rod's face with slopes differing by more than
 // `crossing_min_slope_diff` cross; and rope on the rod's face beyond the hanging active
-// section (which continues the last wrap) means the last wrap went back over earlier turns,
+// section (which continues the last wrap) means the last wrap went back over earlier turns —
+// unless the section, followed up row by row, is the face's rightmost strand (a turn that
+// sprang forward, its section slanting back under the rod) —
 // and the gap is then the hanging section's signed distance from the rightmost of them minus d
 // (the truth's front gap: a turn laid exactly over the previous one reads −d), measured in the
 // row where the rod's front meridian (level with its axis, facing the camera) lies.
