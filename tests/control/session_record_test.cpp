@@ -28,6 +28,7 @@ TEST(SessionRecord, RoundTripsThroughJson) {
   WrapRecord w2 = w;
   w2.index = 2;
   w2.truth.reset();
+  w2.sprung = true;  // the next wrap unwraps it: a resumed session must know
   r.wraps.push_back(w2);
   auto back = session_from_json(session_to_json(r));
   ASSERT_TRUE(back.ok()) << back.error().brief();
@@ -37,6 +38,8 @@ TEST(SessionRecord, RoundTripsThroughJson) {
   EXPECT_EQ(back->feedback.advance_back_m, -0.0168);
   EXPECT_TRUE(back->wraps[0].truth.has_value());
   EXPECT_FALSE(back->wraps[1].truth.has_value());
+  EXPECT_FALSE(back->wraps[0].sprung);
+  EXPECT_TRUE(back->wraps[1].sprung);
 }
 
 TEST(SessionRecord, ACorruptFileIsAParseErrorNamingTheProblem) {
