@@ -82,7 +82,8 @@ double follow_up(const cv::Mat& mask, const Run& run, int v0, int v1, int u0, in
 //! The row of the rotated image (`M`) where a strand on the rod's front meridian (the side
 //! facing the camera, level with the axis: where the truth measures the front gap) crosses the
 //! rod's middle: the camera looks down on the rod, so this lies below the face's middle row.
-//! `fallback` for a rod standing upright, which has no level front.
+//! `fallback` for a rod standing upright, which has no level front, or a point that does not
+//! project.
 double front_row(const RgbdFrame& frame, const RodEstimate& rod, double rope_d_m, const cv::Mat& M, double fallback) {
   const Eigen::Vector3d axis = rod.axis_world.normalized();
   Eigen::Vector3d n = Eigen::Vector3d::UnitZ().cross(axis);
@@ -93,7 +94,7 @@ double front_row(const RgbdFrame& frame, const RodEstimate& rod, double rope_d_m
   const Eigen::Vector2d px = frame.intrinsics.project(rod.T_world_camera.inverse() * p);
   std::vector<cv::Point2f> q{cv::Point2f(static_cast<float>(px.x()), static_cast<float>(px.y()))}, r;
   cv::transform(q, r, M);
-  return r[0].y;
+  return std::isfinite(r[0].y) ? r[0].y : fallback;
 }
 
 struct Strand {
