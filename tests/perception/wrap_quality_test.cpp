@@ -115,6 +115,23 @@ class TightYarnWrap : public ::testing::Test {
     shared_ = nullptr;
   }
   void SetUp() override { ASSERT_NE(shared_, nullptr) << "the tight wrap could not be simulated and checked"; }
+  // The tight wrap's frame to paint strands on: a copy with its own image, the rope's colour
+  // (at the valley), d rounded to a pixel, the rod face's first row and its right end.
+  struct Canvas {
+    RgbdFrame frame;
+    cv::Scalar rope_colour;
+    int w, top, right;
+  };
+  static Canvas canvas() {
+    const auto& [after, rod, rope, tight] = *shared_;
+    Canvas c{after, {}, static_cast<int>(std::lround(rope.diameter_px)),
+             static_cast<int>(std::ceil(std::max(rod.outline_px[0].y, rod.outline_px[1].y))) + 2,
+             static_cast<int>(std::min(rod.outline_px[1].x, rod.outline_px[2].x))};
+    c.frame.color = after.color.clone();
+    const cv::Vec3b red = after.color.at<cv::Vec3b>(cv::Point(tight.valley_px));
+    c.rope_colour = cv::Scalar(red[0], red[1], red[2]);
+    return c;
+  }
   static Shared* shared_;
 };
 TightYarnWrap::Shared* TightYarnWrap::shared_ = nullptr;
@@ -163,16 +180,11 @@ TEST_F(TightYarnWrap, ALastTurnHiddenBelowTheRodReadsARopeRadius) {
 // section.
 TEST_F(TightYarnWrap, AGapIsMeasuredFromTheRightStrandOfTwoTouchingTurns) {
   const auto& [after, rod, rope, tight] = *shared_;
-  RgbdFrame painted = after;
-  painted.color = after.color.clone();
-  const cv::Vec3b red = after.color.at<cv::Vec3b>(cv::Point(tight.valley_px));
-  const cv::Scalar rope_colour(red[0], red[1], red[2]);
-  const int w = static_cast<int>(std::lround(rope.diameter_px));
+  auto [painted, rope_colour, w, top, right] = canvas();
   const int gap_px = 2 * w;
   const int x0 = static_cast<int>(tight.valley_px.x + 2.5 * w);
-  const int top = static_cast<int>(std::ceil(std::max(rod.outline_px[0].y, rod.outline_px[1].y))) + 2;
   const int bottom = static_cast<int>(std::floor(std::min(rod.outline_px[2].y, rod.outline_px[3].y))) - 2;
-  ASSERT_LT(x0 + 3 * w + gap_px, std::min(rod.outline_px[1].x, rod.outline_px[2].x));
+  ASSERT_LT(x0 + 3 * w + gap_px, right);
   cv::rectangle(painted.color, cv::Rect(x0, top, 2 * w, bottom - top), rope_colour, cv::FILLED);  // the pair
   const int last = x0 + 2 * w + gap_px;
   cv::rectangle(painted.color, cv::Rect(last, top, w, painted.color.rows - top), rope_colour, cv::FILLED);
@@ -192,17 +204,12 @@ TEST_F(TightYarnWrap, AGapIsMeasuredFromTheRightStrandOfTwoTouchingTurns) {
 // pixels blend with the rod).
 TEST_F(TightYarnWrap, ALastTurnLaidOntoThePreviousOneLeavesNoGap) {
   const auto& [after, rod, rope, tight] = *shared_;
-  RgbdFrame painted = after;
-  painted.color = after.color.clone();
-  const cv::Vec3b red = after.color.at<cv::Vec3b>(cv::Point(tight.valley_px));
-  const cv::Scalar rope_colour(red[0], red[1], red[2]);
-  const int w = static_cast<int>(std::lround(rope.diameter_px));
+  auto [painted, rope_colour, w, top, right] = canvas();
   const int pair = static_cast<int>(std::lround(1.6 * rope.diameter_px)) - 2;
   ASSERT_LE(pair, 1.5 * rope.diameter_px) << "the paper's rule would read the pair as touching";
   const int x0 = static_cast<int>(tight.valley_px.x + 2.5 * w);
-  const int top = static_cast<int>(std::ceil(std::max(rod.outline_px[0].y, rod.outline_px[1].y))) + 2;
   const int bottom = static_cast<int>(std::floor(std::min(rod.outline_px[2].y, rod.outline_px[3].y))) - 2;
-  ASSERT_LT(x0 + 3 * w + pair, std::min(rod.outline_px[1].x, rod.outline_px[2].x));
+  ASSERT_LT(x0 + 3 * w + pair, right);
   cv::rectangle(painted.color, cv::Rect(x0, top, w - 2, bottom - top), rope_colour, cv::FILLED);
   cv::rectangle(painted.color, cv::Rect(x0 + 3 * w, top, pair, painted.color.rows - top), rope_colour, cv::FILLED);
   auto q = check_wrap(painted, rod, rope, WrapQualityConfig{});
@@ -218,16 +225,11 @@ TEST_F(TightYarnWrap, ALastTurnLaidOntoThePreviousOneLeavesNoGap) {
 // then slanting back 3 d over 8 d below the rod.
 TEST_F(TightYarnWrap, AHangingSectionSlantingBackUnderTheRodIsNotATurnThatWentBack) {
   const auto& [after, rod, rope, tight] = *shared_;
-  RgbdFrame painted = after;
-  painted.color = after.color.clone();
-  const cv::Vec3b red = after.color.at<cv::Vec3b>(cv::Point(tight.valley_px));
-  const cv::Scalar rope_colour(red[0], red[1], red[2]);
+  auto [painted, rope_colour, w, top, right] = canvas();
   const double d = rope.diameter_px;
-  const int w = static_cast<int>(std::lround(d));
   const int x = static_cast<int>(tight.valley_px.x + 5 * w);
-  const int top = static_cast<int>(std::ceil(std::max(rod.outline_px[0].y, rod.outline_px[1].y))) + 2;
   const int edge = static_cast<int>(std::lround(0.5 * (rod.outline_px[2].y + rod.outline_px[3].y)));
-  ASSERT_LT(x + w, std::min(rod.outline_px[1].x, rod.outline_px[2].x));
+  ASSERT_LT(x + w, right);
   cv::line(painted.color, {x, top}, {x, edge}, rope_colour, w - 2);
   cv::line(painted.color, {x, edge}, {static_cast<int>(x - 3 * d), static_cast<int>(edge + 8 * d)}, rope_colour, w - 2);
   auto q = check_wrap(painted, rod, rope, WrapQualityConfig{});
