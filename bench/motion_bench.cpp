@@ -10,6 +10,7 @@
 #include "core/data_paths.hpp"
 #include "core/joint_values.hpp"
 #include "planning/wrap_motion.hpp"
+#include "planning/wrap_planner.hpp"
 
 namespace ropewrap::planning {
 namespace {
@@ -24,7 +25,7 @@ void plan_motion_repeatedly(benchmark::State& state, double radius_m) {
     state.SkipWithError("cannot load the robot model");
     return;
   }
-  const IkSolver ik(arm.value());
+  const IkSolver ik(arm.value(), WrapPlannerOptions{}.ik);  // the planner's IK budget
   const auto home_joints = load_joint_values(data_path("robots/yumi/home.yaml")).value();
   const Eigen::VectorXd home = select_joints(home_joints, arm->joint_names()).value();
   const Pose rod = rod_frame({0.45, -0.04, 0.40}, Eigen::Vector3d::UnitY());

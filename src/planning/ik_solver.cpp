@@ -155,7 +155,8 @@ Result<IkSolution> IkSolver::solve(const Pose& T_base_tip, const Eigen::VectorXd
   Q.s = impl_.get();
   Q.target = detail::to_kdl(T_base_tip);
   Q.tol = impl_->options.tolerance;
-  Q.deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(impl_->options.timeout_s));
+  const Clock::time_point t0 = Clock::now();
+  Q.deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(impl_->options.timeout_s));
   Eigen::VectorXd start = seed;
   wrap_into_limits(start, arm);
   for (int i = 0; i < dof; ++i) {
@@ -183,7 +184,8 @@ Result<IkSolution> IkSolver::solve(const Pose& T_base_tip, const Eigen::VectorXd
   double best_error = 1e300;
   int attempt = 0;
   Eigen::VectorXd from = start;
-  while (Clock::now() < Q.deadline) {
+  const int max_attempts = impl_->options.max_attempts;
+  while (Clock::now() < Q.deadline && (max_attempts <= 0 || attempt < max_attempts)) {
     const bool use_newton = attempt % 2 == 0;
     if (attempt >= 2 && use_newton) from = random_q();
     Eigen::VectorXd q = from;
@@ -203,8 +205,11 @@ Result<IkSolution> IkSolver::solve(const Pose& T_base_tip, const Eigen::VectorXd
   if (!best) {
     std::ostringstream m;
     m.precision(3);
-    m << "IK found no solution in " << impl_->options.timeout_s * 1e3 << " ms (" << attempt
-      << " attempts): best twist error " << best_error << ", tolerance " << Q.tol;
+    const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    m << "IK found no solution in " << attempt << " attempts (" << ms << " ms; limits "
+      << impl_->options.timeout_s * 1e3 << " ms";
+    if (max_attempts > 0) m << ", " << max_attempts << " attempts";
+    m << "): best twist error " << best_error << ", tolerance " << Q.tol;
     return make_error(ErrorCode::kUnreachable, m.str());
   }
   best->attempts = attempt;

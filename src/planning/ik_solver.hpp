@@ -12,7 +12,9 @@
 // Distance keeps solving until the deadline and returns the solution nearest the seed. In the
 // paper's 6-joint mode one joint (YuMi's axis 6) is prescribed and the others are solved.
 // Every answer lies inside the joint limits; random restarts draw from a generator seeded by
-// `IkOptions::random_seed`, so a query that finishes before its deadline is reproducible.
+// `IkOptions::random_seed`, so a query that finishes before its deadline is reproducible. With
+// `IkOptions::max_attempts` set, a query also ends after that many attempts; when the deadline
+// is then only a safety net, the answer no longer depends on how busy the machine is.
 
 #include <cstdint>
 #include <optional>
@@ -35,6 +37,7 @@ struct IkOptions {
   std::uint64_t random_seed{1};   //!< restarts' generator
   int newton_iterations{60};      //!< per Newton attempt
   int slsqp_evaluations{200};     //!< per SLSQP attempt
+  int max_attempts{0};            //!< > 0: also stop after this many attempts (0: the deadline only)
 };
 
 //! The paper's 6-joint mode: joint `index` (chain order) held at `value_rad`.
@@ -59,7 +62,8 @@ class IkSolver {
 
   //! Joint values reaching `T_base_tip` from `seed` (size dof()). Errors: kInvalidArgument (a
   //! non-finite target, a seed of the wrong size, or a fixed joint out of range or outside its
-  //! limits), kUnreachable (no solution before the deadline: names the best error reached).
+  //! limits), kUnreachable (no solution before the deadline or within max_attempts: names the
+  //! best error reached, the attempts made and the time taken).
   Result<IkSolution> solve(const Pose& T_base_tip, const Eigen::VectorXd& seed,
                            const std::optional<FixedJoint>& fixed = std::nullopt) const;
 

@@ -31,11 +31,17 @@ struct WrapPlannerOptions {
   std::string tip_link{"gripper_l_rope"};  //!< the arm's rope point
   std::string hold_tip_link{"gripper_r_tip"};  //!< the holding arm's grasp frame (its finger tips)
   HoldOptions hold{};
-  //! The IK's own 5 ms deadline: a seeded solve along a path that succeeds does so in its first
-  //! or second attempt (876 in three sessions: at most 2 attempts, 0.93 ms); one that has not
-  //! by then does not, and the 20 ms this was before cost a first wrap's search 20 ms on one
-  //! unreachable connection waypoint.
-  IkOptions ik{};
+  //! 24 attempts, with a 50 ms deadline only as a safety net, so that a plan does not depend on
+  //! the machine's load. A seeded solve along a path that succeeds does so in its first or
+  //! second attempt (876 in three sessions: at most 2 attempts, 0.93 ms; a random reachable pose
+  //! from the joints' mid-range needs at most 16); an unreachable waypoint then costs about 4 ms
+  //! here (24 to 39 attempts fit the solver's own 5 ms deadline).
+  IkOptions ik = [] {
+    IkOptions o;
+    o.max_attempts = 24;
+    o.timeout_s = 0.05;
+    return o;
+  }();
   FeasibilityOptions feasibility{};
   AuxOptions aux{};
 };

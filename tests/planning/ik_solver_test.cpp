@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <random>
 
 #include "core/data_paths.hpp"
@@ -104,6 +105,39 @@ TEST(IkSolver, UnreachableTargetNamesTheBestError) {
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.error().code, ErrorCode::kUnreachable);
   EXPECT_NE(s.error().message.find("best twist error"), std::string::npos) << s.error().brief();
+}
+
+TEST(IkSolver, AnAttemptBudgetEndsAnUnreachableQueryLongBeforeItsDeadline) {
+  const ArmModel arm = left_arm();
+  IkOptions o;
+  o.timeout_s = 10.0;  // without the budget this query would run for 10 s
+  o.max_attempts = 6;
+  const IkSolver ik(arm, o);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto s = ik.solve(pose_from_xyz_rpy({2.0, 0, 0.4}, {0, 0, 0}), Eigen::VectorXd::Zero(7));
+  const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.error().code, ErrorCode::kUnreachable);
+  EXPECT_NE(s.error().message.find("in 6 attempts"), std::string::npos) << s.error().brief();
+  EXPECT_LT(elapsed_s, 5.0);
+}
+
+TEST(IkSolver, AnAttemptBudgetGivesTheSameAnswersAsTheDeadlineOnReachablePoses) {
+  const ArmModel arm = left_arm();
+  IkOptions budget = generous();
+  budget.max_attempts = 24;
+  const IkSolver a(arm, generous()), b(arm, budget);
+  const Eigen::VectorXd mid = 0.5 * (arm.lower() + arm.upper());
+  std::mt19937_64 rng(13);
+  for (int k = 0; k < 100; ++k) {
+    const Pose target = arm.fk(random_q(arm, rng));
+    auto sa = a.solve(target, mid);
+    auto sb = b.solve(target, mid);
+    ASSERT_EQ(sa.ok(), sb.ok()) << "pose " << k;
+    if (sa.ok()) {
+      EXPECT_EQ(sa->q, sb->q) << "pose " << k;
+    }
+  }
 }
 
 TEST(IkSolver, NonFiniteTargetAndBadSeedOrFixedJointAreInvalid) {

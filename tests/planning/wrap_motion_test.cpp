@@ -8,6 +8,7 @@
 
 #include "core/data_paths.hpp"
 #include "core/joint_values.hpp"
+#include "planning/wrap_planner.hpp"
 
 namespace ropewrap::planning {
 namespace {
@@ -19,7 +20,7 @@ struct PlannedWrap {
   PlannedWrap()
       : arm(ArmModel::load(data_path("robots/yumi/yumi.urdf"), {"world", "gripper_l_rope"}).value()),
         tree(RobotTree::load(data_path("robots/yumi/yumi.urdf").string()).value()) {
-    const IkSolver ik(arm);  // the 5 ms deadline the planner uses
+    const IkSolver ik(arm, WrapPlannerOptions{}.ik);  // the planner's IK budget
     const auto home_joints = load_joint_values(data_path("robots/yumi/home.yaml")).value();  // right arm stays
     cc = CollisionChecker::create(tree, arm, home_joints, {rod_body(rod, 0.021, 0.12), table_body()}).value();
     home = select_joints(home_joints, arm.joint_names()).value();
