@@ -277,11 +277,13 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, c
   // --- crossing, second sign: the hanging active section continues the last wrap, which the
   // advance puts rightmost; rope on the rod's face right of it means the last wrap went back
   // over earlier turns.
+  // the columns both scans below the rod search: the rod's face widened by 2 d
+  const int margin = static_cast<int>(std::ceil(2 * d));
+  const int u_lo = std::max(0, u_left - margin), u_hi = std::min(W - 1, u_right + margin);
   if (!out.crossed && !face_runs.empty()) {
     const int probe = static_cast<int>(std::lround(v_bottom + 4 * d));
     if (probe < H) {
-      const int lo = std::max(0, u_left - 2 * static_cast<int>(d)), hi = std::min(W - 1, u_right + 2 * static_cast<int>(d));
-      const auto hanging = runs_right_to_left(mask, probe, lo, hi);
+      const auto hanging = runs_right_to_left(mask, probe, u_lo, u_hi);
       // the row where a strand crosses the rod's front meridian, as the truth measures it: the
       // camera looks down on the rod, and on the sessions' slanted turns the face's middle row
       // read a turn that went back 13.6 mm as 11.1
@@ -293,7 +295,7 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, c
       // it lies left of the face's rightmost strand, but followed up it is that strand (three
       // paracord turns that sprang 13-37 mm read as gone back).
       const double followed = hanging.empty() ? std::numeric_limits<double>::quiet_NaN()
-                                              : follow_up(mask, hanging[0], probe, face_rows[fi], lo, hi, d, merged_px);
+                                              : follow_up(mask, hanging[0], probe, face_rows[fi], u_lo, u_hi, d, merged_px);
       const bool hanging_is_rightmost = !front.empty() && followed >= front[0].start - 0.5 * d;  // false for NaN
       if (!hanging.empty() && !front.empty() && front[0].centre() > hanging[0].centre() + d && !hanging_is_rightmost) {
         std::ostringstream m;
@@ -329,8 +331,6 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, c
   const int h_lo = std::max(0, static_cast<int>(std::floor(v_bottom - 2 * d)));
   const int h_hi = std::min(H - 1, static_cast<int>(std::ceil(v_bottom)) + below_px);
   cv::Mat kept = cv::Mat::zeros(mask.size(), CV_8UC1);
-  const int margin = static_cast<int>(std::ceil(2 * d));
-  const int u_lo = std::max(0, u_left - margin), u_hi = std::min(W - 1, u_right + margin);
   for (int v = h_lo; v <= h_hi; ++v) {
     const auto* row = mask.ptr<std::uint8_t>(v);
     auto* k = kept.ptr<std::uint8_t>(v);
