@@ -53,17 +53,20 @@ struct SessionRun {
   std::vector<std::size_t> closes;
 };
 
-SessionRun one_wrap(int misses) {
+//! One wrap of rod1_rope1 whose first `misses` picks close on nothing, into `run` (a fatal
+//! failure, not a crash, when the data files do not load: call it in ASSERT_NO_FATAL_FAILURE).
+void one_wrap(int misses, SessionRun& run) {
   auto sc = load_scenario(data_path("scenarios/paper/rod1_rope1.yaml"));
-  EXPECT_TRUE(sc.ok()) << sc.error().brief();
+  ASSERT_TRUE(sc.ok()) << sc.error().brief();
   auto backend = sim::SimBackend::create(sc.value(), sim::SimOptions{});
-  EXPECT_TRUE(backend.ok()) << backend.error().brief();
+  ASSERT_TRUE(backend.ok()) << backend.error().brief();
   auto marker = load_fiducial_marker(data_path("robots/yumi/marker.yaml"));
+  ASSERT_TRUE(marker.ok()) << marker.error().brief();
   auto marker_pose = marker_world_pose(marker.value(), data_path("robots/yumi/yumi.urdf"));
+  ASSERT_TRUE(marker_pose.ok()) << marker_pose.error().brief();
   auto controller = load_controller_config(data_path("config/default.yaml"), sc->controller);
-  EXPECT_TRUE(marker.ok() && marker_pose.ok() && controller.ok());
+  ASSERT_TRUE(controller.ok()) << controller.error().brief();
   MissingRobot robot(*backend.value(), misses);
-  SessionRun run;
   SessionSetup setup;
   setup.camera = backend.value().get();
   setup.robot = &robot;
@@ -81,7 +84,6 @@ SessionRun one_wrap(int misses) {
   run.record = run_session(setup, start);
   run.executed = robot.executed;
   run.closes = robot.closes;
-  return run;
 }
 
 bool logged(const SessionRun& r, const std::string& text) {
@@ -92,7 +94,8 @@ bool logged(const SessionRun& r, const std::string& text) {
 }
 
 TEST(Session, APickThatClosedOnNothingBacksOutLooksAgainAndWraps) {
-  const SessionRun r = one_wrap(1);
+  SessionRun r;
+  ASSERT_NO_FATAL_FAILURE(one_wrap(1, r));
   ASSERT_EQ(r.record.wraps.size(), 1u) << r.record.stop_reason;
   EXPECT_EQ(r.record.stop_reason.find("rope_lost"), std::string::npos) << r.record.stop_reason;
   EXPECT_TRUE(logged(r, "the pick closed on nothing: backed out, looked again, planned again"));
@@ -114,7 +117,8 @@ TEST(Session, APickThatClosedOnNothingBacksOutLooksAgainAndWraps) {
 }
 
 TEST(Session, APickThatMissesTwiceStopsTheSessionAsRopeLost) {
-  const SessionRun r = one_wrap(2);
+  SessionRun r;
+  ASSERT_NO_FATAL_FAILURE(one_wrap(2, r));
   EXPECT_TRUE(r.record.finished);
   EXPECT_TRUE(r.record.wraps.empty());
   EXPECT_EQ(r.record.stop_reason.rfind("rope_lost", 0), 0u) << r.record.stop_reason;
