@@ -35,7 +35,24 @@ void principal_axis(const std::vector<Eigen::Vector3d>& pts, Eigen::Vector3d& ce
   axis = es.eigenvectors().col(2);
 }
 
-//! Rod-class mask: 2-means on (cos h, sin h) of the gated pixels of `region`; the larger class.
+//! Half the width of a mask's thickest part [px]: the largest distance to its outside, after a
+//! 5 x 5 closing fills the gate's single-pixel dropouts.
+double thickness_px(const cv::Mat& mask) {
+  const cv::Rect box = cv::boundingRect(mask);
+  if (box.empty()) return 0;
+  const cv::Rect r = (box + cv::Size(8, 8) - cv::Point(4, 4)) & cv::Rect(0, 0, mask.cols, mask.rows);
+  cv::Mat closed, dist;
+  cv::morphologyEx(mask(r), closed, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, {5, 5}));
+  cv::distanceTransform(closed, dist, cv::DIST_L2, 3);
+  double max = 0;
+  cv::minMaxLoc(dist, nullptr, &max);
+  return max;
+}
+
+//! Rod-class mask: 2-means on (cos h, sin h) of the gated pixels of `region`; the thicker class.
+//! The paper keeps the larger one, but a thick rope hanging to the table can fill more pixels
+//! than a thin rod (chenille on a 15 mm rod, camera high: 4800 rope pixels against the rod's
+//! 3600), while a rope is always the thinner of the two.
 cv::Mat rod_class_mask(const cv::Mat& hsv, const cv::Mat& gated, int& rod_pixels, double& rod_hue) {
   std::vector<cv::Point> px;
   cv::findNonZero(gated, px);
@@ -62,10 +79,11 @@ cv::Mat rod_class_mask(const cv::Mat& hsv, const cv::Mat& gated, int& rod_pixels
     label[i] = cv::norm(x - c1) < cv::norm(x - c0) ? 1 : 0;
     ++count[label[i]];
   }
-  const int rod = count[1] > count[0] ? 1 : 0;
-  for (std::size_t i = 0; i < px.size(); ++i) {
-    if (label[i] == rod) out.at<std::uint8_t>(px[i]) = 255;
-  }
+  cv::Mat classes[2] = {cv::Mat::zeros(gated.size(), CV_8UC1), cv::Mat::zeros(gated.size(), CV_8UC1)};
+  for (std::size_t i = 0; i < px.size(); ++i) classes[label[i]].at<std::uint8_t>(px[i]) = 255;
+  const double thick0 = thickness_px(classes[0]), thick1 = thickness_px(classes[1]);
+  const int rod = thick1 > thick0 || (thick1 == thick0 && count[1] > count[0]) ? 1 : 0;
+  out = classes[rod];
   rod_pixels = count[rod];
   double h = std::atan2(centres.at<float>(rod, 1), centres.at<float>(rod, 0)) * kHueBins / (2 * CV_PI);
   rod_hue = h < 0 ? h + kHueBins : h;

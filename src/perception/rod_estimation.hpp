@@ -4,7 +4,8 @@
 // 1. crop the world-frame cloud to the space between robot and camera, above the table;
 // 2. voxel grid, DBSCAN, keep the large cluster nearest the camera (rod and its support);
 // 3. its padded 3-D box selects pixels; k-means (k = 2) on circular hue of the chroma-gated
-//    ones keeps the larger class (the rod; grey supports fail the gate);
+//    ones keeps the thicker class (the rod, not the rope; grey supports fail the gate; the
+//    paper keeps the larger, which a long thick rope can be);
 // 4. close that mask wider than a rope, maximum inscribed rectangle along the mask's main
 //    direction: the rectangle's pixels are Q', their rod-class 3-D points P';
 // 5. half-cylinder template ICP against P', then a robust cylinder fit for pose + radius;

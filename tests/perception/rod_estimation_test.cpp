@@ -156,6 +156,28 @@ TEST(RodEstimation, GreyRodIsNotTakenForARod) {
   EXPECT_EQ(rod.error().code, ErrorCode::kNotVisible) << rod.error().brief();
 }
 
+// A generated variant (seed 2, variant 1) where the chenille hanging to the table fills more
+// of the cluster's pixels than the thin, partly hidden rod: the larger hue class is the rope.
+TEST(RodEstimation, ALongThickRopeIsNotTakenForAThinRod) {
+  Scenario sc = testing::paper_scenario("rod2_rope2");
+  sc.rod.radius_m = 0.0154;
+  sc.rod.length_m = 0.12;
+  sc.rod.color_rgb = {40, 150, 60};
+  sc.rod.rpy_rad = Eigen::Vector3d(0, 0, deg_to_rad(2.3));
+  sc.rope.properties.color_rgb = {230, 110, 20};
+  sc.camera.position_m = {1.065, 0.006, 0.476};
+  sc.camera.look_at_m = {0.441, -0.016, 0.334};
+  auto drape = testing::drape_frame(sc, 2001);
+  ASSERT_TRUE(drape.world);
+  auto rod = testing::estimate_rod_default(drape.frame);
+  ASSERT_TRUE(rod.ok()) << rod.error().brief();
+  const RodErrors e = errors(rod.value(), sc.rod, sc.rod.length_m);
+  EXPECT_LT(std::abs(e.radius_m), 0.0005) << "radius " << m_to_mm(rod->radius_m) << " mm";
+  EXPECT_LT(e.position_m, 0.002);
+  EXPECT_LT(e.direction_rad, deg_to_rad(1.0));
+  EXPECT_LT(std::abs(e.length_m), 0.005);
+}
+
 TEST(RodEstimation, ColourDepthSizeMismatchIsRejected) {
   RgbdFrame f;
   f.intrinsics = CameraIntrinsics::d415(640, 480);
