@@ -44,24 +44,25 @@ struct Owned {
 struct Hit {
   const std::map<const fcl::CollisionObjectd*, std::string>* names;
   const fcl::CollisionObjectd* self;
-  const std::set<std::pair<std::string, std::string>>* allowed;
-  std::string link;
+  //! static objects this moving one may touch, sorted (null: none); pointers, not the names'
+  //! string pairs, because this runs for every broad-phase pair of every checked point
+  const std::vector<const fcl::CollisionObjectd*>* allowed;
   std::optional<std::string> other;
   std::set<std::string>* all{nullptr};  // collect every contact instead of stopping
 };
 
 bool on_pair(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data) {
   auto* h = static_cast<Hit*>(data);
-  const std::string& other = h->names->at(a == h->self ? b : a);
-  if (h->allowed && h->allowed->count({h->link, other})) return false;
+  const fcl::CollisionObjectd* other = a == h->self ? b : a;
+  if (h->allowed && std::binary_search(h->allowed->begin(), h->allowed->end(), other)) return false;
   fcl::CollisionRequestd request;
   fcl::CollisionResultd result;
   if (fcl::collide(a, b, request, result) > 0) {
     if (h->all) {
-      h->all->insert(other);
+      h->all->insert(h->names->at(other));
       return false;
     }
-    h->other = other;
+    h->other = h->names->at(other);
     return true;  // stop
   }
   return false;
@@ -93,23 +94,29 @@ EnvironmentBody table_body() {
 struct CollisionChecker::Impl {
   const RobotTree* tree{nullptr};
   std::vector<std::string> moving_joints;
-  std::map<std::string, double> joints;  // all joint values; the moving ones are overwritten
   std::vector<Owned> moving;             // moving links' primitives
   std::map<std::size_t, Pose> tip_rigid;  // index into `moving` -> T_tip_link of links rigid with the tip
   std::vector<Owned> statics;            // the rest and the environment
   std::map<const fcl::CollisionObjectd*, std::string> names;
   std::set<std::pair<std::string, std::string>> allowed;  // (moving link, static body)
+  std::vector<std::vector<const fcl::CollisionObjectd*>> allowed_objects;  // per moving object: `allowed`, sorted
   fcl::DynamicAABBTreeCollisionManagerd manager;
 
-  //! Poses the moving links at q; calls `each` per moving object.
+  std::vector<double> q_all;              // every joint's value by RobotTree::joint_index
+  std::vector<int> moving_joint_index;    // the arm's joints in q_all
+  std::vector<int> moving_link_index;     // per moving object: its link's RobotTree::link_index
+  std::vector<Pose> poses;                // scratch: every link's pose
+
+  //! Poses the moving links at q; calls `each(i, object)` per moving object until it returns true.
   template <class F>
   void pose_moving(const Eigen::VectorXd& q, F each) {
-    for (std::size_t i = 0; i < moving_joints.size(); ++i) joints[moving_joints[i]] = q[static_cast<int>(i)];
-    const auto poses = tree->link_poses(joints);
-    for (auto& o : moving) {
-      o.object->setTransform(to_fcl(poses.at(o.name) * o.T_link_geom));
+    for (std::size_t i = 0; i < moving_joint_index.size(); ++i) q_all[moving_joint_index[i]] = q[static_cast<int>(i)];
+    tree->link_poses(q_all, poses);
+    for (std::size_t i = 0; i < moving.size(); ++i) {
+      Owned& o = moving[i];
+      o.object->setTransform(to_fcl(poses[moving_link_index[i]] * o.T_link_geom));
       o.object->computeAABB();
-      if (each(o)) return;
+      if (each(i, o)) return;
     }
   }
 };
@@ -136,9 +143,13 @@ Result<CollisionChecker> CollisionChecker::create(const RobotTree& tree, const A
   Impl& m = *c.impl_;
   m.tree = &tree;
   m.moving_joints = moving_joints;
-  m.joints = fixed_joints;
+  m.q_all.assign(tree.joint_count(), 0.0);
+  for (const auto& [name, value] : fixed_joints) {
+    if (const int j = tree.joint_index(name); j >= 0) m.q_all[j] = value;
+  }
+  for (const auto& name : moving_joints) m.moving_joint_index.push_back(tree.joint_index(name));
   const auto moved = tree.links_moved_by(moving_joints);
-  const auto poses = tree.link_poses(m.joints);
+  const auto poses = tree.link_poses(fixed_joints);
   for (const RobotLink& link : tree.links()) {
     const bool is_moving = std::find(moved.begin(), moved.end(), link.name) != moved.end();
     for (const CollisionPrimitive& p : link.primitives) {
@@ -146,6 +157,7 @@ Result<CollisionChecker> CollisionChecker::create(const RobotTree& tree, const A
       o.object->setTransform(to_fcl(poses.at(link.name) * p.T_link_geom));
       o.object->computeAABB();
       m.names[o.object.get()] = link.name;
+      if (is_moving) m.moving_link_index.push_back(tree.link_index(link.name));
       (is_moving ? m.moving : m.statics).push_back(std::move(o));
     }
   }
@@ -175,9 +187,9 @@ Result<CollisionChecker> CollisionChecker::create(const RobotTree& tree, const A
     Eigen::VectorXd q(arm.dof());
     for (int i = 0; i < arm.dof(); ++i) q[i] = std::uniform_real_distribution<double>(arm.lower()[i], arm.upper()[i])(rng);
     std::set<std::pair<std::string, std::string>> seen;
-    m.pose_moving(q, [&](Owned& o) {
+    m.pose_moving(q, [&](std::size_t, Owned& o) {
       std::set<std::string> others;
-      Hit hit{&m.names, o.object.get(), nullptr, o.name, std::nullopt, &others};
+      Hit hit{&m.names, o.object.get(), nullptr, std::nullopt, &others};
       m.manager.collide(o.object.get(), &hit, on_pair);
       for (const auto& other : others) seen.insert({o.name, other});
       return false;
@@ -186,6 +198,14 @@ Result<CollisionChecker> CollisionChecker::create(const RobotTree& tree, const A
   }
   for (const auto& [pair, n] : count) {
     if (n >= 0.95 * kSamples) m.allowed.insert(pair);
+  }
+  for (const Owned& o : m.moving) {
+    std::vector<const fcl::CollisionObjectd*> objects;
+    for (const Owned& st : m.statics) {
+      if (m.allowed.count({o.name, st.name})) objects.push_back(st.object.get());
+    }
+    std::sort(objects.begin(), objects.end());
+    m.allowed_objects.push_back(std::move(objects));
   }
   return c;
 }
@@ -198,8 +218,8 @@ std::optional<std::string> CollisionChecker::first_contact(const Eigen::VectorXd
   Impl& m = *impl_;
   ROPEWRAP_CHECK(q.size() == static_cast<Eigen::Index>(m.moving_joints.size()), "first_contact: q has the wrong size");
   std::optional<std::string> contact;
-  m.pose_moving(q, [&](Owned& o) {
-    Hit hit{&m.names, o.object.get(), &m.allowed, o.name, std::nullopt, nullptr};
+  m.pose_moving(q, [&](std::size_t i, Owned& o) {
+    Hit hit{&m.names, o.object.get(), &m.allowed_objects[i], std::nullopt, nullptr};
     m.manager.collide(o.object.get(), &hit, on_pair);
     if (hit.other) contact = o.name + " touches " + *hit.other;
     return contact.has_value();
@@ -226,7 +246,7 @@ std::optional<std::string> CollisionChecker::first_contact_at_tip(const Pose& T_
     Owned& o = m.moving[i];
     o.object->setTransform(to_fcl(T_world_tip * T_tip_link * o.T_link_geom));
     o.object->computeAABB();
-    Hit hit{&m.names, o.object.get(), &m.allowed, o.name, std::nullopt, nullptr};
+    Hit hit{&m.names, o.object.get(), &m.allowed_objects[i], std::nullopt, nullptr};
     m.manager.collide(o.object.get(), &hit, on_pair);
     if (hit.other) return o.name + " touches " + *hit.other;
   }

@@ -1,6 +1,7 @@
 #include "planning/robot_tree.hpp"
 
 #include <urdf_model/model.h>
+#include "core/check.hpp"
 #include "core/urdf_file.hpp"
 
 #include <algorithm>
@@ -68,20 +69,53 @@ Result<RobotTree> RobotTree::load(const std::string& path) {
     }
     for (const auto& child : link->child_links) queue.push_back(child);
   }
+  // a tree: every link but the root is the child of exactly one joint, whose parent comes earlier
+  scene.link_names_.push_back(scene.root_);
+  for (Joint& j : scene.joints_) {
+    j.parent_index = scene.link_index(j.parent);
+    j.child_index = static_cast<int>(scene.link_names_.size());
+    scene.link_names_.push_back(j.child);
+  }
   return scene;
 }
 
 std::map<std::string, Pose> RobotTree::link_poses(const std::map<std::string, double>& q) const {
-  std::map<std::string, Pose> poses{{root_, Pose::Identity()}};
-  for (const Joint& j : joints_) {
-    Pose motion = Pose::Identity();
-    const auto it = q.find(j.name);
-    const double v = it == q.end() ? 0.0 : it->second;
-    if (j.type == Joint::Type::kRevolute) motion.linear() = Eigen::AngleAxisd(v, j.axis).toRotationMatrix();
-    if (j.type == Joint::Type::kPrismatic) motion.translation() = v * j.axis;
-    poses[j.child] = poses.at(j.parent) * j.T_parent_joint * motion;
+  std::vector<double> values(joints_.size(), 0.0);
+  for (std::size_t i = 0; i < joints_.size(); ++i) {
+    const auto it = q.find(joints_[i].name);
+    if (it != q.end()) values[i] = it->second;
   }
+  std::vector<Pose> by_index;
+  link_poses(values, by_index);
+  std::map<std::string, Pose> poses;
+  for (std::size_t i = 0; i < link_names_.size(); ++i) poses.emplace(link_names_[i], by_index[i]);
   return poses;
+}
+
+void RobotTree::link_poses(const std::vector<double>& q, std::vector<Pose>& out) const {
+  ROPEWRAP_CHECK(q.size() == joints_.size(), "link_poses: q holds " + std::to_string(q.size()) + " values, expected " +
+                                                 std::to_string(joints_.size()));
+  out.resize(link_names_.size());
+  out[0] = Pose::Identity();
+  for (std::size_t i = 0; i < joints_.size(); ++i) {
+    const Joint& j = joints_[i];
+    Pose motion = Pose::Identity();
+    if (j.type == Joint::Type::kRevolute) motion.linear() = Eigen::AngleAxisd(q[i], j.axis).toRotationMatrix();
+    if (j.type == Joint::Type::kPrismatic) motion.translation() = q[i] * j.axis;
+    out[j.child_index] = out[j.parent_index] * j.T_parent_joint * motion;
+  }
+}
+
+int RobotTree::joint_index(const std::string& joint) const {
+  for (std::size_t i = 0; i < joints_.size(); ++i) {
+    if (joints_[i].name == joint) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+int RobotTree::link_index(const std::string& link) const {
+  const auto it = std::find(link_names_.begin(), link_names_.end(), link);
+  return it == link_names_.end() ? -1 : static_cast<int>(it - link_names_.begin());
 }
 
 std::vector<std::string> RobotTree::joint_names() const {

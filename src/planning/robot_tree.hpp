@@ -36,6 +36,16 @@ class RobotTree {
   //! World pose of every link for the given joint values [rad or m]; joints not named stay 0.
   std::map<std::string, Pose> link_poses(const std::map<std::string, double>& q) const;
 
+  //! The same by index, for callers that pose the robot at every checked point or physics step:
+  //! `q` holds every joint's value at its joint_index (size joint_count(); fixed joints' are
+  //! ignored), `out` receives every link's pose at its link_index (resized; no allocation once
+  //! it has its size).
+  void link_poses(const std::vector<double>& q, std::vector<Pose>& out) const;
+  //! Joints of the URDF, fixed ones included, and a joint's or link's index (−1: none).
+  std::size_t joint_count() const { return joints_.size(); }
+  int joint_index(const std::string& joint) const;
+  int link_index(const std::string& link) const;
+
   //! Names of the movable joints in the URDF.
   std::vector<std::string> joint_names() const;
 
@@ -48,12 +58,14 @@ class RobotTree {
  private:
   struct Joint {
     std::string name, parent, child;
+    int parent_index{0}, child_index{0};  // into link_names_
     Pose T_parent_joint{Pose::Identity()};
     Eigen::Vector3d axis{0, 0, 1};
     enum class Type { kFixed, kRevolute, kPrismatic } type{Type::kFixed};
   };
   std::string root_;
   std::vector<Joint> joints_;  // in tree order (parents before children)
+  std::vector<std::string> link_names_;  // the root, then every joint's child in joints_ order
   std::vector<RobotLink> links_;
 };
 

@@ -71,7 +71,10 @@ struct SimWorld::Impl {
   Eigen::Vector3d fixed_initial{0, 0, 0};
   std::optional<planning::RobotTree> robot;
   std::map<std::string, double> joints;
-  std::map<std::string, int> link_mocap;  // robot link -> mocap index
+  std::vector<std::string> joint_names;             // the robot's movable joints
+  std::vector<double> q_all;                        // `joints` by RobotTree::joint_index
+  std::vector<std::pair<int, int>> link_mocap;      // (RobotTree::link_index, mocap index) of drawn links
+  std::vector<Pose> link_poses;                     // scratch, by RobotTree::link_index
   bool gripper_closed{true};
 
   //! The counts a saved state must agree on (see save_state).
@@ -193,9 +196,14 @@ Result<std::unique_ptr<SimWorld>> SimWorld::create(const Scenario& scenario, con
 
   impl->robot = robot.value();
   impl->joints = home.value();
+  impl->joint_names = impl->robot->joint_names();
+  impl->q_all.assign(impl->robot->joint_count(), 0.0);
+  for (const auto& [name, value] : impl->joints) {
+    if (const int j = impl->robot->joint_index(name); j >= 0) impl->q_all[j] = value;
+  }
   for (const auto& link : impl->robot->links()) {
     const int body = mj_name2id(impl->m, mjOBJ_BODY, detail::robot_body_name(link.name).c_str());
-    if (body >= 0) impl->link_mocap[link.name] = impl->m->body_mocapid[body];
+    if (body >= 0) impl->link_mocap.emplace_back(impl->robot->link_index(link.name), impl->m->body_mocapid[body]);
   }
   impl->camera_id = mj_name2id(impl->m, mjOBJ_CAMERA, "d415");
   impl->gripper_mocap = impl->m->body_mocapid[mj_name2id(impl->m, mjOBJ_BODY, "gripper_l")];
@@ -295,7 +303,7 @@ Pose SimWorld::gripper_pose() const {
 }
 
 Status SimWorld::set_arm_joints(const std::map<std::string, double>& q) {
-  const auto names = impl_->robot->joint_names();
+  const auto& names = impl_->joint_names;
   for (const auto& [name, value] : q) {
     if (std::find(names.begin(), names.end(), name) == names.end()) {
       return make_error(ErrorCode::kInvalidArgument, "joint '" + name + "' is not in the robot model");
@@ -304,10 +312,13 @@ Status SimWorld::set_arm_joints(const std::map<std::string, double>& q) {
       return make_error(ErrorCode::kInvalidArgument, "joint '" + name + "' commanded to a non-finite value");
     }
   }
-  for (const auto& [name, value] : q) impl_->joints[name] = value;
-  const auto poses = impl_->robot->link_poses(impl_->joints);
+  for (const auto& [name, value] : q) {
+    impl_->joints[name] = value;
+    impl_->q_all[impl_->robot->joint_index(name)] = value;
+  }
+  impl_->robot->link_poses(impl_->q_all, impl_->link_poses);
   for (const auto& [link, mocap] : impl_->link_mocap) {
-    const Pose& T = poses.at(link);
+    const Pose& T = impl_->link_poses[link];
     const Eigen::Quaterniond o(T.linear());
     mjtNum* p = impl_->d->mocap_pos + 3 * mocap;
     mjtNum* r = impl_->d->mocap_quat + 4 * mocap;
@@ -408,7 +419,10 @@ Status SimWorld::restore_state(const std::string& bytes) {
   k = copy_blocks();
   s.rope->set_junction_rests(std::vector<double>(v.begin() + k, v.begin() + k + n_rests));
   k += n_rests;
-  for (auto& [name, value] : s.joints) value = v[k++];
+  for (auto& [name, value] : s.joints) {
+    value = v[k++];
+    if (const int j = s.robot->joint_index(name); j >= 0) s.q_all[j] = value;
+  }
   set_gripper_closed(v[k++] != 0);
   // derived quantities for rendering and metrics, then the saved blocks again: mj_forward
   // renormalises the free joints' quaternions in qpos and its solver writes the warm start, and
