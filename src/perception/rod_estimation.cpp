@@ -51,8 +51,8 @@ double thickness_px(const cv::Mat& mask) {
 
 //! Rod-class mask: 2-means on (cos h, sin h) of the gated pixels of `region`; the thicker class.
 //! The paper keeps the larger one, but a thick rope hanging to the table can fill more pixels
-//! than a thin rod (chenille on a 15 mm rod, camera high: 4800 rope pixels against the rod's
-//! 3600), while a rope is always the thinner of the two.
+//! than a thin rod (a chenille on a 15.4 mm rod seen from a high camera did), while a rope is
+//! always the thinner of the two.
 cv::Mat rod_class_mask(const cv::Mat& hsv, const cv::Mat& gated, int& rod_pixels, double& rod_hue) {
   std::vector<cv::Point> px;
   cv::findNonZero(gated, px);
