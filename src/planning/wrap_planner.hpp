@@ -35,7 +35,7 @@ struct WrapPlannerOptions {
   //! the machine's load. A seeded solve along a path that succeeds does so in its first or
   //! second attempt (876 in three sessions: at most 2 attempts, 0.93 ms; a random reachable pose
   //! from the joints' mid-range needs at most 16); an unreachable waypoint then costs about 4 ms
-  //! here (24 to 39 attempts fit the solver's own 5 ms deadline).
+  //! here (18 to 39, median 32, fit the solver's own 5 ms deadline on an unreachable pose).
   IkOptions ik = [] {
     IkOptions o;
     o.max_attempts = 24;
