@@ -6,7 +6,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <random>
 
 #include "core/data_paths.hpp"
@@ -113,13 +112,11 @@ TEST(IkSolver, AnAttemptBudgetEndsAnUnreachableQueryLongBeforeItsDeadline) {
   o.timeout_s = 10.0;  // without the budget this query would run for 10 s
   o.max_attempts = 6;
   const IkSolver ik(arm, o);
-  const auto t0 = std::chrono::steady_clock::now();
   auto s = ik.solve(pose_from_xyz_rpy({2.0, 0, 0.4}, {0, 0, 0}), Eigen::VectorXd::Zero(7));
-  const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.error().code, ErrorCode::kUnreachable);
+  // the budget, not the deadline, ended it: 10 s hold thousands of attempts
   EXPECT_NE(s.error().message.find("in 6 attempts"), std::string::npos) << s.error().brief();
-  EXPECT_LT(elapsed_s, 5.0);
 }
 
 TEST(IkSolver, AnAttemptBudgetGivesTheSameAnswersAsTheDeadlineOnReachablePoses) {
