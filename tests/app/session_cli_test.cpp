@@ -172,6 +172,9 @@ INSTANTIATE_TEST_SUITE_P(
                       ConvergenceCase{"variant_1_1_yarn_heavy", variant_scenario_yaml(1, 1)},
                       ConvergenceCase{"variant_1_3_yarn_light", variant_scenario_yaml(1, 3)},
                       ConvergenceCase{"variant_1_2_paracord", variant_scenario_yaml(1, 2)},
+                      // another generator seed: a chenille hanging to the table outnumbers the
+                      // thin rod's pixels (the rod estimate took the rope for a 4.9 mm rod)
+                      ConvergenceCase{"variant_2_1_yarn_heavy", variant_scenario_yaml(2, 1)},
                       ConvergenceCase{"rod2_rope3", file_text(paper("rod2_rope3"))}),
     [](const auto& info) { return info.param.label; });
 
