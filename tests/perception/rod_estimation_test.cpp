@@ -157,7 +157,7 @@ TEST(RodEstimation, GreyRodIsNotTakenForARod) {
 }
 
 // A generated variant (seed 2, variant 1) where the chenille hanging to the table fills more
-// of the cluster's pixels than the thin, partly hidden rod: the larger hue class is the rope.
+// of the cluster's pixels than the thin rod: the larger hue class is the rope.
 TEST(RodEstimation, ALongThickRopeIsNotTakenForAThinRod) {
   Scenario sc = testing::paper_scenario("rod2_rope2");
   sc.rod.radius_m = 0.0154;
