@@ -95,24 +95,25 @@ TEST(IkSolver, SameQueryGivesTheSameAnswer) {
   EXPECT_EQ(a.solve(target, seed).value().q, b.solve(target, seed).value().q);
 }
 
+//! The left arm asked for a pose 2 m in front of the robot, out of its reach.
+Result<IkSolution> solve_out_of_reach(const IkOptions& o) {
+  return IkSolver(left_arm(), o).solve(pose_from_xyz_rpy({2.0, 0, 0.4}, {0, 0, 0}), Eigen::VectorXd::Zero(7));
+}
+
 TEST(IkSolver, UnreachableTargetNamesTheBestError) {
-  const ArmModel arm = left_arm();
   IkOptions o;
   o.timeout_s = 0.005;
-  const IkSolver ik(arm, o);
-  auto s = ik.solve(pose_from_xyz_rpy({2.0, 0, 0.4}, {0, 0, 0}), Eigen::VectorXd::Zero(7));
+  auto s = solve_out_of_reach(o);
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.error().code, ErrorCode::kUnreachable);
   EXPECT_NE(s.error().message.find("best twist error"), std::string::npos) << s.error().brief();
 }
 
 TEST(IkSolver, AnAttemptBudgetEndsAnUnreachableQueryLongBeforeItsDeadline) {
-  const ArmModel arm = left_arm();
   IkOptions o;
   o.timeout_s = 10.0;  // without the budget this query would run for 10 s
   o.max_attempts = 6;
-  const IkSolver ik(arm, o);
-  auto s = ik.solve(pose_from_xyz_rpy({2.0, 0, 0.4}, {0, 0, 0}), Eigen::VectorXd::Zero(7));
+  auto s = solve_out_of_reach(o);
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.error().code, ErrorCode::kUnreachable);
   // the budget, not the deadline, ended it: 10 s hold thousands of attempts
