@@ -22,6 +22,11 @@ nlohmann::json read_json(const fs::path& p) {
   return nlohmann::json::parse(in);
 }
 
+std::string file_text(const std::string& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
 std::string paper(const std::string& name) {
   return std::string(ROPEWRAP_SOURCE_DIR) + "/scenarios/paper/" + name + ".yaml";
 }
@@ -126,8 +131,7 @@ TEST_F(SessionCli, ATurnThatWentBackIsUnwrappedBeforeTheNextWrap) {
   while (back + 1 < wraps.size() && !wraps[back]["went_back"].get<bool>()) ++back;
   ASSERT_LT(back + 1, wraps.size()) << "no turn went back before the last wrap: " << wraps.dump();
   EXPECT_TRUE(wraps[back + 1]["unwrapped_before"].get<bool>());
-  std::ifstream in(out / "session.log");
-  const std::string log(std::istreambuf_iterator<char>(in), {});
+  const std::string log = file_text((out / "session.log").string());
   EXPECT_NE(log.find("the last turn went back over earlier ones -> unwrapping the rope"), std::string::npos) << log;
   EXPECT_TRUE(fs::exists(out / ("wrap_0" + std::to_string(back + 2) + "_unwrapped") / "color.png"));
 }
@@ -142,11 +146,6 @@ struct ConvergenceCase {
 };
 
 void PrintTo(const ConvergenceCase& c, std::ostream* os) { *os << c.label; }
-
-std::string file_text(const std::string& path) {
-  std::ifstream in(path);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
 
 class SessionConvergence : public testing::TempDirTest, public ::testing::WithParamInterface<ConvergenceCase> {};
 
@@ -202,8 +201,7 @@ TEST_F(SessionCli, TheParacordConvergesAtALowerAdvanceThanTheYarn) {
   ASSERT_GE(wraps.size(), 2u);
   EXPECT_TRUE(wraps[0]["sprung"].get<bool>()) << wraps[0].dump();
   EXPECT_TRUE(wraps[1]["unwrapped_before"].get<bool>()) << wraps[1].dump();
-  std::ifstream in(out / "session.log");
-  const std::string log(std::istreambuf_iterator<char>(in), {});
+  const std::string log = file_text((out / "session.log").string());
   EXPECT_NE(log.find("the last turn sprang off its helix -> unwrapping the rope"), std::string::npos) << log;
 }
 
