@@ -174,14 +174,25 @@ class Runner {
     return motion;
   }
 
-  // Runs the motion; false when the gripper closed on nothing: the rope was not where the frame
-  // showed it, and the arm has opened and backed out along the way it came (the same path
+  enum class Ran { kWrapped, kMissedPick, kLostInSpiral };
+
+  // Runs the motion. kMissedPick: the gripper closed on nothing (the rope was not where the
+  // frame showed it), and the arm has opened and backed out along the way it came (the same path
   // reversed, collision-free by construction) to its start, out of the camera's view.
-  Result<bool> execute(const planning::WrapMotion& motion, int n) {
+  // kLostInSpiral: the rope was no longer in the gripper at the spiral's end (the spiral
+  // pulled the section's end through: it was shorter than the frame showed); the rest of the
+  // motion ran as planned.
+  Result<Ran> execute(const planning::WrapMotion& motion, int n) {
+    bool lost = false;
     for (std::size_t i = 0; i < motion.segments.size(); ++i) {
       const planning::MotionSegment& seg = motion.segments[i];
       progress(n, seg.name);
       if (Status st = s_.robot->execute(seg.trajectory); !st) return st.error();
+      if (seg.name == "spiral") {  // planning::plan_wrap_motion's name for it
+        auto held = s_.robot->holding(robot::Arm::kLeft);
+        if (!held) return held.error();
+        lost = !held.value();
+      }
       if (seg.after == planning::GripperCommand::kNone) continue;
       const bool close = seg.after == planning::GripperCommand::kClose;
       if (Status st = s_.robot->set_gripper(robot::Arm::kLeft, close); !st) return st.error();
@@ -194,9 +205,36 @@ class Runner {
       for (std::size_t k = i + 1; k-- > 0;) {
         if (Status st = s_.robot->execute(planning::reversed(motion.segments[k].trajectory)); !st) return st.error();
       }
-      return false;
+      return Ran::kMissedPick;
     }
-    return true;
+    return lost ? Ran::kLostInSpiral : Ran::kWrapped;
+  }
+
+  // Runs `motion`; after a pick that closed on nothing, looks again, plans again and runs that,
+  // once (`retry` says so). kWrapped or kLostInSpiral.
+  Result<Ran> run_motion(Result<planning::WrapMotion>& motion, WrapRecord& w, int n, std::string& retry) {
+    for (int look = 1;; ++look) {
+      auto ran = execute(motion.value(), n);
+      if (!ran) return ran.error();
+      if (ran.value() != Ran::kMissedPick) return ran.value();
+      if (look == 2) {
+        return make_error(ErrorCode::kRopeLost, "the left gripper closed on nothing at the pick twice, on two looks "
+                                                "at the rope (wrap " + std::to_string(n) + ")");
+      }
+      // the approaching arm can move a hanging section (a paracord pushed 16 mm toward the
+      // camera after a frame that placed the grasp within 2 mm): look again and plan again, once
+      retry = "the pick closed on nothing: backed out, looked again, planned again";
+      log("wrap " + std::to_string(n) + ": " + retry);
+      auto f = capture(wrap_frame_name(n) + "_repick");
+      if (!f) return f.error();
+      frame_ = std::move(f).value();
+      progress(n, "grasp point + plan");
+      const double first_grasp_ms = w.grasp_ms, first_motion_ms = w.motion_ms;
+      motion = plan(w);
+      w.grasp_ms += first_grasp_ms;  // the wrap's computation: both plans
+      w.motion_ms += first_motion_ms;
+      if (!motion) return motion.error();
+    }
   }
 
   // perception's overlays of the wrap-quality check, outside the timed feedback (writing PNGs
@@ -250,27 +288,24 @@ class Runner {
     if (!motion) return motion.error();
     const auto sim0 = std::chrono::steady_clock::now();
     std::string retry;
-    for (int look = 1;; ++look) {
-      auto picked = execute(motion.value(), n);
-      if (!picked) return picked.error();
-      if (picked.value()) break;
-      if (look == 2) {
-        return make_error(ErrorCode::kRopeLost, "the left gripper closed on nothing at the pick twice, on two looks "
-                                                "at the rope (wrap " + std::to_string(n) + ")");
+    auto ran = run_motion(motion, w, n, retry);
+    if (!ran) return ran.error();
+    if (ran.value() == Ran::kLostInSpiral) {
+      const std::string why = "the rope left the left gripper during the spiral (wrap " + std::to_string(n) + ")";
+      if (r_.wraps_since_unwrap == 0) {
+        return make_error(ErrorCode::kRopeLost, why + ", on the initial drape: the active section is too short");
       }
-      // the approaching arm can move a hanging section (a paracord pushed 16 mm toward the
-      // camera after a frame that placed the grasp within 2 mm): look again and plan again, once
-      retry = "the pick closed on nothing: backed out, looked again, planned again";
-      log("wrap " + std::to_string(n) + ": " + retry);
-      auto f = capture(wrap_frame_name(n) + "_repick");
-      if (!f) return f.error();
-      frame_ = std::move(f).value();
-      progress(n, "grasp point + plan");
-      const double first_grasp_ms = w.grasp_ms, first_motion_ms = w.motion_ms;
+      // the section's end passed through the gripper during the spiral: it ran short
+      if (Status st = unwrap(w, why); !st) return st.error();
       motion = plan(w);
-      w.grasp_ms += first_grasp_ms;  // the wrap's computation: both plans
-      w.motion_ms += first_motion_ms;
       if (!motion) return motion.error();
+      ran = run_motion(motion, w, n, retry);
+      if (!ran) return ran.error();
+      if (ran.value() == Ran::kLostInSpiral) {
+        return make_error(ErrorCode::kRopeLost, why + ", again after unwrapping the rope");
+      }
+      retry += std::string(retry.empty() ? "" : "; ") + "the rope left the gripper during the spiral: unwrapped, "
+                                                        "planned again";
     }
     w.radius_m = motion->spiral.spiral.radius_m;
     w.lprime_m = motion->spiral.spiral.lprime_m;

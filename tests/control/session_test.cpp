@@ -1,6 +1,7 @@
 // The session's response to a pick that closed on nothing, on the simulator with a robot that
 // misses on purpose: the arm backs out along the way it came, the camera looks again, and the
-// wrap is planned and run again, once.
+// wrap is planned and run again, once. And to a rope gone from the gripper after the spiral:
+// the section ran short, so the rope is unwrapped and the wrap planned and run again.
 
 #include "control/session.hpp"
 
@@ -16,21 +17,27 @@
 namespace ropewrap::control {
 namespace {
 
-// The simulator's robot, except that its first `misses` grips report nothing held: the rope
-// "was not where the frame showed it". Records every trajectory it runs.
-class MissingRobot : public robot::Robot {
+// The simulator's robot, except that its first `misses` grips report nothing held (the rope
+// "was not where the frame showed it"), and its `lost_in_spiral`-th check after a spiral
+// reports the rope gone (its end was pulled through the gripper). Records every trajectory.
+class FaultyRobot : public robot::Robot {
  public:
-  MissingRobot(robot::Robot& inner, int misses) : inner_(inner), misses_(misses) {}
+  FaultyRobot(robot::Robot& inner, int misses, int lost_in_spiral)
+      : inner_(inner), misses_(misses), lost_in_spiral_(lost_in_spiral) {}
   Status execute(const planning::JointTrajectory& t) override {
     executed.push_back(t);
+    moved_since_close_ = true;
     return inner_.execute(t);
   }
   Status set_gripper(robot::Arm arm, bool closed) override {
     if (closed) closes.push_back(executed.size());
+    closed_ = closed;
+    moved_since_close_ = false;
     return inner_.set_gripper(arm, closed);
   }
   Result<bool> holding(robot::Arm arm) override {
-    if (misses_ > 0) {
+    if (closed_ && moved_since_close_ && ++spirals_ == lost_in_spiral_) return false;
+    if (!moved_since_close_ && misses_ > 0) {
       --misses_;
       return false;
     }
@@ -44,6 +51,10 @@ class MissingRobot : public robot::Robot {
  private:
   robot::Robot& inner_;
   int misses_;
+  int lost_in_spiral_;
+  int spirals_{0};
+  bool closed_{false};
+  bool moved_since_close_{false};
 };
 
 struct SessionRun {
@@ -53,9 +64,10 @@ struct SessionRun {
   std::vector<std::size_t> closes;
 };
 
-//! One wrap of rod1_rope1 whose first `misses` picks close on nothing, into `run` (a fatal
-//! failure, not a crash, when the data files do not load: call it in ASSERT_NO_FATAL_FAILURE).
-void one_wrap(int misses, SessionRun& run) {
+//! rod1_rope1 for up to `max_wraps` wraps on a FaultyRobot(misses, lost_in_spiral), into
+//! `run` (a fatal failure, not a crash, when the data files do not load: call it in
+//! ASSERT_NO_FATAL_FAILURE).
+void faulty_session(int misses, int lost_in_spiral, int max_wraps, SessionRun& run) {
   auto sc = load_scenario(data_path("scenarios/paper/rod1_rope1.yaml"));
   ASSERT_TRUE(sc.ok()) << sc.error().brief();
   auto backend = sim::SimBackend::create(sc.value(), sim::SimOptions{});
@@ -66,14 +78,14 @@ void one_wrap(int misses, SessionRun& run) {
   ASSERT_TRUE(marker_pose.ok()) << marker_pose.error().brief();
   auto controller = load_controller_config(data_path("config/default.yaml"), sc->controller);
   ASSERT_TRUE(controller.ok()) << controller.error().brief();
-  MissingRobot robot(*backend.value(), misses);
+  FaultyRobot robot(*backend.value(), misses, lost_in_spiral);
   SessionSetup setup;
   setup.camera = backend.value().get();
   setup.robot = &robot;
   setup.marker = marker.value();
   setup.T_world_marker = marker_pose.value();
   setup.controller = controller.value();
-  setup.controller.max_wraps = 1;
+  setup.controller.max_wraps = max_wraps;
   setup.urdf = data_path("robots/yumi/yumi.urdf");
   setup.home_yaml = data_path("robots/yumi/home.yaml");
   setup.on_frame = [&](const std::string& name, const RgbdFrame&) { run.frames.push_back(name); };
@@ -85,6 +97,9 @@ void one_wrap(int misses, SessionRun& run) {
   run.executed = robot.executed;
   run.closes = robot.closes;
 }
+
+//! One wrap whose first `misses` picks close on nothing.
+void one_wrap(int misses, SessionRun& run) { faulty_session(misses, 0, 1, run); }
 
 bool logged(const SessionRun& r, const std::string& text) {
   for (const auto& line : r.log) {
@@ -123,6 +138,28 @@ TEST(Session, APickThatMissesTwiceStopsTheSessionAsRopeLost) {
   EXPECT_TRUE(r.record.wraps.empty());
   EXPECT_EQ(r.record.stop_reason.rfind("rope_lost", 0), 0u) << r.record.stop_reason;
   EXPECT_NE(r.record.stop_reason.find("closed on nothing at the pick twice"), std::string::npos) << r.record.stop_reason;
+}
+
+TEST(Session, ARopeGoneAfterTheSpiralIsUnwrappedAndTheWrapRunAgain) {
+  SessionRun r;
+  ASSERT_NO_FATAL_FAILURE(faulty_session(0, 2, 2, r));  // the second wrap's spiral
+  ASSERT_EQ(r.record.wraps.size(), 2u) << r.record.stop_reason;
+  EXPECT_EQ(r.record.stop_reason.find("rope_lost"), std::string::npos) << r.record.stop_reason;
+  EXPECT_TRUE(logged(r, "wrap 2: the rope left the left gripper during the spiral (wrap 2) -> unwrapping the rope"));
+  EXPECT_TRUE(r.record.wraps[1].unwrapped_before);
+  EXPECT_NE(r.record.wraps[1].note.find("the rope left the gripper during the spiral: unwrapped, planned again"),
+            std::string::npos)
+      << r.record.wraps[1].note;
+  EXPECT_EQ(r.record.unwraps, 1);
+}
+
+TEST(Session, ARopeGoneAfterTheFirstSpiralStopsTheSessionAsRopeLost) {
+  SessionRun r;
+  ASSERT_NO_FATAL_FAILURE(faulty_session(0, 1, 1, r));
+  EXPECT_TRUE(r.record.wraps.empty());
+  EXPECT_EQ(r.record.stop_reason.rfind("rope_lost", 0), 0u) << r.record.stop_reason;
+  EXPECT_NE(r.record.stop_reason.find("during the spiral (wrap 1), on the initial drape"), std::string::npos)
+      << r.record.stop_reason;
 }
 
 }  // namespace
