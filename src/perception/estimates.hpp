@@ -89,6 +89,14 @@ struct GraspSelection {
   double l_gp_m{0};
 };
 
+//! The fixed section where the robot holds it (the right gripper's grasp of
+//! planning/fixed_section_hold.hpp): straight down from where it leaves the rod's back to the
+//! finger tips, world frame [m].
+struct HeldSection {
+  Eigen::Vector3d top_world{0, 0, 0};
+  Eigen::Vector3d grasp_world{0, 0, 0};
+};
+
 struct WrapQuality {
   double height_px{0};               //!< h: valley of the last wrap below the rod's lower edge, >= d/2
   double height_m{0};

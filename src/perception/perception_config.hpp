@@ -44,6 +44,10 @@ struct RopeEstimationConfig {
   double frame_hue_drift{4.0};
   int min_rope_pixels{40};      //!< fewer rope pixels in Q' = "no rope on the rod"
   double min_hue_separation{8}; //!< rope and rod means closer than this [hue units] = same hue
+  //! The hanging section's width is read in 60 rows from 10 px below the rod's lower outline,
+  //! or from 10 px below this depth under it [m]: the end of a fixed section the robot holds
+  //! there (the session sets it), which would merge with the active section in the image
+  double width_below_held_section_m{0};
 };
 
 struct GraspSelectionConfig {

@@ -32,16 +32,20 @@ struct StrandWidth {
   int rows{0};         //!< rows with exactly one rope run
 };
 
-//! Width of the rope hanging below the rod: rows 10-70 px under the rod's lower outline,
-//! within the rod's columns, where the hue mask has exactly one run.
+//! Width of the rope hanging below the rod: 60 rows from 10 px under the rod's lower outline
+//! (under the held section's end, cfg.width_below_held_section_m), within the rod's columns,
+//! where the hue mask has exactly one run.
 StrandWidth hanging_strand_width(const cv::Mat& hsv, const RgbdFrame& frame, const RodEstimate& rod,
                                  const HueRange& hue, const RopeEstimationConfig& cfg) {
   StrandWidth out;
   const auto& o = rod.outline_px;
   const float left = std::max(0.f, std::min(o[0].x, o[3].x)), right = std::min(float(hsv.cols - 1), std::max(o[1].x, o[2].x));
   const float bottom = std::max(o[2].y, o[3].y);
+  const double held_px = cfg.width_below_held_section_m / rod.front_scale_m_per_px(frame.intrinsics.fx);
+  const int v0 = static_cast<int>(bottom) + static_cast<int>(std::ceil(held_px)) + 10;
+  const int v1 = std::min(hsv.rows, v0 + 60);
   std::vector<double> runs, centres, rows, depths;
-  for (int v = static_cast<int>(bottom) + 10; v < std::min(hsv.rows, static_cast<int>(bottom) + 70); ++v) {
+  for (int v = std::max(0, v0); v < v1; ++v) {
     int n_runs = 0, start = -1, len = 0;
     const auto* px = hsv.ptr<cv::Vec3b>(v);
     for (int u = static_cast<int>(left); u <= static_cast<int>(right) + 1; ++u) {

@@ -112,6 +112,30 @@ struct Strand {
   }
 };
 
+//! Clears the rope pixels of `held`'s image strip (1.5 rope widths each side of its projection)
+//! that do not lie in front of the rod's axis plane less r/2, or have no depth.
+void drop_held_section(cv::Mat& rope_mask, const RgbdFrame& frame, const RodEstimate& rod, double d_px,
+                       const HeldSection& held) {
+  const Pose T_camera_world = rod.T_world_camera.inverse();
+  const Eigen::Vector3d top = T_camera_world * held.top_world, grasp = T_camera_world * held.grasp_world;
+  if (!(top.z() > 0 && grasp.z() > 0)) return;
+  const Eigen::Vector2d a = frame.intrinsics.project(top), b = frame.intrinsics.project(grasp);
+  cv::Mat strip = cv::Mat::zeros(rope_mask.size(), CV_8UC1);
+  cv::line(strip, cv::Point(cvRound(a.x()), cvRound(a.y())), cv::Point(cvRound(b.x()), cvRound(b.y())), 255,
+           std::max(3, static_cast<int>(std::ceil(3 * d_px))));
+  const Eigen::Vector3d c = T_camera_world * rod.center_world, axis = T_camera_world.linear() * rod.axis_world;
+  const Eigen::Vector3d toward_camera = -(c - c.dot(axis) * axis).normalized();
+  std::vector<cv::Point> px;
+  cv::findNonZero(strip & rope_mask, px);
+  for (const cv::Point& p : px) {
+    const bool measured = frame.depth.at<std::uint16_t>(p.y, p.x) != 0;
+    const bool in_front =
+        measured &&
+        (frame.intrinsics.unproject(p.x, p.y, frame.depth_m(p.x, p.y)) - c).dot(toward_camera) >= -0.5 * rod.radius_m;
+    if (!in_front) rope_mask.at<std::uint8_t>(p.y, p.x) = 0;
+  }
+}
+
 //! The overlay (kept valley piece blue, S_r/S_g rows, rod edge red, valley green) and the
 //! rotated rope mask; `kept` may be empty and `q` null when the check stopped before the valley.
 void write_debug(const DebugWriter& debug, const RgbdFrame& frame, const RodEstimate& rod, const cv::Mat& M,
@@ -137,7 +161,7 @@ void write_debug(const DebugWriter& debug, const RgbdFrame& frame, const RodEsti
 }  // namespace
 
 Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, const RopeEstimate& rope,
-                               const WrapQualityConfig& cfg, const DebugWriter* debug) {
+                               const WrapQualityConfig& cfg, const DebugWriter* debug, const HeldSection* held) {
   if (auto s = frame.validate(); !s) return s.error();
   const double d = rope.diameter_px;
   if (!(d >= 1)) {
@@ -153,6 +177,7 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, c
   cv::cvtColor(frame.color, hsv, cv::COLOR_BGR2HSV);
   rope_mask = hue_range_mask(hsv, rope.hue, ChromaGate{});
   cv::morphologyEx(rope_mask, rope_mask, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, {2, 2}));
+  if (held) drop_held_section(rope_mask, frame, rod, d, *held);
   cv::warpAffine(rope_mask, mask, M, frame.color.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT, 0);
   std::vector<cv::Point2f> o;
   cv::transform(std::vector<cv::Point2f>(rod.outline_px.begin(), rod.outline_px.end()), o, M);

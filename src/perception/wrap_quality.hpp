@@ -27,6 +27,12 @@
 // (the truth's front gap: a turn laid exactly over the previous one reads −d), measured in the
 // row where the rod's front meridian (level with its axis, facing the camera) lies.
 // As in the paper, the advance runs toward the image's right.
+// A fixed section the robot holds below the rod (`held`) hangs behind it, beside the hanging
+// active section in the image, and would be the valley: rope pixels within 1.5 rope widths of
+// its projection are dropped unless their depth puts them in front of the plane through the rod's
+// axis that faces the camera, less r/2 (the last wrap passes under the axis; the section hangs
+// r + d/2 behind it). Without depth (the D415's shadow of the nearer active section) they are
+// dropped too.
 
 #include "core/rgbd_frame.hpp"
 #include "core/result.hpp"
@@ -40,6 +46,7 @@ namespace ropewrap::perception {
 //! pixel on the rod's face: the rope is not on the rod), kRopeLost (rope on the face, but no row
 //! where the last turn lies beside or against an earlier one: the wrap laid no turn).
 Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, const RopeEstimate& rope,
-                               const WrapQualityConfig& config, const DebugWriter* debug = nullptr);
+                               const WrapQualityConfig& config, const DebugWriter* debug = nullptr,
+                               const HeldSection* held = nullptr);
 
 }  // namespace ropewrap::perception
