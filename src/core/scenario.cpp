@@ -197,8 +197,8 @@ Status parse_rope(const Section& s, RopeSpec& rope) {
     return make_error(ErrorCode::kInvalidArgument, s.where("prewraps") + ": expected a whole number of turns");
   }
   rope.prewraps = static_cast<int>(prewraps);
-  RW_TRY(hold, s.word("hold", {"right_gripper", "fixture"}, std::string("right_gripper")));
-  rope.hold = hold == "fixture" ? FixedHold::kFixture : FixedHold::kRightGripper;
+  RW_TRY(hold, s.word("hold", {"right_gripper", "fixture", "right_arm"}, std::string("right_gripper")));
+  rope.hold = hold == "fixture" ? FixedHold::kFixture : hold == "right_arm" ? FixedHold::kRightArm : FixedHold::kRightGripper;
   RW_TRY(d_mm, s.number("diameter_mm", 1, 20, "rope diameter in mm", m_to_mm(p.diameter_m)));
   RW_TRY(rho, s.number("linear_density_g_per_m", 0.2, 50, "linear density in g/m",
                        p.linear_density_kg_per_m * 1e3));

@@ -35,8 +35,10 @@ struct RodSpec {
   Eigen::Vector3d axis() const;
 };
 
-//! How the fixed section is held below the rod.
-enum class FixedHold { kRightGripper, kFixture };
+//! How the fixed section is held below the rod: a right gripper clamped there (drawn, 13 mm
+//! below the rod), a fixture's clamp, or the robot's right arm, which the session moves to it
+//! and closes (where it can take it without blocking the left arm's spiral: 40 mm below).
+enum class FixedHold { kRightGripper, kFixture, kRightArm };
 
 struct RopeSpec {
   std::string preset{"yarn_light"};  //!< one of rope_preset_names()

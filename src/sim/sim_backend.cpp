@@ -5,9 +5,16 @@
 
 #include "core/atomic_file.hpp"
 #include "core/data_paths.hpp"
+#include "planning/fixed_section_hold.hpp"
 #include "sim/arm_wrap.hpp"
 
 namespace ropewrap::sim {
+namespace {
+
+// the right arm's grasp frame (planning::WrapPlannerOptions::hold_tip_link)
+constexpr const char* kRightTipLink = "gripper_r_tip";
+
+}  // namespace
 
 SimBackend::SimBackend(Scenario scenario, SimOptions options, planning::ArmModel left)
     : scenario_(std::move(scenario)), options_(options), left_(std::move(left)) {}
@@ -15,7 +22,13 @@ SimBackend::SimBackend(Scenario scenario, SimOptions options, planning::ArmModel
 Result<std::unique_ptr<SimBackend>> SimBackend::create(const Scenario& scenario, const SimOptions& options) {
   auto left = planning::ArmModel::load(data_path("robots/yumi/yumi.urdf"), {"world", "gripper_l_rope"});
   if (!left) return left.error();
-  std::unique_ptr<SimBackend> b(new SimBackend(scenario, options, std::move(left).value()));
+  SimOptions o = options;
+  if (scenario.rope.hold == FixedHold::kRightArm) {
+    // the drape puts the fixed section where the session's right arm takes it
+    o.right_arm_holds = true;
+    o.fixed_below_rod_m = planning::HoldOptions{}.below_rod_m;
+  }
+  std::unique_ptr<SimBackend> b(new SimBackend(scenario, o, std::move(left).value()));
   if (Status st = b->reset_rope(); !st) return st.error();
   return b;
 }
@@ -23,10 +36,18 @@ Result<std::unique_ptr<SimBackend>> SimBackend::create(const Scenario& scenario,
 Status SimBackend::reset_rope() {
   InitialGrasp parked;
   parked.grasped = false;
+  // the arms stay where they are (the right one may hold the fixed section)
+  std::map<std::string, double> joints;
+  bool right_closed = false;
+  if (world_) joints = world_->arm_joints(), right_closed = world_->right_gripper_closed();
   world_.reset();
   auto w = SimWorld::create(scenario_, options_, parked);
   if (!w) return w.error();
   world_ = std::move(w).value();
+  if (!joints.empty()) {
+    if (Status st = world_->set_arm_joints(joints); !st) return st;
+  }
+  world_->set_right_gripper_closed(right_closed);
   return world_->advance(0.5);  // the drape comes to rest
 }
 
@@ -43,14 +64,24 @@ Status SimBackend::execute(const planning::JointTrajectory& trajectory) {
 
 Status SimBackend::set_gripper(robot::Arm arm, bool closed) {
   if (arm == robot::Arm::kRight) {
-    // the fixed section is clamped by the simulated right gripper for the whole session
-    return closed ? Status{} : make_error(ErrorCode::kInvalidArgument, "the simulated right gripper does not open");
+    // the rope's end is welded where the right gripper (the clamped one, the fixture) holds it
+    if (!closed) {
+      return make_error(ErrorCode::kInvalidArgument,
+                        "the simulated right gripper does not let go of the fixed section (its end is welded)");
+    }
+    if (!options_.right_arm_holds) return {};
+    world_->set_right_gripper_closed(true);
+    return world_->advance(grip_settle_s_, observer_);
   }
   return actuate_gripper(*world_, closed, grip_settle_s_, observer_);
 }
 
 Result<bool> SimBackend::holding(robot::Arm arm) {
-  if (arm == robot::Arm::kRight) return true;
+  if (arm == robot::Arm::kRight) {
+    if (!options_.right_arm_holds) return true;  // the clamp or the fixture
+    return world_->right_gripper_closed() &&
+           world_->distance_to_rope_end_m(kRightTipLink) <= world_->slot_capture_radius_m();
+  }
   return world_->gripper_closed() && world_->rope_distance_to_gripper() <= world_->slot_capture_radius_m();
 }
 
@@ -68,7 +99,7 @@ control::TruthSample SimBackend::truth() const {
 
 Status SimBackend::save_state(const std::filesystem::path& path) const {
   std::ostringstream s;
-  s << "ropewrap-sim-state 1 " << captures_ << "\n" << world_->save_state();
+  s << "ropewrap-sim-state 2 " << captures_ << "\n" << world_->save_state();
   return write_file_atomically(path, s.str());
 }
 
@@ -78,7 +109,7 @@ Status SimBackend::restore_state(const std::filesystem::path& path) {
   std::string magic;
   int version = 0, captures = 0;
   in >> magic >> version >> captures;
-  if (magic != "ropewrap-sim-state" || version != 1 || in.get() != '\n') {
+  if (magic != "ropewrap-sim-state" || version != 2 || in.get() != '\n') {
     return make_error(ErrorCode::kParseError, "simulator state " + path.string() + ": not a ropewrap state file");
   }
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -2,7 +2,15 @@
 // The simulator as a robot and a camera (DESIGN §1: src/sim implements robot::Camera and
 // robot::Robot): the kinematic YuMi plays the session's trajectories, the left gripper's slot
 // closes on and releases the real simulated rope, the D415 renders when asked. `reset_rope`
-// re-creates the scene with the rope in its initial drape (the operator's unwrap).
+// re-creates the scene with the rope in its initial drape (the operator's unwrap), the arms
+// where they were.
+//
+// With `rope.hold: right_arm` the fixed section's end hangs where the session's right arm
+// takes it (planning::HoldOptions::below_rod_m below the rod, SimOptions::right_arm_holds):
+// until the right gripper closes there the operator holds it (welded, not drawn); closed, the
+// gripper holds it while its finger tips are within the rope's radius + 6 mm of the rope's end,
+// and it does not open again. With `right_gripper` (a right gripper clamped 13 mm below the
+// rod) and `fixture` the right gripper's commands change nothing.
 //
 // `truth()` is for evaluation only. `save_state` / `restore_state` carry the whole simulation
 // (and the camera's frame count, which seeds its noise) so a session resumes bit-identically.

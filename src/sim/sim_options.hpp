@@ -19,6 +19,10 @@ struct SimOptions {
   double drag_coefficient{1.2};       //!< air drag C_d on the rope's normal velocity
   double air_density{1.2};            //!< [kg/m³]
   double fixed_below_rod_m{0.013};    //!< l_gp of the fixed section below the rod [m]
+  //! The robot's own right gripper takes the fixed section (the session's hold,
+  //! planning/fixed_section_hold.hpp): no floating right gripper is drawn, and the right arm's
+  //! finger boxes do not touch the rope, whose end the weld holds where the fingers close.
+  bool right_arm_holds{false};
   //! Where the rope first meets the rod, measured from the rod's free (+y) end [m]: the left
   //! wrist must pass beyond that end during the spiral (docs/design-notes.md).
   double start_from_free_end_m{0.065};

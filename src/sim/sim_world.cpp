@@ -76,6 +76,7 @@ struct SimWorld::Impl {
   std::vector<std::pair<int, int>> link_mocap;      // (RobotTree::link_index, mocap index) of drawn links
   std::vector<Pose> link_poses;                     // scratch, by RobotTree::link_index
   bool gripper_closed{true};
+  bool right_gripper_closed{false};
 
   //! The counts a saved state must agree on (see save_state).
   std::vector<double> state_header() const;
@@ -346,9 +347,26 @@ void SimWorld::set_gripper_closed(bool closed) {
 
 bool SimWorld::gripper_closed() const { return impl_->gripper_closed; }
 
+void SimWorld::set_right_gripper_closed(bool closed) { impl_->right_gripper_closed = closed; }
+bool SimWorld::right_gripper_closed() const { return impl_->right_gripper_closed; }
+
+const std::map<std::string, double>& SimWorld::arm_joints() const { return impl_->joints; }
+
+double SimWorld::distance_to_rope_end_m(const std::string& link) const {
+  const int index = impl_->robot->link_index(link);
+  ROPEWRAP_CHECK(index >= 0, "robot link '" + link + "' is not in the robot model");
+  std::vector<Pose> poses;
+  impl_->robot->link_poses(impl_->q_all, poses);
+  const Eigen::Vector3d g = poses[static_cast<std::size_t>(index)].translation();
+  const auto nodes = rope_centreline();
+  const Eigen::Vector3d a = nodes[0], ab = nodes[1] - nodes[0];
+  const double t = std::clamp((g - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+  return (a + t * ab - g).norm();
+}
+
 // The state's layout, all doubles: a header of counts (so bytes of another scene are refused),
 // the time, the physics blocks of `physics_blocks`, the junction rests, the arm joints (in map
-// order) and the gripper.
+// order), the left gripper and the right one.
 namespace {
 
 struct Block {
@@ -386,6 +404,7 @@ std::string SimWorld::save_state() const {
   v.insert(v.end(), rests.begin(), rests.end());
   for (const auto& [name, value] : s.joints) v.push_back(value);
   v.push_back(s.gripper_closed ? 1.0 : 0.0);
+  v.push_back(s.right_gripper_closed ? 1.0 : 0.0);
   return std::string(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(double));
 }
 
@@ -394,7 +413,7 @@ Status SimWorld::restore_state(const std::string& bytes) {
   const std::vector<double> header = s.state_header();
   const auto blocks = physics_blocks(s.m, s.d);
   const std::size_t n_rests = static_cast<std::size_t>(header[4]);
-  std::size_t expected = header.size() + 1 + n_rests + s.joints.size() + 1;
+  std::size_t expected = header.size() + 1 + n_rests + s.joints.size() + 2;
   for (const Block& b : blocks) expected += b.n;
   if (bytes.size() != expected * sizeof(double)) {
     return make_error(ErrorCode::kParseError, "simulator state: " + std::to_string(bytes.size()) + " bytes, expected " +
@@ -424,6 +443,7 @@ Status SimWorld::restore_state(const std::string& bytes) {
     if (const int j = s.robot->joint_index(name); j >= 0) s.q_all[j] = value;
   }
   set_gripper_closed(v[k++] != 0);
+  s.right_gripper_closed = v[k++] != 0;
   // derived quantities for rendering and metrics, then the saved blocks again: mj_forward
   // renormalises the free joints' quaternions in qpos and its solver writes the warm start, and
   // the next step must start from the bits the uninterrupted world had (renormalising twice is

@@ -61,6 +61,9 @@ class SimWorld {
   //! a joint the robot model does not have, or a non-finite value; nothing moves then.
   Status set_arm_joints(const std::map<std::string, double>& q);
 
+  //! Every robot joint's commanded position by URDF name [rad] (home until commanded).
+  const std::map<std::string, double>& arm_joints() const;
+
   //! World pose of a robot link as drawn (after the last set_arm_joints). Precondition: the link
   //! carries collision primitives (e.g. "gripper_l_base", "yumi_link_7_l").
   Pose robot_link_pose(const std::string& link) const;
@@ -75,6 +78,16 @@ class SimWorld {
   //! kRopeLost when the rope is not held, the message starting with `what` ("the rope left the
   //! gripper during the spiral") and naming the distance seen, the time and the limit.
   Status check_rope_held(const std::string& what) const;
+
+  //! The right gripper's state. It has no physics of its own: the rope's end is welded where
+  //! it grips (options().right_arm_holds).
+  void set_right_gripper_closed(bool closed);
+  bool right_gripper_closed() const;
+
+  //! Distance from a robot frame's origin (any URDF link, e.g. the right finger tips
+  //! "gripper_r_tip") to the rope's first segment, whose start is the welded end [m].
+  //! Precondition: the link is in the robot model.
+  double distance_to_rope_end_m(const std::string& link) const;
 
   //! Rope centreline: the N+1 segment end points in world, from the fixed end.
   std::vector<Eigen::Vector3d> rope_centreline() const;
@@ -92,7 +105,7 @@ class SimWorld {
   std::string truth_json() const;
 
   //! The whole dynamic state — physics (positions, velocities, the solver's warm start, time),
-  //! the rope's plastic set, mocap poses, the gripper and the arm joints — as bytes, and back,
+  //! the rope's plastic set, mocap poses, both grippers and the arm joints — as bytes, and back,
   //! so a session resumes bit-identically. Error of restore: kParseError (bytes of another
   //! scene, or truncated); nothing changes then.
   std::string save_state() const;

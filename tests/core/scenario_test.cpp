@@ -46,6 +46,22 @@ TEST(Scenario, ParsesValuesIntoSiUnits) {
   EXPECT_TRUE(r->rod.axis().isApprox(Eigen::Vector3d::UnitY()));
 }
 
+TEST(Scenario, TheFixedSectionIsClampedUnlessTheRightArmIsToHoldIt) {
+  const auto clamped = parse_scenario(kValid);
+  ASSERT_TRUE(clamped.ok()) << clamped.error().brief();
+  EXPECT_EQ(clamped->rope.hold, FixedHold::kRightGripper);
+  std::string text = kValid;
+  const std::string rope = "prewraps: 1}";
+  text.replace(text.find(rope), rope.size(), "prewraps: 1, hold: right_arm}");
+  const auto arm = parse_scenario(text);
+  ASSERT_TRUE(arm.ok()) << arm.error().brief();
+  EXPECT_EQ(arm->rope.hold, FixedHold::kRightArm);
+  text.replace(text.find("right_arm"), 9, "left_arm");
+  const auto bad = parse_scenario(text);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("right_arm"), std::string::npos) << bad.error().brief();
+}
+
 TEST(Scenario, ExplicitRopeKeysOverrideThePreset) {
   const auto r = parse_scenario(with("rope", "rope: {preset: yarn_light, diameter_mm: 8.5, friction: 0.9}"));
   ASSERT_TRUE(r.ok()) << r.error().brief();

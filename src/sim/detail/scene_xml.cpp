@@ -179,8 +179,10 @@ std::string scene_xml(const SceneXmlInput& in) {
       // URDF's coarse boxes hold the rope point (the base box ends at it, the finger boxes meet
       // there), the paper's slot is not in them
       const bool left_gripper = link.name.rfind("gripper_l_", 0) == 0;
-      x << " material=\"" << (finger ? "finger" : "robot") << "\" contype=\"" << (left_gripper ? 0 : kRobotType)
-        << "\" conaffinity=\"0\"/>\n";
+      // likewise the right fingers when they hold the rope's end (the weld stands for their grip)
+      const bool holding_finger = o.right_arm_holds && finger && link.name.rfind("gripper_r_", 0) == 0;
+      x << " material=\"" << (finger ? "finger" : "robot") << "\" contype=\""
+        << (left_gripper || holding_finger ? 0 : kRobotType) << "\" conaffinity=\"0\"/>\n";
     }
     x << "    </body>\n";
   }
@@ -205,9 +207,9 @@ std::string scene_xml(const SceneXmlInput& in) {
   }
 
   gripper_body(x, "gripper_l", in.T_world_left_gripper, true, r, o);
-  if (sc.rope.hold == FixedHold::kRightGripper) {
+  if (sc.rope.hold == FixedHold::kRightGripper || (sc.rope.hold == FixedHold::kRightArm && !o.right_arm_holds)) {
     gripper_body(x, "gripper_r", in.T_world_right_gripper, false, r, o);
-  } else {
+  } else if (sc.rope.hold == FixedHold::kFixture) {
     const Eigen::Vector3d p = in.T_world_right_gripper.translation();
     x << "    <geom name=\"fixture_clamp\" type=\"box\" size=\"0.012 0.012 0.01\" pos=\"" << vec(p)
       << "\" material=\"support\" contype=\"0\" conaffinity=\"0\"/>\n";
