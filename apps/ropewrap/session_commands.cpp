@@ -152,6 +152,8 @@ int run_sim(const SimArgs& a) {
   setup.controller = controller.value();
   setup.urdf = data_path("robots/yumi/yumi.urdf");
   setup.home_yaml = data_path("robots/yumi/home.yaml");
+  setup.hold_fixed_section = sc->rope.hold == FixedHold::kRightArm;
+  setup.prewraps = sc->rope.prewraps;
   setup.truth = [&] { return std::optional<control::TruthSample>(sim.truth()); };
   setup.on_frame = [&](const std::string& name, const RgbdFrame& f) {
     std::error_code dir_ec;

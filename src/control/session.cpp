@@ -46,6 +46,9 @@ class Runner {
     if (!planner) return stop(planner.error());
     planner_.emplace(std::move(planner).value());
     if (fresh) r_.feedback = initial_feedback_state(s_.controller, est_.rod.radius_m);
+    if (s_.hold_fixed_section) {
+      if (Status st = hold_fixed_section(*first, fresh); !st) return stop(st.error());
+    }
 
     while (!r_.finished) {
       const int n = static_cast<int>(r_.wraps.size()) + 1;
@@ -102,7 +105,10 @@ class Runner {
     if (!rod) return rod.error();
     const double rod_ms = ms_since(t0);
     t0 = std::chrono::steady_clock::now();
-    auto rope = perception::estimate_rope(f, rod.value(), s_.perception.rope);
+    perception::RopeEstimationConfig rope_config = s_.perception.rope;
+    // the fixed section the right arm will hold hangs this far below the rod, beside the active one
+    if (s_.hold_fixed_section) rope_config.width_below_held_section_m = planning::HoldOptions{}.below_rod_m;
+    auto rope = perception::estimate_rope(f, rod.value(), rope_config);
     if (!rope) return rope.error();
     est_ = {rod.value(), rope.value()};
     if (fresh) {
@@ -144,6 +150,57 @@ class Runner {
     return g->point_world;
   }
 
+  // rod-frame y of B, where the active section leaves the rod, read just below the rod: at the
+  // grasp point, ~0.2 m lower, a slanted section put every spiral off by its slant
+  Result<double> departure_axial_m(const RgbdFrame& f, const perception::RopeSections& sections) const {
+    const double below_edge_m = std::max(0.02, 2 * est_.rope.diameter_m);
+    auto leave = perception::point_on_section(f, est_.rod, est_.rope, sections.active_px, below_edge_m,
+                                              s_.perception.grasp);
+    if (!leave) return leave.error();
+    return (planner_->T_world_rod().inverse() * leave->point_world).y();
+  }
+
+  // The right arm's grasp of the fixed section, planned on the first frame; run unless resumed.
+  Status hold_fixed_section(const RgbdFrame& first, bool run) {
+    progress(0, "right arm: hold the fixed section");
+    const perception::HueSegmenter segmenter(est_.rope.hue, s_.perception.rope.gate);
+    auto sections = perception::find_rope_sections(first, est_.rod, est_.rope, s_.perception.grasp, segmenter);
+    if (!sections) return sections.error();
+    auto b = departure_axial_m(first, sections.value());
+    if (!b) return b.error();
+    const double d = est_.rope.diameter_m;
+    const double axial_m = planning::fixed_section_axial_m(b.value(), d, s_.prewraps);
+    auto hold = planner_->hold_fixed_section(d, axial_m);
+    if (!hold) return hold.error();
+    held_ = perception::HeldSection{
+        planner_->T_world_rod() * Eigen::Vector3d(-(est_.rod.radius_m + 0.5 * d), axial_m, 0),
+        hold->T_world_tip.translation()};
+    std::ostringstream m;
+    m.precision(3);
+    m << "right arm: holds the fixed section at rod-frame y " << m_to_mm(axial_m) << " mm, "
+      << m_to_mm(planning::HoldOptions{}.below_rod_m) << " mm below the rod (approach yaw "
+      << rad_to_deg(hold->yaw_rad) << " deg, " << hold->rejected.size() << " directions rejected)";
+    if (!run) {
+      log(m.str() + ", held since the start of the session");
+      return {};
+    }
+    for (const planning::JointTrajectory* t : {&hold->approach, &hold->pick}) {
+      if (Status st = s_.robot->execute(*t); !st) return st;
+    }
+    if (Status st = s_.robot->set_gripper(robot::Arm::kRight, true); !st) return st;
+    auto held = s_.robot->holding(robot::Arm::kRight);
+    if (!held) return held.error();
+    if (!held.value()) {
+      std::ostringstream why;
+      why.precision(3);
+      why << "the right gripper closed on nothing at the fixed section (rod-frame y " << m_to_mm(axial_m)
+          << " mm): it does not hang where the drape and the first frame put it";
+      return make_error(ErrorCode::kRopeLost, why.str());
+    }
+    log(m.str());
+    return {};
+  }
+
   // grasp point, then the plan; errors say which
   Result<planning::WrapMotion> plan(WrapRecord& w) {
     planning::SpiralParams start;
@@ -157,13 +214,10 @@ class Runner {
     auto g0 = grasp_point(sections.value(), start);
     w.grasp_ms = ms_since(t0);
     if (!g0) return g0.error();
-    // the spiral starts where the hanging section leaves the rod (B), read just below the rod:
-    // at the grasp point, ~0.2 m lower, a slanted section put every spiral off by its slant
-    const double below_edge_m = std::max(0.02, 2 * est_.rope.diameter_m);
-    auto leave = perception::point_on_section(frame_, est_.rod, est_.rope, sections->active_px, below_edge_m,
-                                              s_.perception.grasp);
-    if (!leave) return leave.error();
-    start.axial_origin_m = (planner_->T_world_rod().inverse() * leave->point_world).y();
+    // the spiral starts where the hanging section leaves the rod (B)
+    auto b = departure_axial_m(frame_, sections.value());
+    if (!b) return b.error();
+    start.axial_origin_m = b.value();
     w.axial_origin_m = start.axial_origin_m;
     t0 = std::chrono::steady_clock::now();
     auto motion = planner_->plan(start, [&](const planning::SpiralParams& sp) {
@@ -242,7 +296,7 @@ class Runner {
   void write_wrap_overlays(int n) const {
     if (!s_.debug_dir) return;
     const perception::DebugWriter debug(s_.debug_dir(n));
-    (void)perception::check_wrap(frame_, est_.rod, est_.rope, s_.perception.wrap, &debug);
+    (void)perception::check_wrap(frame_, est_.rod, est_.rope, s_.perception.wrap, &debug, held());
   }
 
   // resets the rope to its initial drape before wrap w, as the paper's authors did by hand
@@ -319,7 +373,7 @@ class Runner {
     frame_ = std::move(f).value();
     if (s_.truth) w.truth = s_.truth();
     const auto t0 = std::chrono::steady_clock::now();
-    auto q = perception::check_wrap(frame_, est_.rod, est_.rope, s_.perception.wrap);
+    auto q = perception::check_wrap(frame_, est_.rod, est_.rope, s_.perception.wrap, nullptr, held());
     if (!q) {
       write_wrap_overlays(n);
       return make_error(ErrorCode::kRopeLost, "wrap " + std::to_string(n) + " failed (" + q.error().brief() + ")");
@@ -365,8 +419,11 @@ class Runner {
     return true;
   }
 
+  const perception::HeldSection* held() const { return held_ ? &*held_ : nullptr; }
+
   const SessionSetup& s_;
   SessionRecord r_;
+  std::optional<perception::HeldSection> held_;  // where the right arm holds the fixed section
   Estimates est_;
   RgbdFrame frame_;
   std::optional<planning::WrapPlanner> planner_;

@@ -1,8 +1,8 @@
 #pragma once
 // The wrapping session (paper Fig. 3, the perception–motion synergy): rod estimation → rope
-// estimation → per wrap { grasp point → plan with the L′/R search → pick, spiral, release,
-// align → capture → wrap quality → feedback } until both stop rules hold or the wrap limit is
-// hit. Between wraps the record is checkpointed; when the active section runs short (no
+// estimation → the right arm grasps the fixed section (`hold_fixed_section`) → per wrap { grasp
+// point → plan with the L′/R search → pick, spiral, release, align → capture → wrap quality →
+// feedback } until both stop rules hold or the wrap limit is hit. Between wraps the record is checkpointed; when the active section runs short (no
 // feasible plan or no grasp point after some wraps), the last turn went back over earlier
 // ones (the next spiral would start on the fixed section's side), or it sprang off its helix
 // (the next spiral would start from its loose coil), the rope is unwrapped to its
@@ -35,7 +35,14 @@ struct SessionSetup {
   ControllerConfig controller;
   perception::PerceptionConfig perception;
   std::filesystem::path urdf;       //!< robot model (the left arm plans)
-  std::filesystem::path home_yaml;  //!< home joints: where every wrap starts and the right arm stays
+  std::filesystem::path home_yaml;  //!< home joints: where every wrap starts (and the right arm's start)
+  //! The right arm grasps the fixed section before the first wrap (the scenario's `hold:
+  //! right_arm`), where the operator's drape lays it: `prewraps` + ½ turns before the point
+  //! where the active section leaves the rod in the first frame (planning::fixed_section_axial_m).
+  //! The left arm then plans around it. A resumed session plans it again (the same frame gives
+  //! the same plan) and does not run it: the robot already holds.
+  bool hold_fixed_section{false};
+  int prewraps{0};
   //! Evaluation only: the simulator's truth after a wrap (empty on hardware).
   std::function<std::optional<TruthSample>()> truth;
   //! Every frame taken, by name ("initial", "wrap_01"), for the output folder.

@@ -89,9 +89,11 @@ TEST_F(SessionCli, ASessionWritesTheResultKeysTheReportAndEveryWrapsFrames) {
   EXPECT_TRUE(fs::exists(out / "session.log"));
 }
 
-TEST_F(SessionCli, AKilledSessionResumesToTheSameResult) {
-  const fs::path through = dir_ / "through", killed = dir_ / "killed";
-  const std::string common = "sim --quiet --scenario " + paper("rod2_rope1") + " --max-wraps 2 --out ";
+//! `scenario` run for 2 wraps straight through, and killed after its first wrap and resumed:
+//! the same result.json but for the wall-clock timings.
+void expect_resume_gives_the_same_result(const fs::path& dir, const std::string& scenario) {
+  const fs::path through = dir / "through", killed = dir / "killed";
+  const std::string common = "sim --quiet --scenario " + scenario + " --max-wraps 2 --out ";
   const auto a = testing::run_cli(common + through.string());
   ASSERT_TRUE(a.code == 0 || a.code == 1) << a.output;
   const auto k = testing::run_cli(common + killed.string() + " --kill-after-wraps 1");
@@ -105,6 +107,28 @@ TEST_F(SessionCli, AKilledSessionResumesToTheSameResult) {
   expect_same(ja, jb, "result");
 }
 
+//! A paper scenario's text with the fixed section held by the session's right arm.
+std::string with_right_arm_hold(const std::string& name) {
+  std::string text = file_text(paper(name));
+  const std::string rope = "prewraps: 0}";
+  const auto at = text.find(rope);
+  if (at != std::string::npos) text.replace(at, rope.size(), "prewraps: 0, hold: right_arm}");
+  return text;
+}
+
+TEST_F(SessionCli, AKilledSessionResumesToTheSameResult) {
+  ASSERT_NO_FATAL_FAILURE(expect_resume_gives_the_same_result(dir_, paper("rod2_rope1")));
+}
+
+// the resumed session plans the right arm's hold again from the first frame, and does not run it
+TEST_F(SessionCli, AKilledSessionWhoseRightArmHoldsTheSectionResumesToTheSameResult) {
+  const fs::path scenario = dir_ / "scenario.yaml";
+  std::ofstream(scenario) << with_right_arm_hold("rod1_rope1");
+  ASSERT_NO_FATAL_FAILURE(expect_resume_gives_the_same_result(dir_, scenario.string()));
+  const std::string log = file_text((dir_ / "killed" / "session.log").string());
+  EXPECT_NE(log.find("held since the start of the session"), std::string::npos) << log;
+}
+
 TEST_F(SessionCli, ACorruptSessionFileIsRefusedAndLeftAsItWas) {
   const fs::path out = dir_ / "c";
   fs::create_directories(out);
@@ -116,6 +140,27 @@ TEST_F(SessionCli, ACorruptSessionFileIsRefusedAndLeftAsItWas) {
   EXPECT_NE(r.output.find("parse_error: session file"), std::string::npos) << r.output;
   std::ifstream in(out / "session.json");
   EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "{\"scenario\": \"rod1_rope1\", \"wraps\": [");
+}
+
+// `hold: right_arm`: the session's right arm takes the fixed section 40 mm below the rod before
+// the first wrap. The section then hangs behind the rod beside the active one in the image:
+// the rope's width is read below its end (it read 8.8 mm, truth 7.0, across both), and wrap
+// quality leaves it out of the last wrap (its valley read h 26.6 mm, truth 3.6).
+TEST_F(SessionCli, TheRightArmHoldsTheFixedSectionAndItIsNotTakenForTheLastWrap) {
+  const fs::path scenario = dir_ / "scenario.yaml", out = dir_ / "h";
+  const std::string text = with_right_arm_hold("rod1_rope1");
+  ASSERT_NE(text.find("hold: right_arm"), std::string::npos);
+  std::ofstream(scenario) << text;
+  const auto r = testing::run_cli("sim --quiet --max-wraps 1 --scenario " + scenario.string() + " --out " + out.string());
+  ASSERT_TRUE(r.code == 0 || r.code == 1) << r.output;
+  const std::string log = file_text((out / "session.log").string());
+  EXPECT_NE(log.find("right arm: holds the fixed section"), std::string::npos) << log;
+  const auto j = read_json(out / "result.json");
+  EXPECT_NEAR(j["rope_estimate"]["diameter_mm"].get<double>(), 7.0, 0.5);
+  ASSERT_EQ(j["wraps"].size(), 1u) << j["stop_reason"];
+  const auto& w = j["wraps"][0];
+  EXPECT_GT(w["truth"]["winding_deg"].get<double>(), 500.0);
+  EXPECT_NEAR(w["measured"]["sag_mm"].get<double>(), w["truth"]["sag_mm"].get<double>(), 0.5 * 7.0) << w.dump();
 }
 
 // The paracord on the 17 mm rod: its third turn (R 19 mm, a = -30 mm) lies on the fixed
