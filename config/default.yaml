@@ -6,7 +6,7 @@ t_R_rope_diameters: 1.5     # t_R = 1.5 d: radial stop when h <= t_R
 t_a: 0.05                   # advance stop when |q_a,n - q_a,n-1| < t_a (or q_a = 0)
 q_a_zero: 0.09              # q_a below this counts as 0: a gap under 0.1 d (tight wraps measure 0.010-0.062: rope roundness)
 crossed_max_q_a: 0.25       # perception's crossing flag with q_a >= this is read as a gap (stiff ropes)
-steady_max_q_a: 0.5         # a steady q_a above this (gap wider than the rope) is not a learnt advance
+steady_max_q_a: 0.333       # a steady q_a above this (gap wider than d/2: q_a = g / (g + d)) is not a learnt advance
 sprung_gap_excess_rope_diameters: 2  # a gap wider than max(a, 0) + 2 d: the turn sprang off a loose helix,
 R_sprung_step_mm: 5         # and R steps down by 5 mm (the paper's R step for an infeasible path)
 a0_mm: 20                   # first advance

@@ -18,7 +18,7 @@ struct ControllerConfig {
   double t_a{0.05};
   double q_a_zero{0.09};        //!< q_a at or below this counts as 0 (a gap under ~0.1 d)
   double crossed_max_q_a{0.25};  //!< a crossing flag with q_a at or above this is read as a gap
-  double steady_max_q_a{0.5};    //!< a steady q_a above this (a gap wider than the rope) is not learnt
+  double steady_max_q_a{0.333};  //!< a steady q_a above this (a gap wider than d/2) is not learnt
   //! A gap wider than max(a, 0) + this many rope diameters is a turn that sprang off its helix
   double sprung_gap_excess_rope_diameters{2.0};
   double R_sprung_step_m{0.005};  //!< R's step down after a turn sprang (the paper's 5 mm R step)

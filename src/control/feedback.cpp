@@ -72,15 +72,18 @@ FeedbackStep feedback_step(const ControllerConfig& c, double rod_radius_m, doubl
     }
   } else if (!s.advance_stopped) {
     const bool zero = w.q_a <= c.q_a_zero;
-    // the paper's t_a rule learns a when the gap stops changing; a gap wider than the rope that
-    // stops changing (paracord at R0: q_a 0.93 twice, a 40 mm gap) is not a wrap to keep
-    const bool steady = s.q_a_prev && std::abs(w.q_a - *s.q_a_prev) < c.t_a && w.q_a <= c.steady_max_q_a;
+    // the paper's t_a rule learns a when the gap stops changing; a gap wider than half the rope
+    // that stops changing (paracord at R0: q_a 0.93 twice, a 40 mm gap; a yarn variant: 0.347
+    // after 0.369, 3 mm at the front and 7.9 mm on average) is not a wrap to keep. At a's bound
+    // any steady gap is the bound's doing (saturated).
+    const bool unchanged = s.q_a_prev && std::abs(w.q_a - *s.q_a_prev) < c.t_a;
+    const bool steady = unchanged && w.q_a <= c.steady_max_q_a;
     const bool at_bound = s.advance_m <= c.a_min_m + 1e-9 || at_upper;
     if (!zero) {
       out.next.advance_open_m = s.advance_m;
       if (out.next.advance_back_m && *out.next.advance_back_m >= s.advance_m) out.next.advance_back_m.reset();
     }
-    if (!zero && steady && at_bound) {
+    if (!zero && unchanged && at_bound) {
       out.saturated = true;
       note << "; q_a " << w.q_a << " steady with a at its bound " << 1e3 * s.advance_m
            << " mm: the gap does not close within a's bounds";

@@ -2,15 +2,15 @@
 // The paper's feedback controller (§IV-D), one wrap at a time:
 //   R_{n+1} = R_n − K_PR·(h − t_R), radial stop when h ≤ t_R (t_R = 1.5 d);
 //   a_{n+1} = a_n − K_Pa·q_a, advance stop when q_a = 0 or |q_a,n − q_a,n−1| < t_a, after which
-//   a is no longer updated — the latter only for q_a ≤ steady_max_q_a (a gap no wider than the
-//   rope): a wide gap that stops changing is not a learnt advance.
+//   a is no longer updated — the latter only for q_a ≤ steady_max_q_a (a gap no wider than
+//   half the rope, q_a = g / (g + d)): a wide gap that stops changing is not a learnt advance.
 // Added to what the authors' code did: R and a are clamped to their configured bounds, and a
 // wrap whose turns cross (q_a means nothing there) backs a off by one rope diameter — unless
 // the gap ratio is large at the same time (crossed_max_q_a), which is a stiff rope's diagonal
 // strand beside an open gap, and the gap rule applies. A last turn that went back over earlier
 // ones (it lies on the fixed section's side: the measured gap is negative) raises a by how far
 // it went back, −gap, at least one diameter. A wrap flagged crossed never converges.
-// A steady q_a above zero while a sits at one of its bounds is not learnt: the bound, not the
+// A steady q_a above zero (of any size) while a sits at one of its bounds is not learnt: the bound, not the
 // rope, stopped a (`saturated`), and the session ends without convergence; so is a turn that
 // went back or crossed with a already at its upper bound. A turn laid farther from the
 // previous one than the spiral could put it (gap > max(a, 0) + sprung_gap_excess · d) sprang

@@ -183,8 +183,10 @@ TEST_F(SessionCli, ATurnThatWentBackIsUnwrappedBeforeTheNextWrap) {
 
 // Issue 5's acceptance on scenes the controller must handle: a paper scenario and generated
 // variants nobody tuned on (other rod radius, yaw, colours, camera pose). Converged within 5
-// wraps, and at convergence the simulator's truth: the gap the camera faces <= 0.5 d, the sag
-// <= 1.5 d, no crossing. (The paracord on Rod1: below.)
+// wraps, and at convergence the simulator's truth: the gap the camera faces and the gap averaged
+// over the last turn <= 0.5 d (variant_1_0 had learnt a steady 0.35 q_a, 1.1 d open on average,
+// while a steady gap counted as learnt up to a rope's width), the sag <= 1.5 d, no crossing.
+// (The paracord on Rod1: below.)
 struct ConvergenceCase {
   std::string label;
   std::string scenario_yaml;  // a paper file's text or a generated variant
@@ -205,6 +207,7 @@ TEST_P(SessionConvergence, ConvergesWithinFiveWrapsToATightWrap) {
   const double d_mm = j["truth"]["rope_diameter_mm"].get<double>();
   const auto& last = j["wraps"].back()["truth"];
   EXPECT_LE(last["gap_at_front_mm"].get<double>(), 0.5 * d_mm) << last.dump();
+  EXPECT_LE(std::abs(last["gap_mm"].get<double>()), 0.5 * d_mm) << last.dump();
   EXPECT_LE(last["sag_mm"].get<double>(), 1.5 * d_mm) << last.dump();
   EXPECT_FALSE(last["crossed"].get<bool>()) << last.dump();
 }

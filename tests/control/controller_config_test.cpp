@@ -22,7 +22,7 @@ TEST(ControllerConfig, TheDefaultFileHoldsThePapersValues) {
   EXPECT_EQ(c->R0_rod_radii, 1.5);
   EXPECT_NEAR(c->lprime_min_m, 0.020, 1e-12);
   EXPECT_NEAR(c->lprime_max_m, 0.060, 1e-12);
-  EXPECT_EQ(c->steady_max_q_a, 0.5);  // this project's: a steady gap no wider than the rope
+  EXPECT_EQ(c->steady_max_q_a, 0.333);  // this project's: a steady gap no wider than half the rope
   EXPECT_EQ(c->sprung_gap_excess_rope_diameters, 2.0);  // this project's: a turn that sprang
   EXPECT_NEAR(c->R_sprung_step_m, 0.005, 1e-12);        // the paper's R step
 }

@@ -112,7 +112,7 @@ TEST(Feedback, ALastTurnThatWentBackRaisesTheAdvanceByHowFarItWentBack) {
 }
 
 // paracord at R0 (rod1_rope3): q_a 0.933 after 0.929, a gap of ~40 mm that a did not change
-TEST(Feedback, ASteadyGapWiderThanTheRopeIsNotALearntAdvance) {
+TEST(Feedback, ASteadyGapWiderThanHalfTheRopeIsNotALearntAdvance) {
   const ControllerConfig c;
   FeedbackState s = initial_feedback_state(c, kRod);
   s.advance_m = -0.00942;
@@ -121,9 +121,15 @@ TEST(Feedback, ASteadyGapWiderThanTheRopeIsNotALearntAdvance) {
   EXPECT_FALSE(wide.next.advance_stopped);
   EXPECT_FALSE(wide.converged);
   EXPECT_NEAR(wide.next.advance_m, c.a_min_m, 1e-12);  // the law's step, to a's bound
-  // steady at most steady_max_q_a (a gap up to the rope's width) is the paper's rule
-  s.q_a_prev = 0.47;
-  EXPECT_TRUE(feedback_step(c, kRod, kRope, s, {0.005, 0.45, false}).next.advance_stopped);
+  // steady at most steady_max_q_a (a gap up to half the rope's width) is the paper's rule
+  s.q_a_prev = 0.31;
+  EXPECT_TRUE(feedback_step(c, kRod, kRope, s, {0.005, 0.30, false}).next.advance_stopped);
+  // a yarn variant's 0.369 then 0.347: 3 mm open at the front, 7.9 mm on average, not learnt
+  s.q_a_prev = 0.369;
+  const FeedbackStep open = feedback_step(c, kRod, kRope, s, {0.005, 0.347, false});
+  EXPECT_FALSE(open.next.advance_stopped);
+  EXPECT_FALSE(open.converged);
+  EXPECT_LT(open.next.advance_m, s.advance_m);
 }
 
 // a pinned at its bound with the gap still open (a generated variant: q_a 0.46 then 0.44 at
@@ -138,12 +144,17 @@ TEST(Feedback, ASteadyGapWithTheAdvanceAtItsBoundIsSaturationNotConvergence) {
   EXPECT_FALSE(step.converged);
   EXPECT_FALSE(step.next.advance_stopped);
   EXPECT_NE(step.note.find("bound"), std::string::npos) << step.note;
-  // the same steady q_a inside the bounds is learnt (the paper's rule)
+  // inside the bounds the same steady q_a is a gap wider than d/2, and a moves on; a steady
+  // q_a up to d/2 there is learnt (the paper's rule)
   s.advance_m = -0.01;
   const FeedbackStep inside = feedback_step(c, kRod, kRope, s, {0.005, 0.44, false});
   EXPECT_FALSE(inside.saturated);
-  EXPECT_TRUE(inside.next.advance_stopped);
-  EXPECT_TRUE(inside.converged);
+  EXPECT_FALSE(inside.next.advance_stopped);
+  s.q_a_prev = 0.30;
+  const FeedbackStep learnt = feedback_step(c, kRod, kRope, s, {0.005, 0.29, false});
+  EXPECT_FALSE(learnt.saturated);
+  EXPECT_TRUE(learnt.next.advance_stopped);
+  EXPECT_TRUE(learnt.converged);
 }
 
 // rod1_rope3 with κ_y 30: a = 20 mm left q_a 0.92, the law's step to -16.8 mm made a turn that
