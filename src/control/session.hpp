@@ -1,12 +1,13 @@
 #pragma once
 // The wrapping session (paper Fig. 3, the perception–motion synergy): rod estimation → rope
-// estimation → the right arm grasps the fixed section (`hold_fixed_section`) → per wrap { grasp
-// point → plan with the L′/R search → pick, spiral, release, align → capture → wrap quality →
-// feedback } until both stop rules hold or the wrap limit is hit. Between wraps the record is checkpointed; when the active section runs short (no
-// feasible plan or no grasp point after some wraps), the last turn went back over earlier
-// ones (the next spiral would start on the fixed section's side), or it sprang off its helix
-// (the next spiral would start from its loose coil), the rope is unwrapped to its
-// initial drape through Robot::reset_rope, keeping what was learnt, and the log says so.
+// estimation → (with `hold_fixed_section`) the right arm grasps the fixed section → per wrap
+// { grasp point → plan with the L′/R search → pick, spiral, release, align → capture → wrap
+// quality → feedback } until both stop rules hold or the wrap limit is hit. Between wraps the
+// record is checkpointed; when the active section runs short (no feasible plan or no grasp
+// point after some wraps, or the rope left the gripper during the spiral), the last turn went
+// back over earlier ones (the next spiral would start on the fixed section's side), or it
+// sprang off its helix (the next spiral would start from its loose coil), the rope is unwrapped
+// to its initial drape through Robot::reset_rope, keeping what was learnt, and the log says so.
 //
 // The session acts only on what perception measures from the camera's frames; `truth` (the
 // simulator's) is recorded beside it for evaluation. Every failure ends the session with a

@@ -50,6 +50,13 @@ Result<detail::MarkerSpec> load_marker(const std::map<std::string, Pose>& link_p
   return m;
 }
 
+//! Distance from `g` to the segment a–b [m].
+double distance_to_segment(const Eigen::Vector3d& g, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector3d ab = b - a;
+  const double t = std::clamp((g - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+  return (a + t * ab - g).norm();
+}
+
 thread_local std::string g_mujoco_warning;
 void record_warning(const char* msg) { g_mujoco_warning = msg; }
 
@@ -359,9 +366,7 @@ double SimWorld::distance_to_rope_end_m(const std::string& link) const {
   impl_->robot->link_poses(impl_->q_all, poses);
   const Eigen::Vector3d g = poses[static_cast<std::size_t>(index)].translation();
   const auto nodes = rope_centreline();
-  const Eigen::Vector3d a = nodes[0], ab = nodes[1] - nodes[0];
-  const double t = std::clamp((g - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-  return (a + t * ab - g).norm();
+  return distance_to_segment(g, nodes[0], nodes[1]);
 }
 
 // The state's layout, all doubles: a header of counts (so bytes of another scene are refused),
@@ -458,9 +463,7 @@ double SimWorld::rope_distance_to_gripper() const {
   const auto nodes = rope_centreline();
   double best = 1e9;
   for (std::size_t i = 0; i + 1 < nodes.size(); ++i) {
-    const Eigen::Vector3d a = nodes[i], ab = nodes[i + 1] - nodes[i];
-    const double t = std::clamp((g - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-    best = std::min(best, (a + t * ab - g).norm());
+    best = std::min(best, distance_to_segment(g, nodes[i], nodes[i + 1]));
   }
   return best;
 }
