@@ -17,3 +17,5 @@ a_max_mm: 40
 Lprime_min_mm: 20           # L' search range
 Lprime_max_mm: 60
 max_wraps: 8                # wrap limit of a session
+hold_below_rod_mm: 40       # with `hold: right_arm`: the right arm takes the fixed section this far below the rod
+hold_along_rod_mm: 30       # and this far along it, away from the wrap zone (the section slants down to the grasp)

@@ -119,6 +119,11 @@ int run_sim(const SimArgs& a) {
   }
 
   sim::SimOptions options;
+  // the drape leaves the fixed section's end where the session's right arm will take it
+  if (sc->rope.hold == FixedHold::kRightArm) {
+    options.fixed_below_rod_m = controller->hold_below_rod_m;
+    options.fixed_along_rod_m = controller->hold_along_rod_m;
+  }
   auto backend = sim::SimBackend::create(sc.value(), options);
   if (!backend) return report_failure(backend.error());
   sim::SimBackend& sim = *backend.value();

@@ -35,6 +35,8 @@ const std::vector<Key>& keys() {
       {"Lprime_min_mm", [](ControllerConfig& c, double v) { c.lprime_min_m = 1e-3 * v; }},
       {"Lprime_max_mm", [](ControllerConfig& c, double v) { c.lprime_max_m = 1e-3 * v; }},
       {"max_wraps", [](ControllerConfig& c, double v) { c.max_wraps = static_cast<int>(std::lround(v)); }},
+      {"hold_below_rod_mm", [](ControllerConfig& c, double v) { c.hold_below_rod_m = 1e-3 * v; }},
+      {"hold_along_rod_mm", [](ControllerConfig& c, double v) { c.hold_along_rod_m = 1e-3 * v; }},
   };
   return k;
 }
@@ -77,6 +79,8 @@ Status validate(const ControllerConfig& c, const std::string& source) {
     bad << "expected 0 < Lprime_min_mm <= Lprime_max_mm <= 150; ";
   }
   if (c.max_wraps < 1 || c.max_wraps > 50) bad << "max_wraps must lie in [1, 50]; ";
+  if (!(c.hold_below_rod_m >= 0.01 && c.hold_below_rod_m <= 0.2)) bad << "hold_below_rod_mm must lie in [10, 200]; ";
+  if (!(c.hold_along_rod_m >= 0 && c.hold_along_rod_m <= 0.1)) bad << "hold_along_rod_mm must lie in [0, 100]; ";
   if (bad.str().empty()) return {};
   std::string m = bad.str();
   m.resize(m.size() - 2);

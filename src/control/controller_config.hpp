@@ -30,13 +30,21 @@ struct ControllerConfig {
   double lprime_min_m{0.02};
   double lprime_max_m{0.06};
   int max_wraps{8};
+  //! With the scenario's `hold: right_arm`: the right arm grasps the fixed section this far
+  //! below the rod's lower edge (planning::HoldOptions::below_rod_m; the simulator drapes the
+  //! section's end there)
+  double hold_below_rod_m{0.04};
+  //! ... and this far along the rod from where the section leaves it, away from the wrap zone
+  //! (planning::HoldOptions::along_rod_m)
+  double hold_along_rod_m{0.03};
 };
 
 //! Reads `path` (every key required), then applies `overrides` (key → YAML scalar text).
 //! Errors: kFileNotFound, kParseError, kUnknownKey / kMissingKey naming the key,
 //! kInvalidArgument (a value of the wrong type or out of range: gains > 0, 0 < t_a < 1,
 //! R_min <= R0, a_min < a0 < a_max, 0 < L'min <= L'max, 1 <= max_wraps <= 50, a sprung-gap
-//! excess > 0, 0 <= R_sprung_step_mm <= 20).
+//! excess > 0, 0 <= R_sprung_step_mm <= 20,
+//! 10 <= hold_below_rod_mm <= 200, 0 <= hold_along_rod_mm <= 100).
 Result<ControllerConfig> load_controller_config(const std::filesystem::path& path,
                                                 const std::map<std::string, std::string>& overrides = {});
 

@@ -71,6 +71,8 @@ class Runner {
     o.feasibility.lprime_min_m = s_.controller.lprime_min_m;
     // the radial feedback may ask for an R the arm cannot lay: climb back toward R's bound
     o.feasibility.radius_ceiling_m = s_.controller.R0_rod_radii * est_.rod.radius_m;
+    o.hold.below_rod_m = s_.controller.hold_below_rod_m;
+    o.hold.along_rod_m = s_.controller.hold_along_rod_m;
     return o;
   }
 
@@ -107,7 +109,7 @@ class Runner {
     t0 = std::chrono::steady_clock::now();
     perception::RopeEstimationConfig rope_config = s_.perception.rope;
     // the fixed section the right arm will hold hangs this far below the rod, beside the active one
-    if (s_.hold_fixed_section) rope_config.width_below_held_section_m = planning::HoldOptions{}.below_rod_m;
+    if (s_.hold_fixed_section) rope_config.width_below_held_section_m = s_.controller.hold_below_rod_m;
     auto rope = perception::estimate_rope(f, rod.value(), rope_config);
     if (!rope) return rope.error();
     est_ = {rod.value(), rope.value()};
@@ -178,7 +180,8 @@ class Runner {
     std::ostringstream m;
     m.precision(3);
     m << "right arm: holds the fixed section at rod-frame y " << m_to_mm(axial_m) << " mm, "
-      << m_to_mm(planning::HoldOptions{}.below_rod_m) << " mm below the rod (approach yaw "
+      << m_to_mm(s_.controller.hold_below_rod_m) << " mm below the rod and " << m_to_mm(s_.controller.hold_along_rod_m)
+      << " mm along it (approach yaw "
       << rad_to_deg(hold->yaw_rad) << " deg, " << hold->rejected.size() << " directions rejected)";
     if (!run) {
       log(m.str() + ", held since the start of the session");

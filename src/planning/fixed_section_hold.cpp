@@ -27,7 +27,8 @@ Result<FixedSectionHold> plan_fixed_section_hold(const IkSolver& ik, const Colli
                                                        std::to_string(ik.arm().dof()));
   }
   // the section: behind the rod (rod-frame −x), tangent, l_gp below the lower edge
-  const Eigen::Vector3d p = T_world_rod * Eigen::Vector3d(-(r + 0.5 * d), axial_m, -(r + o.below_rod_m));
+  const Eigen::Vector3d p =
+      T_world_rod * Eigen::Vector3d(-(r + 0.5 * d), axial_m - o.along_rod_m, -(r + o.below_rod_m));
   const auto free_wrist = [](std::size_t) { return std::optional<double>(); };
   FixedSectionHold out;
   for (double yaw_deg : o.yaw_deg) {

@@ -4,7 +4,8 @@
 // a straight-line pick onto the section, then the gripper closes and the arm holds still for
 // the whole session.
 //
-// The section hangs behind the rod, tangent to it. The gripper grasps it at its finger tips
+// The section hangs behind the rod, tangent to it (slanting along it to a grasp placed
+// HoldOptions::along_rod_m away from the wrap zone). The gripper grasps it at its finger tips
 // (tip frame, e.g. `gripper_r_tip`), fingers horizontal and pointing away from the robot, the
 // rope vertical between them: the rope point at the tips keeps the fingers out from under the
 // rod, and the gripper's body stays behind it. The approach direction is searched over yaw
@@ -27,6 +28,10 @@ struct HoldOptions {
   //! gripper box (84 x 70 mm) in the left gripper's path at θ ≈ 35° for every (R, L′) on the
   //! paper scenarios' rod; from 40 mm on, every start of the wrap zone plans.
   double below_rod_m{0.04};
+  //! The grasp this far along the rod from where the section leaves it, away from the wrap zone
+  //! (rod-frame −y), the section slanting down to it: the left arm's spiral at a negative
+  //! advance passes over the section's axial place
+  double along_rod_m{0.0};
   double entry_back_m{0.06};     //!< entry: this far back along the approach direction [m]
   double step_m{0.01};           //!< the pick line is sampled this densely [m]
   //! approach directions tried, about +z from +x: positive yaws keep the gripper body on the
@@ -48,7 +53,7 @@ struct FixedSectionHold {
 double fixed_section_axial_m(double departure_axial_m, double rope_diameter_m, int prewraps);
 
 //! `ik` is the right arm's (tip at the finger tips); `collisions` moves that arm. `axial_m` is
-//! the section's rod-frame y. Errors: kInvalidArgument (a non-finite rod pose, radius or
+//! the rod-frame y where the section leaves the rod; the grasp is options.along_rod_m before it. Errors: kInvalidArgument (a non-finite rod pose, radius or
 //! diameter <= 0, a start of the wrong size), kUnreachable listing each direction's failure.
 Result<FixedSectionHold> plan_fixed_section_hold(const IkSolver& ik, const CollisionChecker& collisions,
                                                  const Pose& T_world_rod, double rod_radius_m, double rope_diameter_m,

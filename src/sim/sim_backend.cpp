@@ -5,7 +5,6 @@
 
 #include "core/atomic_file.hpp"
 #include "core/data_paths.hpp"
-#include "planning/fixed_section_hold.hpp"
 #include "sim/arm_wrap.hpp"
 
 namespace ropewrap::sim {
@@ -24,9 +23,9 @@ Result<std::unique_ptr<SimBackend>> SimBackend::create(const Scenario& scenario,
   if (!left) return left.error();
   SimOptions o = options;
   if (scenario.rope.hold == FixedHold::kRightArm) {
-    // the drape puts the fixed section where the session's right arm takes it
+    // the drape puts the fixed section's end at options.fixed_below_rod_m, where the session's
+    // right arm takes it
     o.right_arm_holds = true;
-    o.fixed_below_rod_m = planning::HoldOptions{}.below_rod_m;
   }
   std::unique_ptr<SimBackend> b(new SimBackend(scenario, o, std::move(left).value()));
   if (Status st = b->reset_rope(); !st) return st.error();

@@ -18,7 +18,13 @@ struct SimOptions {
   double pad_solref_s{0.004};         //!< contact time constant of the slot's pads [s]
   double drag_coefficient{1.2};       //!< air drag C_d on the rope's normal velocity
   double air_density{1.2};            //!< [kg/m³]
-  double fixed_below_rod_m{0.013};    //!< l_gp of the fixed section below the rod [m]
+  //! l_gp of the fixed section below the rod [m]: the clamp's (the paper's 13 mm), or with
+  //! `hold: right_arm` the session's hold depth (control::ControllerConfig::hold_below_rod_m)
+  double fixed_below_rod_m{0.013};
+  //! The fixed section's end this far along the rod (toward −y) from where it leaves the rod, the
+  //! section slanting down to it; with `hold: right_arm` the session's
+  //! (control::ControllerConfig::hold_along_rod_m) [m]
+  double fixed_along_rod_m{0.0};
   //! The robot's own right gripper takes the fixed section (the session's hold,
   //! planning/fixed_section_hold.hpp): no floating right gripper is drawn, and the right arm's
   //! finger boxes do not touch the rope, whose end the weld holds where the fingers close.

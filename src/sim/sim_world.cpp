@@ -125,6 +125,7 @@ Result<std::unique_ptr<SimWorld>> SimWorld::create(const Scenario& scenario, con
   li.segment_length_m = options.segment_length_m;
   li.prewraps = scenario.rope.prewraps;
   li.fixed_below_rod_m = options.fixed_below_rod_m;
+  li.fixed_along_rod_m = options.fixed_along_rod_m;
   const double axial_start_m = 0.5 * scenario.rod.length_m - options.start_from_free_end_m;
   li.axial_start_m = axial_start_m;
   planning::SpiralParams spiral;

@@ -142,8 +142,8 @@ TEST_F(SessionCli, ACorruptSessionFileIsRefusedAndLeftAsItWas) {
   EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "{\"scenario\": \"rod1_rope1\", \"wraps\": [");
 }
 
-// `hold: right_arm`: the session's right arm takes the fixed section 40 mm below the rod before
-// the first wrap. The section then hangs behind the rod beside the active one in the image:
+// `hold: right_arm`: the session's right arm takes the fixed section 40 mm below the rod and
+// 30 mm along it before the first wrap. The section then hangs behind the rod beside the active one in the image:
 // the rope's width is read below its end (it read 8.8 mm, truth 7.0, across both), and wrap
 // quality leaves it out of the last wrap (its valley read h 26.6 mm, truth 3.6).
 TEST_F(SessionCli, TheRightArmHoldsTheFixedSectionAndItIsNotTakenForTheLastWrap) {
@@ -161,6 +161,26 @@ TEST_F(SessionCli, TheRightArmHoldsTheFixedSectionAndItIsNotTakenForTheLastWrap)
   const auto& w = j["wraps"][0];
   EXPECT_GT(w["truth"]["winding_deg"].get<double>(), 500.0);
   EXPECT_NEAR(w["measured"]["sag_mm"].get<double>(), w["truth"]["sag_mm"].get<double>(), 0.5 * 7.0) << w.dump();
+}
+
+// The hold's place is the controller's (hold_below_rod_mm, hold_along_rod_mm): a scenario's
+// override reaches the simulator's drape and the right arm's plan alike, or the gripper would
+// close beside the section's end and the session stop `rope_lost` before its wrap.
+TEST_F(SessionCli, TheRightArmHoldsTheSectionWhereTheControllerConfigPutsIt) {
+  const fs::path scenario = dir_ / "scenario.yaml", out = dir_ / "h";
+  std::string text = with_right_arm_hold("rod1_rope1");
+  const std::string none = "controller: {}";
+  const auto at = text.find(none);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, none.size(), "controller: {hold_below_rod_mm: 60, hold_along_rod_mm: 10}");
+  std::ofstream(scenario) << text;
+  const auto r = testing::run_cli("sim --quiet --max-wraps 1 --scenario " + scenario.string() + " --out " + out.string());
+  ASSERT_TRUE(r.code == 0 || r.code == 1) << r.output;
+  const std::string log = file_text((out / "session.log").string());
+  EXPECT_NE(log.find("60 mm below the rod and 10 mm along it"), std::string::npos) << log;
+  const auto j = read_json(out / "result.json");
+  ASSERT_EQ(j["wraps"].size(), 1u) << j["stop_reason"];
+  EXPECT_GT(j["wraps"][0]["truth"]["winding_deg"].get<double>(), 500.0);
 }
 
 // The paracord on the 17 mm rod: its third turn (R 19 mm, a = -30 mm) lies on the fixed

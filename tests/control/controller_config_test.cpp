@@ -25,6 +25,8 @@ TEST(ControllerConfig, TheDefaultFileHoldsThePapersValues) {
   EXPECT_EQ(c->steady_max_q_a, 0.333);  // this project's: a steady gap no wider than half the rope
   EXPECT_EQ(c->sprung_gap_excess_rope_diameters, 2.0);  // this project's: a turn that sprang
   EXPECT_NEAR(c->R_sprung_step_m, 0.005, 1e-12);        // the paper's R step
+  EXPECT_NEAR(c->hold_below_rod_m, 0.040, 1e-12);       // this project's: the paper's 13 mm meets the left gripper
+  EXPECT_NEAR(c->hold_along_rod_m, 0.030, 1e-12);       // this project's: clear of the left gripper at a < 0
 }
 
 TEST(ControllerConfig, ScenarioOverridesReplaceKeys) {
@@ -61,6 +63,10 @@ TEST(ControllerConfig, OutOfRangeAndNonNumericValuesAreRejected) {
   ASSERT_FALSE(step.ok());
   EXPECT_NE(step.error().message.find("R_sprung_step_mm must lie in [0, 20]"), std::string::npos)
       << step.error().brief();
+  auto hold = load_controller_config(data_path("config/default.yaml"), {{"hold_below_rod_mm", "5"}});
+  ASSERT_FALSE(hold.ok());
+  EXPECT_NE(hold.error().message.find("hold_below_rod_mm must lie in [10, 200]"), std::string::npos)
+      << hold.error().brief();
 }
 
 TEST(ControllerConfig, AMissingKeyIsNamed) {

@@ -53,6 +53,19 @@ TEST(FixedSectionHold, ThePapersThirteenMillimetresAlsoPlan) {
   EXPECT_NEAR(s.arm.fk(h->pick.points.back().q).translation().z(), 0.40 - 0.021 - 0.013, 1e-4);
 }
 
+// HoldOptions::along_rod_m takes the grasp along the rod away from the wrap zone (rod-frame −y)
+TEST(FixedSectionHold, TheGraspMovesAlongTheRodAwayFromTheWrapZone) {
+  RightArmScene s;
+  auto cc = CollisionChecker::create(s.tree, s.arm, s.home_joints, {rod_body(kRod, 0.021, 0.12), table_body()});
+  ASSERT_TRUE(cc.ok());
+  HoldOptions o;
+  o.along_rod_m = 0.03;
+  auto h = plan_fixed_section_hold(s.ik, cc.value(), kRod, 0.021, 0.007, kAxial, s.home, o);
+  ASSERT_TRUE(h.ok()) << h.error().brief();
+  const Eigen::Vector3d want = kRod * Eigen::Vector3d(-(0.021 + 0.0035), kAxial - 0.03, -(0.021 + o.below_rod_m));
+  EXPECT_LT((s.arm.fk(h->pick.points.back().q).translation() - want).norm(), 1e-4);
+}
+
 TEST(FixedSectionHold, ASectionInsideTheTableIsRefusedWithEveryDirectionsReason) {
   RightArmScene s;
   const Pose low = rod_frame({0.45, -0.04, 0.03}, Eigen::Vector3d::UnitY());

@@ -22,6 +22,7 @@ class RightArmHold : public ::testing::Test {
     scenario_.rope.hold = FixedHold::kRightArm;
     SimOptions o;
     o.render = false;
+    o.fixed_below_rod_m = planning::HoldOptions{}.below_rod_m;  // where the planner's hold takes it
     auto b = SimBackend::create(scenario_, o);
     ASSERT_TRUE(b.ok()) << b.error().brief();
     backend_ = std::move(b).value();

@@ -64,6 +64,27 @@ TEST(SimWorld, TheFixedSectionLiesPrewrapsAndAHalfTurnsBeforeTheDeparturePoint) 
   }
 }
 
+// With the right arm's hold along the rod (SimOptions::fixed_along_rod_m) the section slants
+// from where it leaves the rod down to its end, which stays there (welded) as the drape settles.
+TEST(SimWorld, ASlantedFixedSectionEndsAlongTheRodWhereTheHoldTakesIt) {
+  auto sc = sweep_scenario("paracord", 0.021);
+  ASSERT_TRUE(sc.ok());
+  SimOptions o = physics_only();
+  o.fixed_below_rod_m = 0.04;
+  o.fixed_along_rod_m = 0.03;
+  auto world = SimWorld::create(sc.value(), o);
+  ASSERT_TRUE(world.ok()) << world.error().brief();
+  SimWorld& w = *world.value();
+  ASSERT_TRUE(w.advance(0.5).ok());
+  const double d = sc->rope.properties.diameter_m;
+  const Pose T_rod_world = sc->rod.T_world_rod().inverse();
+  const Eigen::Vector3d end = T_rod_world * w.rope_centreline().front();
+  const double section_y = planning::fixed_section_axial_m(w.axial_departure_m(), d, sc->rope.prewraps);
+  EXPECT_NEAR(end.y(), section_y - 0.03, 0.25 * d);
+  EXPECT_NEAR(end.z(), -(sc->rod.radius_m + 0.04), 1e-3);
+  EXPECT_EQ(w.metrics().turns(), 1);  // the pre-wrap still on the rod
+}
+
 TEST(SimWorld, SameScenarioGivesTheSameTrajectory) {
   auto sc = sweep_scenario("yarn_light", 0.017);
   ASSERT_TRUE(sc.ok());

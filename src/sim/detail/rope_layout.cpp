@@ -56,7 +56,7 @@ RopeLayout layout_rope(const RopeLayoutInput& in) {
   // A (back tangent) is phi = pi, the top 3pi/2, B (front tangent) 2pi (1 + prewraps).
   std::vector<Eigen::Vector3d> p;
   const double y0 = in.axial_start_m;
-  p.emplace_back(-rho_nodes, y0, -(in.rod_radius_m + in.fixed_below_rod_m));
+  p.emplace_back(-rho_nodes, y0 - in.fixed_along_rod_m, -(in.rod_radius_m + in.fixed_below_rod_m));
   append_line(p, Eigen::Vector3d(-rho_nodes, y0, 0), step);
   const double phi_end = 2 * kPi * (1 + in.prewraps);
   const int n_arc = static_cast<int>((phi_end - kPi) * rho / step);

@@ -3,7 +3,8 @@
 // optionally with full pre-wrap turns, resampled into equal segments, and the hinge2 angles
 // that make a chain of straight capsules reproduce it exactly.
 //
-// The centreline runs: fixed end (13 mm below the rod's lower edge on the back side, −x) →
+// The centreline runs: fixed end (13 mm below the rod's lower edge on the back side, −x, and
+// optionally along the rod toward −y) →
 // tangent point A → helix over the top (the drape, half a turn) and `prewraps` full turns at
 // pitch d + 0.5 mm → departure point B on the front → straight to the gripper's θ = 0 point →
 // tail straight down to the table, then along the table toward the camera.
@@ -24,6 +25,7 @@ struct RopeLayoutInput {
   double segment_length_m{0.0075};
   int prewraps{0};
   double fixed_below_rod_m{0.013};  //!< l_gp of the fixed section below the rod's lower edge
+  double fixed_along_rod_m{0.0};    //!< the fixed end this far toward −y from A (a slanted section)
   double axial_start_m{-0.02};      //!< rod-frame y where the rope leaves the fixed section
   Eigen::Vector3d p_rod_grasp{0.021, 0, -0.19};  //!< gripper rope point at θ = 0, rod frame
   double table_z_m{0.0};            //!< world z of the tabletop
