@@ -7,6 +7,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "control/controller_config.hpp"
 #include "core/atomic_file.hpp"
 #include "core/data_paths.hpp"
 #include "core/scenario.hpp"
@@ -116,8 +117,14 @@ int run_plan(const PlanArgs& a) {
     rod = r.value();
   }
   planning::RodModel rod_model{rod.center, rod.axis, rod.radius_m, rod.length_m};
+  // the right arm holds where the session's would (config/default.yaml, the scenario's overrides)
+  auto controller = control::load_controller_config(data_path("config/default.yaml"), sc->controller);
+  if (!controller) return report_failure(controller.error());
+  planning::WrapPlannerOptions options;
+  options.hold.below_rod_m = controller->hold_below_rod_m;
+  options.hold.along_rod_m = controller->hold_along_rod_m;
   auto planner = planning::WrapPlanner::create(data_path("robots/yumi/yumi.urdf"), data_path("robots/yumi/home.yaml"),
-                                               rod_model);
+                                               rod_model, options);
   if (!planner) return report_failure(planner.error());
   const Pose& T_world_rod = planner->T_world_rod();
   planning::SpiralParams start;
@@ -153,6 +160,8 @@ int run_plan(const PlanArgs& a) {
   right["tip_link"] = "gripper_r_tip";
   right["joint_names"] = hold->pick.joint_names;
   right["approach_yaw_deg"] = rad_to_deg(hold->yaw_rad);
+  const Eigen::Vector3d tip = hold->T_world_tip.translation();
+  right["grasp_point_m"] = {tip.x(), tip.y(), tip.z()};
   right["rejected"] = hold->rejected;
   right["segments"].push_back(segment_json("approach", planning::GripperCommand::kNone, hold->approach));
   right["segments"].push_back(segment_json("pick", planning::GripperCommand::kClose, hold->pick));

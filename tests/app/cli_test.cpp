@@ -147,6 +147,11 @@ TEST_F(Cli, PlanWritesTheLeftArmTrajectoryAndAPlotForAFeasibleRod) {
   EXPECT_EQ(rj["joint_names"][0], "yumi_joint_1_r");
   ASSERT_EQ(rj["segments"].size(), 2u);
   EXPECT_EQ(rj["segments"][1]["gripper_after"], "close");
+  // where the session's would hold (config/default.yaml): 40 mm below the 21 mm rod, 30 mm along
+  // it from the section, which the drape lays half a turn (prewraps 0) before B (y 30 mm)
+  const auto grasp = rj["grasp_point_m"].get<std::vector<double>>();
+  EXPECT_NEAR(grasp[2], 0.40 - 0.021 - 0.040, 1e-4);
+  EXPECT_NEAR(grasp[1], -0.04 + 0.030 - 0.5 * 0.007 - 0.030, 1e-4);
   EXPECT_EQ(j["segments"][1]["gripper_after"], "close");
   EXPECT_EQ(j["segments"][4]["gripper_after"], "open");
   const auto& spiral = j["segments"][3]["points"];
