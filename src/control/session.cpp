@@ -180,9 +180,9 @@ class Runner {
     std::ostringstream m;
     m.precision(3);
     m << "right arm: holds the fixed section at rod-frame y " << m_to_mm(axial_m) << " mm, "
-      << m_to_mm(s_.controller.hold_below_rod_m) << " mm below the rod and " << m_to_mm(s_.controller.hold_along_rod_m)
-      << " mm along it (approach yaw "
-      << rad_to_deg(hold->yaw_rad) << " deg, " << hold->rejected.size() << " directions rejected)";
+      << m_to_mm(s_.controller.hold_below_rod_m) << " mm below the rod and "
+      << m_to_mm(s_.controller.hold_along_rod_m) << " mm along it (approach yaw " << rad_to_deg(hold->yaw_rad)
+      << " deg, " << hold->rejected.size() << " directions rejected)";
     if (!run) {
       log(m.str() + ", held since the start of the session");
       return {};

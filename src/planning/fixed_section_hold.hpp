@@ -53,8 +53,9 @@ struct FixedSectionHold {
 double fixed_section_axial_m(double departure_axial_m, double rope_diameter_m, int prewraps);
 
 //! `ik` is the right arm's (tip at the finger tips); `collisions` moves that arm. `axial_m` is
-//! the rod-frame y where the section leaves the rod; the grasp is options.along_rod_m before it. Errors: kInvalidArgument (a non-finite rod pose, radius or
-//! diameter <= 0, a start of the wrong size), kUnreachable listing each direction's failure.
+//! the rod-frame y where the section leaves the rod; the grasp is options.along_rod_m before
+//! it. Errors: kInvalidArgument (a non-finite rod pose, radius or diameter <= 0, a start of the
+//! wrong size), kUnreachable listing each direction's failure.
 Result<FixedSectionHold> plan_fixed_section_hold(const IkSolver& ik, const CollisionChecker& collisions,
                                                  const Pose& T_world_rod, double rod_radius_m, double rope_diameter_m,
                                                  double axial_m, const Eigen::VectorXd& q_start,

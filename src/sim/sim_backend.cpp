@@ -23,8 +23,8 @@ Result<std::unique_ptr<SimBackend>> SimBackend::create(const Scenario& scenario,
   if (!left) return left.error();
   SimOptions o = options;
   if (scenario.rope.hold == FixedHold::kRightArm) {
-    // the drape puts the fixed section's end at options.fixed_below_rod_m, where the session's
-    // right arm takes it
+    // the drape puts the fixed section's end where the session's right arm takes it
+    // (options.fixed_below_rod_m, fixed_along_rod_m)
     o.right_arm_holds = true;
   }
   std::unique_ptr<SimBackend> b(new SimBackend(scenario, o, std::move(left).value()));

@@ -6,8 +6,9 @@
 // where they were.
 //
 // With `rope.hold: right_arm` the fixed section's end hangs where the session's right arm
-// takes it (SimOptions::fixed_below_rod_m below the rod, which the caller sets to the session's
-// hold depth, control::ControllerConfig::hold_below_rod_m; SimOptions::right_arm_holds):
+// takes it (SimOptions::fixed_below_rod_m below the rod and fixed_along_rod_m along it, which
+// the caller sets to the session's hold, control::ControllerConfig::hold_below_rod_m and
+// hold_along_rod_m; SimOptions::right_arm_holds):
 // until the right gripper closes there the operator holds it (welded, not drawn); closed, the
 // gripper holds it while its finger tips are within the rope's radius + 6 mm of the rope's end,
 // and it does not open again. With `right_gripper` (a right gripper clamped 13 mm below the
