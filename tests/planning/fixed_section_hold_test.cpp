@@ -7,6 +7,7 @@
 #include "core/data_paths.hpp"
 #include "core/joint_values.hpp"
 #include "planning/wrap_path.hpp"
+#include "planning/wrap_planner.hpp"
 #include "testing/yumi_arm_scene.hpp"
 
 namespace ropewrap::planning {
@@ -64,6 +65,40 @@ TEST(FixedSectionHold, TheGraspMovesAlongTheRodAwayFromTheWrapZone) {
   ASSERT_TRUE(h.ok()) << h.error().brief();
   const Eigen::Vector3d want = kRod * Eigen::Vector3d(-(0.021 + 0.0035), kAxial - 0.03, -(0.021 + o.below_rod_m));
   EXPECT_LT((s.arm.fk(h->pick.points.back().q).translation() - want).norm(), 1e-4);
+}
+
+// Why the session holds 30 mm along the rod: the paracord's advances go negative (−17 to −30 mm
+// in its sessions), and its spiral then runs toward the section. Held straight below it, the
+// left gripper meets the right arm for every (R, L′) at a = −20 mm; 30 mm along, that spiral
+// plans (the paracord on the paper scenarios' rod, one pre-wrap, B 2 mm before the rod's middle).
+TEST(FixedSectionHold, HeldAlongTheRodTheLeftArmsSpiralPlansAtANegativeAdvance) {
+  const double r = 0.021, d = 0.0032, b = -0.002;
+  const auto plan_at = [&](double along_rod_m) -> Status {
+    WrapPlannerOptions o;
+    o.hold.along_rod_m = along_rod_m;
+    o.feasibility.radius_ceiling_m = 1.5 * r;
+    auto planner = WrapPlanner::create(data_path("robots/yumi/yumi.urdf"), data_path("robots/yumi/home.yaml"),
+                                       {{0.45, -0.04, 0.40}, Eigen::Vector3d::UnitY(), r, 0.12}, o);
+    if (!planner) return planner.error();
+    auto hold = planner->hold_fixed_section(d, fixed_section_axial_m(b, d, 1));
+    if (!hold) return hold.error();
+    SpiralParams start;
+    start.radius_m = 1.5 * r;
+    start.lprime_m = 0.06;
+    start.advance_m = -0.020;
+    start.axial_origin_m = b;
+    auto motion = planner->plan(start, [&](const SpiralParams& q) {
+      return geometric_grasp_point(planner->T_world_rod(), r, d, q);
+    });
+    if (!motion) return motion.error();
+    return {};
+  };
+  const Status below = plan_at(0.0);
+  ASSERT_FALSE(below.ok());
+  EXPECT_EQ(below.error().code, ErrorCode::kUnreachable);
+  EXPECT_NE(below.error().message.find("gripper_r_"), std::string::npos) << below.error().message;
+  const Status along = plan_at(0.03);
+  EXPECT_TRUE(along.ok()) << along.error().brief();
 }
 
 TEST(FixedSectionHold, ASectionInsideTheTableIsRefusedWithEveryDirectionsReason) {
