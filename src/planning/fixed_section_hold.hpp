@@ -30,7 +30,8 @@ struct HoldOptions {
   double below_rod_m{0.04};
   //! The grasp this far along the rod from where the section leaves it, away from the wrap zone
   //! (rod-frame −y), the section slanting down to it: the left arm's spiral at a negative
-  //! advance passes over the section's axial place
+  //! advance passes over the section's axial place (the session holds 30 mm along:
+  //! control::ControllerConfig::hold_along_rod_m)
   double along_rod_m{0.0};
   double entry_back_m{0.06};     //!< entry: this far back along the approach direction [m]
   double step_m{0.01};           //!< the pick line is sampled this densely [m]
