@@ -14,6 +14,7 @@ R0_rod_radii: 1.5           # first R = 1.5 r_rod (also R's upper bound)
 R_min_rod_radii: 1.0        # R's lower bound (the authors' code had none)
 a_min_mm: -30               # a's bounds (the authors' code had none)
 a_max_mm: 40
+a_unreachable_step_mm: 5    # an a the arm cannot lay moves toward 0 by this until it can (0: stop unreachable)
 Lprime_min_mm: 20           # L' search range
 Lprime_max_mm: 60
 max_wraps: 8                # wrap limit of a session

@@ -32,6 +32,7 @@ const std::vector<Key>& keys() {
       {"R_min_rod_radii", [](ControllerConfig& c, double v) { c.R_min_rod_radii = v; }},
       {"a_min_mm", [](ControllerConfig& c, double v) { c.a_min_m = 1e-3 * v; }},
       {"a_max_mm", [](ControllerConfig& c, double v) { c.a_max_m = 1e-3 * v; }},
+      {"a_unreachable_step_mm", [](ControllerConfig& c, double v) { c.a_unreachable_step_m = 1e-3 * v; }},
       {"Lprime_min_mm", [](ControllerConfig& c, double v) { c.lprime_min_m = 1e-3 * v; }},
       {"Lprime_max_mm", [](ControllerConfig& c, double v) { c.lprime_max_m = 1e-3 * v; }},
       {"max_wraps", [](ControllerConfig& c, double v) { c.max_wraps = static_cast<int>(std::lround(v)); }},
@@ -79,6 +80,7 @@ Status validate(const ControllerConfig& c, const std::string& source) {
     bad << "expected 0 < Lprime_min_mm <= Lprime_max_mm <= 150; ";
   }
   if (c.max_wraps < 1 || c.max_wraps > 50) bad << "max_wraps must lie in [1, 50]; ";
+  if (!(c.a_unreachable_step_m >= 0 && c.a_unreachable_step_m <= 0.02)) bad << "a_unreachable_step_mm must lie in [0, 20]; ";
   if (!(c.hold_below_rod_m >= 0.01 && c.hold_below_rod_m <= 0.2)) bad << "hold_below_rod_mm must lie in [10, 200]; ";
   if (!(c.hold_along_rod_m >= 0 && c.hold_along_rod_m <= 0.1)) bad << "hold_along_rod_mm must lie in [0, 100]; ";
   if (bad.str().empty()) return {};

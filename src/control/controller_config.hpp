@@ -27,6 +27,9 @@ struct ControllerConfig {
   double R_min_rod_radii{1.0};
   double a_min_m{-0.03};
   double a_max_m{0.04};
+  //! An a whose spiral the arm cannot lay, even from the drape, moves this far toward 0 until it
+  //! can (0: the session stops `unreachable` instead)
+  double a_unreachable_step_m{0.005};
   double lprime_min_m{0.02};
   double lprime_max_m{0.06};
   int max_wraps{8};
@@ -44,7 +47,7 @@ struct ControllerConfig {
 //! kInvalidArgument (a value of the wrong type or out of range: gains > 0, 0 < t_a < 1,
 //! R_min <= R0, a_min < a0 < a_max, 0 < L'min <= L'max, 1 <= max_wraps <= 50, a sprung-gap
 //! excess > 0, 0 <= R_sprung_step_mm <= 20,
-//! 10 <= hold_below_rod_mm <= 200, 0 <= hold_along_rod_mm <= 100).
+//! 0 <= a_unreachable_step_mm <= 20, 10 <= hold_below_rod_mm <= 200, 0 <= hold_along_rod_mm <= 100).
 Result<ControllerConfig> load_controller_config(const std::filesystem::path& path,
                                                 const std::map<std::string, std::string>& overrides = {});
 

@@ -1,6 +1,7 @@
 #include "control/session.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <sstream>
 
 #include "core/units.hpp"
@@ -209,7 +210,7 @@ class Runner {
     planning::SpiralParams start;
     start.radius_m = r_.feedback.radius_m;
     start.lprime_m = s_.controller.lprime_max_m;
-    start.advance_m = r_.feedback.advance_m;
+    start.advance_m = w.advance_m;
     auto t0 = std::chrono::steady_clock::now();
     const perception::HueSegmenter segmenter(est_.rope.hue, s_.perception.rope.gate);
     auto sections = perception::find_rope_sections(frame_, est_.rod, est_.rope, s_.perception.grasp, segmenter);
@@ -342,9 +343,25 @@ class Runner {
       if (Status st = unwrap(w, motion.error().brief()); !st) return st.error();
       motion = plan(w);
     }
+    std::string retry;
+    // an advance whose spiral the arm cannot lay even from the drape (its end meets the rod or
+    // the other arm): the nearest one toward 0 that it can, in a_unreachable_step_mm steps
+    while (!motion && motion.error().code == ErrorCode::kUnreachable && w.advance_m != 0 &&
+           s_.controller.a_unreachable_step_m > 0) {
+      const double asked = w.advance_m;
+      w.advance_m -= std::copysign(std::min(s_.controller.a_unreachable_step_m, std::abs(asked)), asked);
+      std::ostringstream m;
+      m.precision(3);
+      m << "no spiral at a " << m_to_mm(asked) << " mm: a " << m_to_mm(w.advance_m) << " mm";
+      log("wrap " + std::to_string(n) + ": " + m.str());
+      retry += std::string(retry.empty() ? "" : "; ") + m.str();
+      const double grasp_ms = w.grasp_ms, motion_ms = w.motion_ms;
+      motion = plan(w);
+      w.grasp_ms += grasp_ms;  // the wrap's computation: every plan
+      w.motion_ms += motion_ms;
+    }
     if (!motion) return motion.error();
     const auto sim0 = std::chrono::steady_clock::now();
-    std::string retry;
     auto ran = run_motion(motion, w, n, retry);
     if (!ran) return ran.error();
     if (ran.value() == Ran::kLostInSpiral) {
@@ -390,6 +407,7 @@ class Runner {
     // the feedback acts on the R the wrap used (the search may have lowered it)
     FeedbackState used = r_.feedback;
     used.radius_m = w.radius_m;
+    used.advance_m = w.advance_m;  // and the a it laid
     const FeedbackStep step = feedback_step(s_.controller, est_.rod.radius_m, est_.rope.diameter_m, used,
                                             {q->height_m, q->q_a, q->crossed, q->went_back, q->gap_m});
     w.feedback_ms = ms_since(t0);

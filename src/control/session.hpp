@@ -8,6 +8,8 @@
 // back over earlier ones (the next spiral would start on the fixed section's side), or it
 // sprang off its helix (the next spiral would start from its loose coil), the rope is unwrapped
 // to its initial drape through Robot::reset_rope, keeping what was learnt, and the log says so.
+// An advance no spiral can lay even then moves toward 0 by the controller's
+// a_unreachable_step_m until one can; the wrap records, and the feedback uses, the a it laid.
 //
 // The session acts only on what perception measures from the camera's frames; `truth` (the
 // simulator's) is recorded beside it for evaluation. Every failure ends the session with a

@@ -183,6 +183,28 @@ TEST_F(SessionCli, TheRightArmHoldsTheSectionWhereTheControllerConfigPutsIt) {
   EXPECT_GT(j["wraps"][0]["truth"]["winding_deg"].get<double>(), 500.0);
 }
 
+// An advance whose spiral the arm cannot lay (at a = -40 mm the left wrist meets the rod at the
+// spiral's end for every R and L') is moved toward 0 until it can be, and the wrap records the a
+// it laid; it stopped the session `unreachable` before (a hold-mode session was driven to -30 mm).
+TEST_F(SessionCli, AnAdvanceTheArmCannotLayMovesTowardZeroUntilItCan) {
+  const fs::path scenario = dir_ / "scenario.yaml", out = dir_ / "a";
+  std::string text = file_text(paper("rod1_rope3"));
+  const std::string none = "controller: {}";
+  const auto at = text.find(none);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, none.size(), "controller: {a0_mm: -40, a_min_mm: -45}");
+  std::ofstream(scenario) << text;
+  const auto r = testing::run_cli("sim --quiet --max-wraps 1 --scenario " + scenario.string() + " --out " + out.string());
+  ASSERT_TRUE(r.code == 0 || r.code == 1) << r.output;
+  const auto j = read_json(out / "result.json");
+  ASSERT_EQ(j["wraps"].size(), 1u) << j["stop_reason"];
+  const double a = j["wraps"][0]["advance_mm"].get<double>();
+  EXPECT_GT(a, -40.0 + 1e-6);
+  EXPECT_NEAR(std::fmod(a, 5.0), 0.0, 1e-6) << a;  // whole steps of a_unreachable_step_mm
+  const std::string log = file_text((out / "session.log").string());
+  EXPECT_NE(log.find("no spiral at a -40 mm: a -35 mm"), std::string::npos) << log;
+}
+
 // The paracord on the 17 mm rod: its third turn (R 19 mm, a = -30 mm) lies on the fixed
 // section's side of the earlier ones, where the section then hangs and the next spiral would
 // start; the session takes it off before the next wrap.

@@ -25,6 +25,7 @@ TEST(ControllerConfig, TheDefaultFileHoldsThePapersValues) {
   EXPECT_EQ(c->steady_max_q_a, 0.333);  // this project's: a steady gap no wider than half the rope
   EXPECT_EQ(c->sprung_gap_excess_rope_diameters, 2.0);  // this project's: a turn that sprang
   EXPECT_NEAR(c->R_sprung_step_m, 0.005, 1e-12);        // the paper's R step
+  EXPECT_NEAR(c->a_unreachable_step_m, 0.005, 1e-12);   // this project's: an a the arm cannot lay
   EXPECT_NEAR(c->hold_below_rod_m, 0.040, 1e-12);       // this project's: the paper's 13 mm meets the left gripper
   EXPECT_NEAR(c->hold_along_rod_m, 0.030, 1e-12);       // this project's: clear of the left gripper at a < 0
 }
