@@ -200,7 +200,7 @@ TEST_F(SessionCli, AnAdvanceTheArmCannotLayMovesTowardZeroUntilItCan) {
   ASSERT_EQ(j["wraps"].size(), 1u) << j["stop_reason"];
   const double a = j["wraps"][0]["advance_mm"].get<double>();
   EXPECT_GT(a, -40.0 + 1e-6);
-  EXPECT_NEAR(std::fmod(a, 5.0), 0.0, 1e-6) << a;  // whole steps of a_unreachable_step_mm
+  EXPECT_NEAR(a / 5.0, std::round(a / 5.0), 1e-6) << a;  // whole steps of a_unreachable_step_mm
   const std::string log = file_text((out / "session.log").string());
   EXPECT_NE(log.find("no spiral at a -40 mm: a -35 mm"), std::string::npos) << log;
 }
