@@ -269,7 +269,7 @@ class Runner {
   }
 
   // Runs `motion`; after a pick that closed on nothing, looks again, plans again and runs that,
-  // once (`retry` says so). kWrapped or kLostInSpiral.
+  // once (appended to `retry`). kWrapped or kLostInSpiral.
   Result<Ran> run_motion(Result<planning::WrapMotion>& motion, WrapRecord& w, int n, std::string& retry) {
     for (int look = 1;; ++look) {
       auto ran = execute(motion.value(), n);
@@ -281,8 +281,9 @@ class Runner {
       }
       // the approaching arm can move a hanging section (a paracord pushed 16 mm toward the
       // camera after a frame that placed the grasp within 2 mm): look again and plan again, once
-      retry = "the pick closed on nothing: backed out, looked again, planned again";
-      log("wrap " + std::to_string(n) + ": " + retry);
+      const std::string why = "the pick closed on nothing: backed out, looked again, planned again";
+      retry += std::string(retry.empty() ? "" : "; ") + why;
+      log("wrap " + std::to_string(n) + ": " + why);
       auto f = capture(wrap_frame_name(n) + "_repick");
       if (!f) return f.error();
       frame_ = std::move(f).value();
