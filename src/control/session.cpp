@@ -20,6 +20,11 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// A wrap's notes, "; "-separated, in the order they happened.
+void append_note(std::string& notes, const std::string& note) {
+  notes += (notes.empty() ? "" : "; ") + note;
+}
+
 // A session's perception of the rod and rope (re-derived on resume from the first frame).
 struct Estimates {
   perception::RodEstimate rod;
@@ -282,7 +287,7 @@ class Runner {
       // the approaching arm can move a hanging section (a paracord pushed 16 mm toward the
       // camera after a frame that placed the grasp within 2 mm): look again and plan again, once
       const std::string why = "the pick closed on nothing: backed out, looked again, planned again";
-      retry += std::string(retry.empty() ? "" : "; ") + why;
+      append_note(retry, why);
       log("wrap " + std::to_string(n) + ": " + why);
       auto f = capture(wrap_frame_name(n) + "_repick");
       if (!f) return f.error();
@@ -355,7 +360,7 @@ class Runner {
       m.precision(3);
       m << "no spiral at a " << m_to_mm(asked) << " mm: a " << m_to_mm(w.advance_m) << " mm";
       log("wrap " + std::to_string(n) + ": " + m.str());
-      retry += std::string(retry.empty() ? "" : "; ") + m.str();
+      append_note(retry, m.str());
       const double grasp_ms = w.grasp_ms, motion_ms = w.motion_ms;
       motion = plan(w);
       w.grasp_ms += grasp_ms;  // the wrap's computation: every plan
@@ -379,8 +384,7 @@ class Runner {
       if (ran.value() == Ran::kLostInSpiral) {
         return make_error(ErrorCode::kRopeLost, why + ", again after unwrapping the rope");
       }
-      retry += std::string(retry.empty() ? "" : "; ") + "the rope left the gripper during the spiral: unwrapped, "
-                                                        "planned again";
+      append_note(retry, "the rope left the gripper during the spiral: unwrapped, planned again");
     }
     w.radius_m = motion->spiral.spiral.radius_m;
     w.lprime_m = motion->spiral.spiral.lprime_m;
@@ -414,7 +418,8 @@ class Runner {
     w.feedback_ms = ms_since(t0);
     w.sprung = step.sprung;
     write_wrap_overlays(n);
-    w.note = retry.empty() ? step.note : retry + "; " + step.note;
+    w.note = retry;
+    append_note(w.note, step.note);
     r_.feedback = step.next;
     r_.wraps.push_back(w);
     std::ostringstream m;
