@@ -116,6 +116,15 @@ std::string with_right_arm_hold(const std::string& name) {
   return text;
 }
 
+//! A scenario's text with its empty `controller: {}` map given these overrides (unchanged
+//! when it has none).
+std::string with_controller(std::string text, const std::string& overrides) {
+  const std::string none = "controller: {}";
+  const auto at = text.find(none);
+  if (at != std::string::npos) text.replace(at, none.size(), "controller: {" + overrides + "}");
+  return text;
+}
+
 TEST_F(SessionCli, AKilledSessionResumesToTheSameResult) {
   ASSERT_NO_FATAL_FAILURE(expect_resume_gives_the_same_result(dir_, paper("rod2_rope1")));
 }
@@ -168,11 +177,9 @@ TEST_F(SessionCli, TheRightArmHoldsTheFixedSectionAndItIsNotTakenForTheLastWrap)
 // close beside the section's end and the session stop `rope_lost` before its wrap.
 TEST_F(SessionCli, TheRightArmHoldsTheSectionWhereTheControllerConfigPutsIt) {
   const fs::path scenario = dir_ / "scenario.yaml", out = dir_ / "h";
-  std::string text = with_right_arm_hold("rod1_rope1");
-  const std::string none = "controller: {}";
-  const auto at = text.find(none);
-  ASSERT_NE(at, std::string::npos);
-  text.replace(at, none.size(), "controller: {hold_below_rod_mm: 60, hold_along_rod_mm: 10}");
+  const std::string text =
+      with_controller(with_right_arm_hold("rod1_rope1"), "hold_below_rod_mm: 60, hold_along_rod_mm: 10");
+  ASSERT_NE(text.find("hold_along_rod_mm: 10"), std::string::npos);
   std::ofstream(scenario) << text;
   const auto r = testing::run_cli("sim --quiet --max-wraps 1 --scenario " + scenario.string() + " --out " + out.string());
   ASSERT_TRUE(r.code == 0 || r.code == 1) << r.output;
@@ -188,11 +195,8 @@ TEST_F(SessionCli, TheRightArmHoldsTheSectionWhereTheControllerConfigPutsIt) {
 // it laid; it stopped the session `unreachable` before (a hold-mode session was driven to -30 mm).
 TEST_F(SessionCli, AnAdvanceTheArmCannotLayMovesTowardZeroUntilItCan) {
   const fs::path scenario = dir_ / "scenario.yaml", out = dir_ / "a";
-  std::string text = file_text(paper("rod1_rope3"));
-  const std::string none = "controller: {}";
-  const auto at = text.find(none);
-  ASSERT_NE(at, std::string::npos);
-  text.replace(at, none.size(), "controller: {a0_mm: -40, a_min_mm: -45}");
+  const std::string text = with_controller(file_text(paper("rod1_rope3")), "a0_mm: -40, a_min_mm: -45");
+  ASSERT_NE(text.find("a0_mm: -40"), std::string::npos);
   std::ofstream(scenario) << text;
   const auto r = testing::run_cli("sim --quiet --max-wraps 1 --scenario " + scenario.string() + " --out " + out.string());
   ASSERT_TRUE(r.code == 0 || r.code == 1) << r.output;
