@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "core/data_paths.hpp"
+#include "testing/temp_dir.hpp"
 
 namespace ropewrap::control {
 namespace {
@@ -70,8 +71,10 @@ TEST(ControllerConfig, OutOfRangeAndNonNumericValuesAreRejected) {
       << hold.error().brief();
 }
 
-TEST(ControllerConfig, AMissingKeyIsNamed) {
-  const auto p = std::filesystem::temp_directory_path() / "ropewrap_controller_missing.yaml";
+class ControllerConfigFile : public testing::TempDirTest {};
+
+TEST_F(ControllerConfigFile, AMissingKeyIsNamed) {
+  const auto p = dir_ / "controller_missing.yaml";
   std::ofstream(p) << "K_PR_m_per_mm: 0.001\n";
   auto c = load_controller_config(p);
   ASSERT_FALSE(c.ok());
