@@ -60,6 +60,34 @@ double distance_to_segment(const Eigen::Vector3d& g, const Eigen::Vector3d& a, c
 thread_local std::string g_mujoco_warning;
 void record_warning(const char* msg) { g_mujoco_warning = msg; }
 
+// The rope's initial layout — riding over the rod, with the active section straight through
+// the grasp point — and the first spiral, whose θ = 0 point that grasp is.
+struct InitialLayout {
+  detail::RopeLayoutInput input;
+  planning::SpiralParams spiral;
+};
+
+InitialLayout initial_layout(const Scenario& scenario, const SimOptions& options, const InitialGrasp& grasp) {
+  const RopeProperties& rp = scenario.rope.properties;
+  const double r = 0.5 * rp.diameter_m;
+  InitialLayout out;
+  detail::RopeLayoutInput& li = out.input;
+  li.T_world_rod = scenario.rod.T_world_rod();
+  li.rod_radius_m = scenario.rod.radius_m;
+  li.rope_radius_m = r;
+  li.rope_length_m = rp.length_m;
+  li.segment_length_m = options.segment_length_m;
+  li.prewraps = scenario.rope.prewraps;
+  li.fixed_below_rod_m = options.fixed_below_rod_m;
+  li.fixed_along_rod_m = options.fixed_along_rod_m;
+  li.axial_start_m = 0.5 * scenario.rod.length_m - options.start_from_free_end_m;
+  planning::SpiralParams& spiral = out.spiral;
+  spiral.radius_m = grasp.grasped ? grasp.radius_m : scenario.rod.radius_m + r;
+  spiral.lprime_m = grasp.lprime_m;
+  li.p_rod_grasp = Eigen::Vector3d(spiral.radius_m, 0, -spiral.rope_length_to_grasp_m());
+  return out;
+}
+
 }  // namespace
 
 struct SimWorld::Impl {
@@ -99,6 +127,11 @@ struct SimWorld::Impl {
 SimWorld::SimWorld(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 SimWorld::~SimWorld() = default;
 
+double SimWorld::rope_to_grasp_m(const Scenario& scenario, const SimOptions& options, const InitialGrasp& grasp) {
+  const InitialLayout initial = initial_layout(scenario, options, grasp);
+  return (detail::layout_rope(initial.input).grasp_segment + 0.5) * options.segment_length_m;
+}
+
 Result<std::unique_ptr<SimWorld>> SimWorld::create(const Scenario& scenario, const SimOptions& options,
                                                    const InitialGrasp& grasp) {
   auto impl = std::make_unique<Impl>();
@@ -114,25 +147,10 @@ Result<std::unique_ptr<SimWorld>> SimWorld::create(const Scenario& scenario, con
   if (!marker) return marker.error();
   impl->marker = marker.value();
 
-  // rope layout: riding over the rod, with the active section straight through the grasp point
   const RopeProperties& rp = scenario.rope.properties;
-  const double r = 0.5 * rp.diameter_m;
-  detail::RopeLayoutInput li;
-  li.T_world_rod = scenario.rod.T_world_rod();
-  li.rod_radius_m = scenario.rod.radius_m;
-  li.rope_radius_m = r;
-  li.rope_length_m = rp.length_m;
-  li.segment_length_m = options.segment_length_m;
-  li.prewraps = scenario.rope.prewraps;
-  li.fixed_below_rod_m = options.fixed_below_rod_m;
-  li.fixed_along_rod_m = options.fixed_along_rod_m;
-  const double axial_start_m = 0.5 * scenario.rod.length_m - options.start_from_free_end_m;
-  li.axial_start_m = axial_start_m;
-  planning::SpiralParams spiral;
-  spiral.radius_m = grasp.grasped ? grasp.radius_m : scenario.rod.radius_m + r;
-  spiral.lprime_m = grasp.lprime_m;
-  li.p_rod_grasp = Eigen::Vector3d(spiral.radius_m, 0, -spiral.rope_length_to_grasp_m());
-  impl->layout = detail::layout_rope(li);
+  InitialLayout initial = initial_layout(scenario, options, grasp);
+  impl->layout = detail::layout_rope(initial.input);
+  planning::SpiralParams& spiral = initial.spiral;
   spiral.axial_origin_m = impl->layout.axial_departure_m;
 
   detail::SceneXmlInput xi;
@@ -225,7 +243,8 @@ Result<std::unique_ptr<SimWorld>> SimWorld::create(const Scenario& scenario, con
   }
   // the fixed section's reference point: the node nearest the back tangent point A
   {
-    const Eigen::Vector3d a = T_wr * Eigen::Vector3d(-(scenario.rod.radius_m + r), axial_start_m, 0);
+    const Eigen::Vector3d a = T_wr * Eigen::Vector3d(-(scenario.rod.radius_m + initial.input.rope_radius_m),
+                                                     initial.input.axial_start_m, 0);
     double best = 1e9;
     for (int i = 0; i <= n; ++i) {
       const double dist = (impl->layout.nodes[i] - a).norm();

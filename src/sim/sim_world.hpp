@@ -36,6 +36,11 @@ class SimWorld {
   //! kSimulationError (MuJoCo rejected the model, with its message), kRenderError.
   static Result<std::unique_ptr<SimWorld>> create(const Scenario& scenario, const SimOptions& options = {},
                                                   const InitialGrasp& grasp = {});
+  //! Rope length from the fixed end to the grasp point (the first spiral's θ = 0 point) in the
+  //! initial layout `create` would build [m]: the fixed section, the drape and pre-wraps, and
+  //! L = 2πR + L′ from B. The rest, ℓ minus this, is the tail past the gripper. Nothing is compiled.
+  static double rope_to_grasp_m(const Scenario& scenario, const SimOptions& options = {},
+                                const InitialGrasp& grasp = {});
   ~SimWorld();
   SimWorld(const SimWorld&) = delete;
   SimWorld& operator=(const SimWorld&) = delete;
