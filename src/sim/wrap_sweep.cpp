@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -12,13 +13,37 @@
 
 namespace ropewrap::sim {
 
-Result<Scenario> sweep_scenario(const std::string& preset, double rod_radius_m) {
+namespace {
+
+// The calibrated setup (docs/simulation.md): the preset's rope (0.7 m) on the paper's 21 mm rod.
+constexpr double kReferenceRodRadius_m = 0.021;
+
+Result<Scenario> scenario_with_rope(const std::string& preset, double rod_radius_m, std::optional<double> length_m) {
   std::ostringstream y;
+  y.precision(9);
   y << "name: sweep_" << preset << "_r" << std::lround(m_to_mm(rod_radius_m)) << "\nseed: 1\n"
     << "rod: {radius_mm: " << m_to_mm(rod_radius_m) << ", length_mm: 120, center_m: [0.45, -0.04, 0.40]}\n"
-    << "rope: {preset: " << preset << ", prewraps: 1}\n"
-    << "camera: {position_m: [1.05, -0.03, 0.46], look_at_m: [0.45, -0.03, 0.34]}\n";
+    << "rope: {preset: " << preset << ", prewraps: 1";
+  if (length_m) y << ", length_m: " << *length_m;
+  y << "}\ncamera: {position_m: [1.05, -0.03, 0.46], look_at_m: [0.45, -0.03, 0.34]}\n";
   return parse_scenario(y.str(), "<sweep>");
+}
+
+}  // namespace
+
+Result<Scenario> sweep_scenario(const std::string& preset, double rod_radius_m) {
+  auto sc = scenario_with_rope(preset, rod_radius_m, std::nullopt);
+  if (!sc) return sc;
+  auto reference = scenario_with_rope(preset, kReferenceRodRadius_m, std::nullopt);
+  if (!reference) return reference.error();
+  // the same tail past the grasp point (R = r, L' = 60 mm) as on the reference rod: a thinner
+  // rod takes up less rope in its drape, pre-wrap and L, and the longer tail it would leave
+  // drapes over the rod in the spiral and is pulled off by the release (docs/simulation.md)
+  const double to_grasp = SimWorld::rope_to_grasp_m(sc.value(), {}, {true, rod_radius_m, 0.06});
+  const double to_grasp_reference =
+      SimWorld::rope_to_grasp_m(reference.value(), {}, {true, kReferenceRodRadius_m, 0.06});
+  return scenario_with_rope(preset, rod_radius_m,
+                            sc->rope.properties.length_m - (to_grasp_reference - to_grasp));
 }
 
 SweepRun run_sweep_case(const SweepCase& c, const SimOptions& options_in, const WrapScript& script) {
@@ -31,6 +56,7 @@ SweepRun run_sweep_case(const SweepCase& c, const SimOptions& options_in, const 
     return run;
   }
   run.rope_diameter_m = sc->rope.properties.diameter_m;
+  run.rope_length_m = sc->rope.properties.length_m;
   SimOptions options = options_in;
   options.render = false;
   auto world = SimWorld::create(sc.value(), options, {true, c.spiral_radius_m, c.lprime_m});
@@ -132,7 +158,8 @@ std::string sweep_report_markdown(const std::vector<SweepRun>& runs, double tol)
   for (const auto& [key, list] : main_runs) columns = std::max(columns, list.size());
   std::ostringstream md;
   md << "Settled signed axial gap (mm) after one scripted wrap from one pre-wrap, R = r_rod, L' = 60 mm, "
-        "at each preset's advances a (mm). `X` = the new turn crossed or rode on the previous one, "
+        "every rod with as much rope past the grasp point as the preset's 0.7 m rope leaves on the 21 mm rod "
+        "(the rope's length in the sag table), at each preset's advances a (mm). `X` = the new turn crossed or rode on the previous one, "
         "`lost` = the rope left the gripper, `err` = simulation error.\n\n| preset | rod r (mm) | |";
   for (std::size_t i = 0; i < columns; ++i) md << " " << i + 1 << " |";
   md << " a* (mm) |\n|---|---|---|";
@@ -166,15 +193,16 @@ std::string sweep_report_markdown(const std::vector<SweepRun>& runs, double tol)
     }
     md << " " << (knees[key] ? fmt(m_to_mm(*knees[key]), 0) : "none") << " |\n";
   }
-  md << "\nSag of the last turn below the rod (mm), same runs:\n\n| preset | rod r (mm) | d (mm) | 1.5 d | sag min–max |\n|---|---|---|---|---|\n";
+  md << "\nSag of the last turn below the rod (mm), same runs:\n\n| preset | rod r (mm) | d (mm) | 1.5 d | rope length (m) | sag min–max |\n|---|---|---|---|---|---|\n";
   for (const auto& [key, list] : main_runs) {
-    double lo = 1e9, hi = 0, d = 0;
+    double lo = 1e9, hi = 0, d = 0, length = 0;
     for (const SweepRun& r : list) {
       d = r.rope_diameter_m;
+      length = r.rope_length_m;
       if (r.ok && r.metrics.sag_m) lo = std::min(lo, *r.metrics.sag_m), hi = std::max(hi, *r.metrics.sag_m);
     }
     md << "| " << key.first << " | " << fmt(m_to_mm(key.second), 0) << " | " << fmt(m_to_mm(d)) << " | "
-       << fmt(1.5 * m_to_mm(d)) << " | " << (hi > 0 ? fmt(m_to_mm(lo)) + "–" + fmt(m_to_mm(hi)) : "n/a") << " |\n";
+       << fmt(1.5 * m_to_mm(d)) << " | " << fmt(length, 4) << " | " << (hi > 0 ? fmt(m_to_mm(lo)) + "–" + fmt(m_to_mm(hi)) : "n/a") << " |\n";
   }
   bool wide_larger = false;
   if (!wide_runs.empty()) {

@@ -30,12 +30,15 @@ struct SweepRun {
   std::string error;                                  //!< when !ok
   WrapMetrics metrics;
   double rope_diameter_m{0};
+  double rope_length_m{0};
   double real_time_factor{0};
   double wall_s{0};
 };
 
-//! The paper-like scenario of a sweep case: rod centre (0.45, 0.02, 0.40) m along world y,
-//! camera as the paper scenarios, one pre-wrap, the preset's properties.
+//! The paper-like scenario of a sweep case: rod centre (0.45, −0.04, 0.40) m along world y,
+//! camera as the paper scenarios, one pre-wrap, the preset's properties, and a rope that leaves
+//! as much past the grasp point (R = r, L′ = 60 mm) as the preset's rope does on the 21 mm rod:
+//! rods are compared with the same tail (on the 17 mm rod, 0.7 m would leave 67.5 mm more).
 Result<Scenario> sweep_scenario(const std::string& preset, double rod_radius_m);
 
 //! One case: build, run the scripted wrap, measure. Never fails as a call: a failed run is a

@@ -1,7 +1,8 @@
-// A few runs of the physics acceptance sweep (docs/simulation.md): per preset on the paper's
-// 21 mm rod, the knee a* (a tight wrap) and an advance above it where the gap is open by at
-// least half a diameter (20 mm above a*, criterion C.1), from one pre-wrap, R = r_rod,
-// L' = 60 mm. The full sweep is `ropewrap sim-sweep`.
+// A few runs of the physics acceptance sweep (docs/simulation.md): per preset on both paper
+// rods, the knee a* (a tight wrap) and an advance above it where the gap is open by at least
+// half a diameter (20 mm above a*, criterion C.1), from one pre-wrap, R = r_rod, L' = 60 mm,
+// every rod with the same rope past the grasp point (sweep_scenario). The full sweep is
+// `ropewrap sim-sweep`.
 
 #include "sim/scripted_wrap.hpp"
 
@@ -14,20 +15,22 @@ namespace {
 
 struct Knee {
   const char* preset;
-  double tight_mm;  // a*: the sweep's knee on the 21 mm rod
+  double rod_radius_mm;
+  double tight_mm;  // a*: the sweep's knee on this rod
   double open_mm;   // an advance where the gap is open
 };
 
 void PrintTo(const Knee& k, std::ostream* os) {
-  *os << k.preset << " a* = " << k.tight_mm << " mm, open at " << k.open_mm << " mm";
+  *os << k.preset << " on r " << k.rod_radius_mm << " mm: a* = " << k.tight_mm << " mm, open at " << k.open_mm << " mm";
 }
 
 class ScriptedWrap : public ::testing::TestWithParam<Knee> {};
 
 TEST_P(ScriptedWrap, GapClosesAtTheKneeAndOpensAboveIt) {
   const Knee k = GetParam();
-  const SweepRun tight = run_sweep_case({k.preset, 0.021, 1e-3 * k.tight_mm, 0.021, 0.06});
-  const SweepRun open = run_sweep_case({k.preset, 0.021, 1e-3 * k.open_mm, 0.021, 0.06});
+  const double r = 1e-3 * k.rod_radius_mm;
+  const SweepRun tight = run_sweep_case({k.preset, r, 1e-3 * k.tight_mm, r, 0.06});
+  const SweepRun open = run_sweep_case({k.preset, r, 1e-3 * k.open_mm, r, 0.06});
   ASSERT_TRUE(tight.ok) << tight.error;
   ASSERT_TRUE(open.ok) << open.error;
   const double d = tight.rope_diameter_m;
@@ -45,9 +48,13 @@ TEST_P(ScriptedWrap, GapClosesAtTheKneeAndOpensAboveIt) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Presets, ScriptedWrap,
-                         ::testing::Values(Knee{"yarn_light", 10, 30}, Knee{"yarn_heavy", 20, 40},
-                                           Knee{"paracord", 0, 20}),
-                         [](const auto& info) { return std::string(info.param.preset); });
+                         ::testing::Values(Knee{"yarn_light", 21, 10, 30}, Knee{"yarn_heavy", 21, 20, 40},
+                                           Knee{"paracord", 21, 0, 20}, Knee{"yarn_light", 17, 10, 30},
+                                           Knee{"yarn_heavy", 17, 20, 40}, Knee{"paracord", 17, 0, 20}),
+                         [](const auto& info) {
+                           return std::string(info.param.preset) + "_r" +
+                                  std::to_string(static_cast<int>(info.param.rod_radius_mm));
+                         });
 
 // C.3: the radial controller needs a larger R to show. A stiff cord laid on the paper's
 // R0 = 1.5 r keeps part of that loose coil (its bending set), sagging well past t_R = 1.5 d,

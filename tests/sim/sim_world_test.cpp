@@ -210,7 +210,8 @@ TEST(SimWorld, TruthJsonCarriesTheDesignKeys) {
     EXPECT_TRUE(j["wrap"].contains(key)) << key;
   }
   EXPECT_EQ(j["marker"]["T_world_marker"].size(), 16u);
-  EXPECT_EQ(j["rope"]["centreline_m"].size(), 94u);  // 0.7 m / 7.5 mm = 93 segments
+  // one point per 7.5 mm segment end (the sweep's rope on the 17 mm rod: 0.6325 m, 84 segments)
+  EXPECT_EQ(j["rope"]["centreline_m"].size(), std::lround(sc->rope.properties.length_m / 0.0075) + 1u);
 }
 
 }  // namespace

@@ -1,11 +1,14 @@
-// The sweep's reading of its runs (knee a*, criteria C.1–C.4) on hand-made gap curves; the
-// physics runs themselves are in scripted_wrap_test.
+// The sweep's scenes, and its reading of its runs (knee a*, criteria C.1–C.4) on hand-made
+// gap curves; the physics runs themselves are in scripted_wrap_test.
 
 #include "sim/wrap_sweep.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
+
+#include "sim/sim_world.hpp"
 
 namespace ropewrap::sim {
 namespace {
@@ -25,6 +28,24 @@ std::vector<SweepRun> curve(const std::string& preset, double rod_m, double d_m,
     runs.push_back(r);
   }
   return runs;
+}
+
+// Rods are compared with the same tail past the grasp point (R = r, L' = 60 mm): the thinner
+// rod's rope is shorter by what its drape, pre-wrap and L = 2πR + L' take up less — for 4 mm
+// less radius about 4 mm down to A, 3π · 4 mm over the top and one turn, 2π · 4 mm of L.
+TEST(SweepScenario, GivesEveryRodTheSameRopePastTheGrasp) {
+  for (const char* preset : {"yarn_light", "yarn_heavy", "paracord"}) {
+    auto thick = sweep_scenario(preset, 0.021), thin = sweep_scenario(preset, 0.017);
+    ASSERT_TRUE(thick.ok() && thin.ok()) << preset;
+    EXPECT_DOUBLE_EQ(thick->rope.properties.length_m, 0.7) << preset;  // the preset's own rope
+    const double tail_thick =
+        thick->rope.properties.length_m - SimWorld::rope_to_grasp_m(thick.value(), {}, {true, 0.021, 0.06});
+    const double tail_thin =
+        thin->rope.properties.length_m - SimWorld::rope_to_grasp_m(thin.value(), {}, {true, 0.017, 0.06});
+    EXPECT_NEAR(tail_thin, tail_thick, 1e-9) << preset;
+    const double expected_m = 0.004 + 5 * M_PI * 0.004;
+    EXPECT_NEAR(thick->rope.properties.length_m - thin->rope.properties.length_m, expected_m, 0.0075) << preset;
+  }
 }
 
 TEST(SweepKnee, IsTheLargestTightAdvanceWithAnOpenGapTwentyMillimetresAbove) {
