@@ -39,6 +39,7 @@ struct SweepRun {
 //! camera as the paper scenarios, one pre-wrap, the preset's properties, and a rope that leaves
 //! as much past the grasp point (R = r, L′ = 60 mm) as the preset's rope does on the 21 mm rod:
 //! rods are compared with the same tail (on the 17 mm rod, 0.7 m would leave 67.5 mm more).
+//! The rope is sized with the default SimOptions' layout (segment length, fixed section).
 Result<Scenario> sweep_scenario(const std::string& preset, double rod_radius_m);
 
 //! One case: build, run the scripted wrap, measure. Never fails as a call: a failed run is a
