@@ -243,8 +243,9 @@ class Runner {
   // frame showed it), and the arm has opened and backed out along the way it came (the same path
   // reversed, collision-free by construction) to its start, out of the camera's view.
   // kLostInSpiral: the rope was no longer in the gripper at the spiral's end (the spiral
-  // pulled the section's end through: it was shorter than the frame showed); the rest of the
-  // motion ran as planned.
+  // pulled the section's end through: it was shorter than the frame showed); the arm released
+  // and withdrew as planned, then went straight home: the alignment would push a section that
+  // is about to be unwrapped (the planned way home after it when the direct one collides).
   Result<Ran> execute(const planning::WrapMotion& motion, int n) {
     bool lost = false;
     for (std::size_t i = 0; i < motion.segments.size(); ++i) {
@@ -255,6 +256,11 @@ class Runner {
         auto held = s_.robot->holding(robot::Arm::kLeft);
         if (!held) return held.error();
         lost = !held.value();
+      }
+      if (lost && seg.name == "withdraw" && motion.home_after_withdraw) {  // withdraw: no gripper command
+        progress(n, "home");
+        if (Status st = s_.robot->execute(*motion.home_after_withdraw); !st) return st.error();
+        return Ran::kLostInSpiral;
       }
       if (seg.after == planning::GripperCommand::kNone) continue;
       const bool close = seg.after == planning::GripperCommand::kClose;

@@ -92,6 +92,9 @@ Result<WrapMotion> plan_aux_motions(const IkSolver& ik, const CollisionChecker& 
                           slide->back(), fixed_at(w_last), wi, wp.max_joint_step_rad);
   if (!away) return away.error();
   if (Status s = add("withdraw", away.value(), GripperCommand::kNone); !s) return s.error();
+  if (auto direct = timed_free(ik, collisions, "home", {away->back(), q_start}, o)) {
+    out.home_after_withdraw = std::move(direct).value();
+  }
   const auto align = alignment_poses(T_world_rod, withdraw_pose(after_slide, aux), rod_radius_m,
                                      spiral.spiral.axial_origin_m, aux);
   std::vector<Pose> align_path{align[0]};

@@ -13,6 +13,7 @@
 // keeps the spiral's last axis-6 value, and so do withdrawal and alignment.
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,7 +34,11 @@ struct MotionSegment {
 struct WrapMotion {
   FeasibleSpiral spiral;
   std::vector<MotionSegment> segments;
-  double duration_s() const;
+  //! Straight home from the end of "withdraw", for a wrap whose rope is no longer in the gripper
+  //! after the spiral: the alignment would push a section that is about to be unwrapped. Empty
+  //! when that move is not collision-free (the segments' own way home serves then).
+  std::optional<JointTrajectory> home_after_withdraw;
+  double duration_s() const;  //!< of the segments
 };
 
 //! Errors: kUnreachable naming the segment, the waypoint and the IK or collision failure;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/data_paths.hpp"
+#include "core/joint_values.hpp"
 #include "core/scenario.hpp"
 #include "sim/sim_backend.hpp"
 
@@ -151,6 +152,19 @@ TEST(Session, ARopeGoneAfterTheSpiralIsUnwrappedAndTheWrapRunAgain) {
             std::string::npos)
       << r.record.wraps[1].note;
   EXPECT_EQ(r.record.unwraps, 1);
+  // the lost wrap's arm: connect, spiral, release, withdraw, then straight home, with no
+  // alignment push of a section about to be unwrapped (closes[1]: what ran before its pick closed)
+  ASSERT_EQ(r.closes.size(), 3u);  // the first wrap's pick, the lost one's, the rerun's
+  const std::size_t withdraw = r.closes[1] + 3;
+  ASSERT_GT(r.executed.size(), withdraw + 1);
+  auto home = load_joint_values(data_path("robots/yumi/home.yaml"));
+  ASSERT_TRUE(home.ok()) << home.error().brief();
+  const auto at_home = [&](const planning::JointTrajectory& t) {
+    auto q = select_joints(home.value(), t.joint_names);
+    return q.ok() && (t.points.back().q - q.value()).norm() < 1e-9;
+  };
+  EXPECT_FALSE(at_home(r.executed[withdraw]));
+  EXPECT_TRUE(at_home(r.executed[withdraw + 1]));
 }
 
 TEST(Session, ARopeGoneAfterTheFirstSpiralStopsTheSessionAsRopeLost) {
