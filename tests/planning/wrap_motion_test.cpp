@@ -74,6 +74,21 @@ TEST(WrapMotion, SegmentsJoinUpAreCollisionFreeAndCommandTheGripper) {
   EXPECT_GT(m->duration_s(), m->segments[3].trajectory.duration_s());
 }
 
+// For a wrap whose rope left the gripper in the spiral: home from where the withdrawal ends,
+// without the alignment push, collision-free and shorter than the planned way home through it.
+TEST(WrapMotion, AWayHomeFromTheWithdrawalSkipsTheAlignment) {
+  const PlannedWrap& w = planned();
+  ASSERT_TRUE(w.motion.ok()) << w.motion.error().brief();
+  ASSERT_TRUE(w.motion->home_after_withdraw.has_value());
+  const JointTrajectory& home = *w.motion->home_after_withdraw;
+  ASSERT_EQ(w.motion->segments[5].name, "withdraw");
+  EXPECT_LT((home.points.front().q - w.motion->segments[5].trajectory.points.back().q).norm(), 1e-9);
+  EXPECT_LT((home.points.back().q - w.home).norm(), 1e-9);
+  for (const auto& p : home.points) EXPECT_FALSE(w.cc->first_contact(p.q).has_value());
+  EXPECT_LT(home.duration_s(),
+            w.motion->segments[6].trajectory.duration_s() + w.motion->segments[7].trajectory.duration_s());
+}
+
 TEST(WrapMotion, TheAlignmentPushComesToRestWhereItTurnsBack) {
   const PlannedWrap& w = planned();
   ASSERT_TRUE(w.motion.ok()) << w.motion.error().brief();
