@@ -13,19 +13,29 @@
 namespace ropewrap::planning {
 namespace {
 
-struct RightArmScene : testing::YumiArmScene {
-  RightArmScene() : YumiArmScene("gripper_r_tip") {}
-};
-
 // the paper scenarios' rod: 120 mm, centre (0.45, -0.04, 0.40); the fixed section 65 mm from its free end
 const Pose kRod = rod_frame({0.45, -0.04, 0.40}, Eigen::Vector3d::UnitY());
 constexpr double kAxial = -0.005;
 
+struct RightArmScene : testing::YumiArmScene {
+  RightArmScene() : YumiArmScene("gripper_r_tip") {}
+};
+
+// The right arm beside the paper rod (r 21 mm) over the table, and its hold of a 7 mm rope's
+// section there from home.
+struct PaperRodHold : RightArmScene {
+  Result<CollisionChecker> cc =
+      CollisionChecker::create(tree, arm, home_joints, {rod_body(kRod, 0.021, 0.12), table_body()});
+  Result<FixedSectionHold> plan(const HoldOptions& o = {}) const {
+    if (!cc) return cc.error();
+    return plan_fixed_section_hold(ik, cc.value(), kRod, 0.021, 0.007, kAxial, home, o);
+  }
+};
+
 TEST(FixedSectionHold, TheRightArmReachesTheSectionBehindTheRodWithoutContact) {
-  RightArmScene s;
-  auto cc = CollisionChecker::create(s.tree, s.arm, s.home_joints, {rod_body(kRod, 0.021, 0.12), table_body()});
-  ASSERT_TRUE(cc.ok()) << cc.error().brief();
-  auto h = plan_fixed_section_hold(s.ik, cc.value(), kRod, 0.021, 0.007, kAxial, s.home);
+  PaperRodHold s;
+  ASSERT_TRUE(s.cc.ok()) << s.cc.error().brief();
+  auto h = s.plan();
   ASSERT_TRUE(h.ok()) << h.error().brief();
   // the finger tips at the section: behind the rod, tangent, l_gp below its lower edge
   const Eigen::Vector3d want = kRod * Eigen::Vector3d(-(0.021 + 0.0035), kAxial, -(0.021 + HoldOptions{}.below_rod_m));
@@ -36,7 +46,7 @@ TEST(FixedSectionHold, TheRightArmReachesTheSectionBehindTheRodWithoutContact) {
   EXPECT_LT((h->approach.points.back().q - h->pick.points.front().q).cwiseAbs().maxCoeff(), 1e-9);
   for (const auto* t : {&h->approach, &h->pick}) {
     for (const auto& p : t->points) {
-      EXPECT_FALSE(cc->first_contact(p.q).has_value()) << p.time_s;
+      EXPECT_FALSE(s.cc->first_contact(p.q).has_value()) << p.time_s;
       EXPECT_TRUE(s.arm.within_limits(p.q, 1e-6)) << p.time_s;
     }
   }
@@ -44,24 +54,22 @@ TEST(FixedSectionHold, TheRightArmReachesTheSectionBehindTheRodWithoutContact) {
 }
 
 TEST(FixedSectionHold, ThePapersThirteenMillimetresAlsoPlan) {
-  RightArmScene s;
-  auto cc = CollisionChecker::create(s.tree, s.arm, s.home_joints, {rod_body(kRod, 0.021, 0.12), table_body()});
-  ASSERT_TRUE(cc.ok());
+  PaperRodHold s;
+  ASSERT_TRUE(s.cc.ok());
   HoldOptions o;
   o.below_rod_m = 0.013;
-  auto h = plan_fixed_section_hold(s.ik, cc.value(), kRod, 0.021, 0.007, kAxial, s.home, o);
+  auto h = s.plan(o);
   ASSERT_TRUE(h.ok()) << h.error().brief();
   EXPECT_NEAR(s.arm.fk(h->pick.points.back().q).translation().z(), 0.40 - 0.021 - 0.013, 1e-4);
 }
 
 // HoldOptions::along_rod_m takes the grasp along the rod away from the wrap zone (rod-frame −y)
 TEST(FixedSectionHold, TheGraspMovesAlongTheRodAwayFromTheWrapZone) {
-  RightArmScene s;
-  auto cc = CollisionChecker::create(s.tree, s.arm, s.home_joints, {rod_body(kRod, 0.021, 0.12), table_body()});
-  ASSERT_TRUE(cc.ok());
+  PaperRodHold s;
+  ASSERT_TRUE(s.cc.ok());
   HoldOptions o;
   o.along_rod_m = 0.03;
-  auto h = plan_fixed_section_hold(s.ik, cc.value(), kRod, 0.021, 0.007, kAxial, s.home, o);
+  auto h = s.plan(o);
   ASSERT_TRUE(h.ok()) << h.error().brief();
   const Eigen::Vector3d want = kRod * Eigen::Vector3d(-(0.021 + 0.0035), kAxial - 0.03, -(0.021 + o.below_rod_m));
   EXPECT_LT((s.arm.fk(h->pick.points.back().q).translation() - want).norm(), 1e-4);
