@@ -54,7 +54,19 @@ void expect_same(const nlohmann::json& a, const nlohmann::json& b, const std::st
   }
 }
 
-class SessionCli : public testing::TempDirTest {};
+class SessionCli : public testing::TempDirTest {
+ protected:
+  // Writes `scenario_text` and runs one wrap of it into one_wrap_out(); the session may end
+  // either way (exit 0 or 1), not as bad input.
+  void run_one_wrap(const std::string& scenario_text) {
+    const fs::path scenario = dir_ / "scenario.yaml";
+    std::ofstream(scenario) << scenario_text;
+    const auto r = testing::run_cli("sim --quiet --max-wraps 1 --scenario " + scenario.string() + " --out " +
+                                    one_wrap_out().string());
+    ASSERT_TRUE(r.code == 0 || r.code == 1) << r.output;
+  }
+  fs::path one_wrap_out() const { return dir_ / "one_wrap"; }
+};
 
 TEST_F(SessionCli, ASessionWritesTheResultKeysTheReportAndEveryWrapsFrames) {
   const fs::path out = dir_ / "s";
@@ -156,12 +168,10 @@ TEST_F(SessionCli, ACorruptSessionFileIsRefusedAndLeftAsItWas) {
 // the rope's width is read below its end (it read 8.8 mm, truth 7.0, across both), and wrap
 // quality leaves it out of the last wrap (its valley read h 26.6 mm, truth 3.6).
 TEST_F(SessionCli, TheRightArmHoldsTheFixedSectionAndItIsNotTakenForTheLastWrap) {
-  const fs::path scenario = dir_ / "scenario.yaml", out = dir_ / "h";
   const std::string text = with_right_arm_hold("rod1_rope1");
   ASSERT_NE(text.find("hold: right_arm"), std::string::npos);
-  std::ofstream(scenario) << text;
-  const auto r = testing::run_cli("sim --quiet --max-wraps 1 --scenario " + scenario.string() + " --out " + out.string());
-  ASSERT_TRUE(r.code == 0 || r.code == 1) << r.output;
+  ASSERT_NO_FATAL_FAILURE(run_one_wrap(text));
+  const fs::path out = one_wrap_out();
   const std::string log = file_text((out / "session.log").string());
   EXPECT_NE(log.find("right arm: holds the fixed section"), std::string::npos) << log;
   const auto j = read_json(out / "result.json");
@@ -176,13 +186,11 @@ TEST_F(SessionCli, TheRightArmHoldsTheFixedSectionAndItIsNotTakenForTheLastWrap)
 // override reaches the simulator's drape and the right arm's plan alike, or the gripper would
 // close beside the section's end and the session stop `rope_lost` before its wrap.
 TEST_F(SessionCli, TheRightArmHoldsTheSectionWhereTheControllerConfigPutsIt) {
-  const fs::path scenario = dir_ / "scenario.yaml", out = dir_ / "h";
   const std::string text =
       with_controller(with_right_arm_hold("rod1_rope1"), "hold_below_rod_mm: 60, hold_along_rod_mm: 10");
   ASSERT_NE(text.find("hold_along_rod_mm: 10"), std::string::npos);
-  std::ofstream(scenario) << text;
-  const auto r = testing::run_cli("sim --quiet --max-wraps 1 --scenario " + scenario.string() + " --out " + out.string());
-  ASSERT_TRUE(r.code == 0 || r.code == 1) << r.output;
+  ASSERT_NO_FATAL_FAILURE(run_one_wrap(text));
+  const fs::path out = one_wrap_out();
   const std::string log = file_text((out / "session.log").string());
   EXPECT_NE(log.find("60 mm below the rod and 10 mm along it"), std::string::npos) << log;
   const auto j = read_json(out / "result.json");
@@ -194,12 +202,10 @@ TEST_F(SessionCli, TheRightArmHoldsTheSectionWhereTheControllerConfigPutsIt) {
 // spiral's end for every R and L') is moved toward 0 until it can be, and the wrap records the a
 // it laid; it stopped the session `unreachable` before (a hold-mode session was driven to -30 mm).
 TEST_F(SessionCli, AnAdvanceTheArmCannotLayMovesTowardZeroUntilItCan) {
-  const fs::path scenario = dir_ / "scenario.yaml", out = dir_ / "a";
   const std::string text = with_controller(file_text(paper("rod1_rope3")), "a0_mm: -40, a_min_mm: -45");
   ASSERT_NE(text.find("a0_mm: -40"), std::string::npos);
-  std::ofstream(scenario) << text;
-  const auto r = testing::run_cli("sim --quiet --max-wraps 1 --scenario " + scenario.string() + " --out " + out.string());
-  ASSERT_TRUE(r.code == 0 || r.code == 1) << r.output;
+  ASSERT_NO_FATAL_FAILURE(run_one_wrap(text));
+  const fs::path out = one_wrap_out();
   const auto j = read_json(out / "result.json");
   ASSERT_EQ(j["wraps"].size(), 1u) << j["stop_reason"];
   const double a = j["wraps"][0]["advance_mm"].get<double>();
