@@ -121,8 +121,7 @@ int run_plan(const PlanArgs& a) {
   auto controller = control::load_controller_config(data_path("config/default.yaml"), sc->controller);
   if (!controller) return report_failure(controller.error());
   planning::WrapPlannerOptions options;
-  options.hold.below_rod_m = controller->hold_below_rod_m;
-  options.hold.along_rod_m = controller->hold_along_rod_m;
+  options.hold = control::hold_options(controller.value());
   auto planner = planning::WrapPlanner::create(data_path("robots/yumi/yumi.urdf"), data_path("robots/yumi/home.yaml"),
                                                rod_model, options);
   if (!planner) return report_failure(planner.error());

@@ -126,4 +126,11 @@ Result<ControllerConfig> load_controller_config(const std::filesystem::path& pat
   return c;
 }
 
+planning::HoldOptions hold_options(const ControllerConfig& config) {
+  planning::HoldOptions o;
+  o.below_rod_m = config.hold_below_rod_m;
+  o.along_rod_m = config.hold_along_rod_m;
+  return o;
+}
+
 }  // namespace ropewrap::control

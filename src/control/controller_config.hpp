@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/result.hpp"
+#include "planning/fixed_section_hold.hpp"
 
 namespace ropewrap::control {
 
@@ -50,5 +51,9 @@ struct ControllerConfig {
 //! 0 <= a_unreachable_step_mm <= 20, 10 <= hold_below_rod_mm <= 200, 0 <= hold_along_rod_mm <= 100).
 Result<ControllerConfig> load_controller_config(const std::filesystem::path& path,
                                                 const std::map<std::string, std::string>& overrides = {});
+
+//! The right arm's hold where `config` places it (hold_below_rod_m, hold_along_rod_m), the
+//! planner's other hold options at their defaults: what the session and `ropewrap plan` plan.
+planning::HoldOptions hold_options(const ControllerConfig& config);
 
 }  // namespace ropewrap::control

@@ -77,8 +77,7 @@ class Runner {
     o.feasibility.lprime_min_m = s_.controller.lprime_min_m;
     // the radial feedback may ask for an R the arm cannot lay: climb back toward R's bound
     o.feasibility.radius_ceiling_m = s_.controller.R0_rod_radii * est_.rod.radius_m;
-    o.hold.below_rod_m = s_.controller.hold_below_rod_m;
-    o.hold.along_rod_m = s_.controller.hold_along_rod_m;
+    o.hold = hold_options(s_.controller);
     return o;
   }
 
