@@ -236,6 +236,15 @@ class Runner {
     return motion;
   }
 
+  // plan() once more within wrap w, whose computation then counts every plan
+  Result<planning::WrapMotion> plan_again(WrapRecord& w) {
+    const double grasp_ms = w.grasp_ms, motion_ms = w.motion_ms;
+    auto motion = plan(w);
+    w.grasp_ms += grasp_ms;
+    w.motion_ms += motion_ms;
+    return motion;
+  }
+
   enum class Ran { kWrapped, kMissedPick, kLostInSpiral };
 
   // Runs the motion. kMissedPick: the gripper closed on nothing (the rope was not where the
@@ -298,10 +307,7 @@ class Runner {
       if (!f) return f.error();
       frame_ = std::move(f).value();
       progress(n, "grasp point + plan");
-      const double first_grasp_ms = w.grasp_ms, first_motion_ms = w.motion_ms;
-      motion = plan(w);
-      w.grasp_ms += first_grasp_ms;  // the wrap's computation: both plans
-      w.motion_ms += first_motion_ms;
+      motion = plan_again(w);
       if (!motion) return motion.error();
     }
   }
@@ -366,10 +372,7 @@ class Runner {
       m << "no spiral at a " << m_to_mm(asked) << " mm: a " << m_to_mm(w.advance_m) << " mm";
       log("wrap " + std::to_string(n) + ": " + m.str());
       append_note(retry, m.str());
-      const double grasp_ms = w.grasp_ms, motion_ms = w.motion_ms;
-      motion = plan(w);
-      w.grasp_ms += grasp_ms;  // the wrap's computation: every plan
-      w.motion_ms += motion_ms;
+      motion = plan_again(w);
     }
     if (!motion) return motion.error();
     const auto sim0 = std::chrono::steady_clock::now();
