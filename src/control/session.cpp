@@ -358,15 +358,19 @@ class Runner {
         (motion.error().code == ErrorCode::kUnreachable || motion.error().code == ErrorCode::kNotVisible)) {
       // the active section ran short, or the wrap zone left the reachable part of the rod
       if (Status st = unwrap(w, motion.error().brief()); !st) return st.error();
-      motion = plan(w);
+      motion = plan_again(w);
     }
     std::string retry;
     // an advance whose spiral the arm cannot lay even from the drape (its end meets the rod or
-    // the other arm): the nearest one toward 0 that it can, in a_unreachable_step_mm steps
+    // the other arm): the nearest one toward 0 that it can, in a_unreachable_step_mm steps, from
+    // the reach an earlier wrap found (the feedback's bound that way) when that lies between
+    const std::optional<double> reach = r_.feedback.advance_reach_m;
+    bool cut = false;
     while (!motion && motion.error().code == ErrorCode::kUnreachable && w.advance_m != 0 &&
            s_.controller.a_unreachable_step_m > 0) {
       const double asked = w.advance_m;
-      w.advance_m -= std::copysign(std::min(s_.controller.a_unreachable_step_m, std::abs(asked)), asked);
+      w.advance_m = advance_toward_reach(asked, reach, s_.controller.a_unreachable_step_m);
+      cut = true;
       std::ostringstream m;
       m.precision(3);
       m << "no spiral at a " << m_to_mm(asked) << " mm: a " << m_to_mm(w.advance_m) << " mm";
@@ -385,7 +389,7 @@ class Runner {
       }
       // the section's end passed through the gripper during the spiral: it ran short
       if (Status st = unwrap(w, why); !st) return st.error();
-      motion = plan(w);
+      motion = plan_again(w);
       if (!motion) return motion.error();
       ran = run_motion(motion, w, n, retry);
       if (!ran) return ran.error();
@@ -421,6 +425,11 @@ class Runner {
     FeedbackState used = r_.feedback;
     used.radius_m = w.radius_m;
     used.advance_m = w.advance_m;  // and the a it laid
+    if (cut) {
+      used.advance_reach_m = w.advance_m;
+    } else if (reach && w.advance_m * *reach > 0 && std::abs(w.advance_m) > std::abs(*reach)) {
+      used.advance_reach_m.reset();  // laid past it: the arm reaches farther from here
+    }
     const FeedbackStep step = feedback_step(s_.controller, est_.rod.radius_m, est_.rope.diameter_m, used,
                                             {q->height_m, q->q_a, q->crossed, q->went_back, q->gap_m});
     w.feedback_ms = ms_since(t0);
@@ -444,9 +453,10 @@ class Runner {
     } else if (step.saturated) {
       std::ostringstream why;
       why.precision(3);
-      why << "advance_saturated: a = " << m_to_mm(w.advance_m) << " mm is a bound of a and wrap " << n
+      why << "advance_saturated: a = " << m_to_mm(w.advance_m) << " mm is "
+          << (step.at_reach ? "the farthest a the arm could lay" : "a bound of a") << " and wrap " << n
           << " asks to move a past it (q_a " << w.q_a << (w.crossed ? ", crossed" : "")
-          << "): the turns do not come tight within a's bounds";
+          << "): the turns do not come tight within " << (step.at_reach ? "the arm's reach" : "a's bounds");
       r_.finished = true;
       r_.stop_reason = why.str();
       log("session stopped: " + r_.stop_reason);
