@@ -13,6 +13,11 @@ FeedbackState initial_feedback_state(const ControllerConfig& c, double rod_radiu
   return s;
 }
 
+double advance_toward_reach(double asked, const std::optional<double>& reach, double step) {
+  if (reach && *reach * asked > 0 && std::abs(*reach) < std::abs(asked)) return *reach;
+  return asked - std::copysign(std::min(step, std::abs(asked)), asked);
+}
+
 FeedbackStep feedback_step(const ControllerConfig& c, double rod_radius_m, double rope_diameter_m,
                            const FeedbackState& s, const WrapFeedback& w) {
   FeedbackStep out;
@@ -45,17 +50,23 @@ FeedbackStep feedback_step(const ControllerConfig& c, double rod_radius_m, doubl
   const bool read_as_gap = w.crossed && !w.went_back && w.q_a >= c.crossed_max_q_a;
   if (read_as_gap) note << "; crossing flag with q_a " << w.q_a << " >= " << c.crossed_max_q_a << ": read as a gap";
   const bool too_small = w.went_back || (w.crossed && !read_as_gap);
-  const bool at_upper = s.advance_m >= c.a_max_m - 1e-9;
+  // the arm's reach stops a the way it was cut from the ask (a reach of 0 as one below it)
+  const bool at_reach = s.advance_reach_m && std::abs(s.advance_m - *s.advance_reach_m) < 1e-9;
+  const bool reach_above = at_reach && *s.advance_reach_m > 0, reach_below = at_reach && !reach_above;
+  const bool at_lower = s.advance_m <= c.a_min_m + 1e-9, at_upper = s.advance_m >= c.a_max_m - 1e-9;
+  const auto at_what = [](bool reach) { return reach ? "the arm's reach " : "its bound "; };
+  const auto within = [](bool reach) { return reach ? "the arm's reach" : "a's bounds"; };
   bool moved = false;  // a changed by a rule this wrap (the bracket may overrule the step)
   if (too_small) {
     out.next.advance_back_m = s.advance_m;
     if (out.next.advance_open_m && *out.next.advance_open_m <= s.advance_m) out.next.advance_open_m.reset();
     out.next.advance_stopped = false;
     out.next.q_a_prev.reset();
-    if (at_upper) {
+    if (at_upper || reach_above) {
       out.saturated = true;
-      note << "; the last turn " << (w.went_back ? "went back" : "crossed") << " with a at its bound "
-           << 1e3 * s.advance_m << " mm: the turns do not separate within a's bounds";
+      out.at_reach = !at_upper;
+      note << "; the last turn " << (w.went_back ? "went back" : "crossed") << " with a at " << at_what(!at_upper)
+           << 1e3 * s.advance_m << " mm: the turns do not separate within " << within(!at_upper);
     } else if (w.went_back) {
       // the turn lies -gap_m behind where a turn laid beside the previous one would: move the
       // next one forward by that, at least a diameter
@@ -78,15 +89,16 @@ FeedbackStep feedback_step(const ControllerConfig& c, double rod_radius_m, doubl
     // any steady gap is the bound's doing (saturated).
     const bool unchanged = s.q_a_prev && std::abs(w.q_a - *s.q_a_prev) < c.t_a;
     const bool steady = unchanged && w.q_a <= c.steady_max_q_a;
-    const bool at_bound = s.advance_m <= c.a_min_m + 1e-9 || at_upper;
+    const bool at_bound = at_lower || at_upper;
     if (!zero) {
       out.next.advance_open_m = s.advance_m;
       if (out.next.advance_back_m && *out.next.advance_back_m >= s.advance_m) out.next.advance_back_m.reset();
     }
-    if (!zero && unchanged && at_bound) {
+    if (!zero && unchanged && (at_bound || reach_below)) {
       out.saturated = true;
-      note << "; q_a " << w.q_a << " steady with a at its bound " << 1e3 * s.advance_m
-           << " mm: the gap does not close within a's bounds";
+      out.at_reach = !at_bound;
+      note << "; q_a " << w.q_a << " steady with a at " << at_what(!at_bound) << 1e3 * s.advance_m
+           << " mm: the gap does not close within " << within(!at_bound);
     } else if (zero || steady) {
       out.next.advance_stopped = true;
       note << "; q_a " << w.q_a << (zero ? " = 0" : " steady") << ": a learnt at " << 1e3 * s.advance_m << " mm";
@@ -100,10 +112,11 @@ FeedbackStep feedback_step(const ControllerConfig& c, double rod_radius_m, doubl
     note << "; a stays " << 1e3 * s.advance_m << " mm (learnt), q_a " << w.q_a;
   }
   if (std::abs(out.next.radius_m - s.radius_m) > rope_diameter_m &&
-      (out.next.advance_back_m || out.next.advance_open_m)) {
+      (out.next.advance_back_m || out.next.advance_open_m || out.next.advance_reach_m)) {
     // the bounds were seen at this R; the next wrap lays a helix more than a rope wider or narrower
     out.next.advance_back_m.reset();
     out.next.advance_open_m.reset();
+    out.next.advance_reach_m.reset();
     note << "; R moves: the advance's bracket is dropped";
   }
   if (moved && out.next.advance_back_m && out.next.advance_open_m) {

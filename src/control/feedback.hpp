@@ -24,6 +24,10 @@
 // between an open gap and a turn gone back. Evidence against a bound (a gap at or below the
 // too-small a, or the reverse) replaces it, and both are dropped when R moves by more than a
 // rope diameter, by the radial rule or after a turn that sprang (they were seen on another helix).
+// Where the arm could not lay the a asked (the session then lays the nearest a toward 0 that it
+// can: `advance_reach_m`), that a is a bound too, the way it was cut: a steady gap with a at a
+// reach below zero, or a turn that went back or crossed with a at one above, is `saturated`.
+// The reach is dropped with the bracket.
 
 #include <optional>
 #include <string>
@@ -49,6 +53,9 @@ struct FeedbackState {
   bool advance_stopped{false};   //!< a is learnt (latched)
   std::optional<double> advance_open_m;  //!< the last a whose turn left an open gap (a too large)
   std::optional<double> advance_back_m;  //!< the last a whose turn crossed or went back (a too small)
+  //! The a the arm laid when it could not lay the a asked: the farthest it reached that way from 0
+  //! (set by the session; the side of 0 it lies on is the way it was cut)
+  std::optional<double> advance_reach_m;
 };
 
 struct FeedbackStep {
@@ -56,12 +63,18 @@ struct FeedbackStep {
   bool radial_stop{false};   //!< h ≤ t_R on this wrap
   bool converged{false};     //!< both stop rules hold and the turns do not cross
   bool saturated{false};     //!< a at a bound and the rope asks to go past it: the gap does not close
+  bool at_reach{false};      //!< saturated at the arm's reach (advance_reach_m), not at a's bound
   bool sprung{false};        //!< the turn sprang off a helix too loose to hold it (R stepped down)
   std::string note;          //!< what changed and why, for the log
 };
 
 //! The controller's first state: R₀ = R0_rod_radii · r, a₀.
 FeedbackState initial_feedback_state(const ControllerConfig& config, double rod_radius_m);
+
+//! The a to plan when the spiral at `asked_m` cannot be laid: `reach_m` when it lies strictly
+//! between `asked_m` and 0 (the arm laid it on an earlier wrap), else `asked_m` moved toward 0 by
+//! `step_m` (to 0 at most). Precondition: step_m > 0.
+double advance_toward_reach(double asked_m, const std::optional<double>& reach_m, double step_m);
 
 //! One update from the wrap just done with `state`'s R and a. `rope_diameter_m` sets t_R.
 FeedbackStep feedback_step(const ControllerConfig& config, double rod_radius_m, double rope_diameter_m,

@@ -52,7 +52,8 @@ std::string session_to_json(const SessionRecord& r) {
                    {"q_a_prev", opt(r.feedback.q_a_prev)},
                    {"advance_stopped", r.feedback.advance_stopped},
                    {"advance_open_m", opt(r.feedback.advance_open_m)},
-                   {"advance_back_m", opt(r.feedback.advance_back_m)}};
+                   {"advance_back_m", opt(r.feedback.advance_back_m)},
+                   {"advance_reach_m", opt(r.feedback.advance_reach_m)}};
   j["wraps_since_unwrap"] = r.wraps_since_unwrap;
   j["unwraps"] = r.unwraps;
   j["captures"] = r.captures;
@@ -102,6 +103,8 @@ Result<SessionRecord> session_from_json(const std::string& text) {
     r.feedback.advance_stopped = fb.at("advance_stopped").get<bool>();
     r.feedback.advance_open_m = opt_in(fb.at("advance_open_m"));
     r.feedback.advance_back_m = opt_in(fb.at("advance_back_m"));
+    // absent in the session files of the version before it: no reach found
+    if (fb.contains("advance_reach_m")) r.feedback.advance_reach_m = opt_in(fb.at("advance_reach_m"));
     r.wraps_since_unwrap = j.at("wraps_since_unwrap").get<int>();
     r.unwraps = j.at("unwraps").get<int>();
     r.captures = j.at("captures").get<int>();

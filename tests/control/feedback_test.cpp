@@ -238,6 +238,69 @@ TEST(Feedback, ATurnThatWentBackWithTheAdvanceAtItsUpperBoundIsSaturation) {
   EXPECT_FALSE(feedback_step(c, kRod, kRope, s, {0.005, 0.88, true, true}).saturated);
 }
 
+// rod2_rope1 with the right arm's hold: a asked -30 mm, the spiral's end met the right fingers,
+// -25 mm was laid; a gap that stays there is the arm's limit, not a learnt advance
+TEST(Feedback, ASteadyGapWithTheAdvanceAtTheArmsReachIsSaturation) {
+  const ControllerConfig c;
+  FeedbackState s = initial_feedback_state(c, kRod);
+  s.advance_m = -0.025;
+  s.advance_reach_m = -0.025;
+  s.q_a_prev = 0.20;
+  const FeedbackStep step = feedback_step(c, kRod, kRope, s, {0.005, 0.21, false});
+  EXPECT_TRUE(step.saturated);
+  EXPECT_TRUE(step.at_reach);
+  EXPECT_FALSE(step.converged);
+  EXPECT_NE(step.note.find("the arm's reach -25"), std::string::npos) << step.note;
+  // the same steady gap away from the reach is learnt (q_a <= steady_max_q_a)
+  s.advance_m = -0.020;
+  const FeedbackStep learnt = feedback_step(c, kRod, kRope, s, {0.005, 0.21, false});
+  EXPECT_FALSE(learnt.saturated);
+  EXPECT_TRUE(learnt.next.advance_stopped);
+  // a reach above zero does not stop a falling
+  s.advance_m = 0.015;
+  s.advance_reach_m = 0.015;
+  EXPECT_FALSE(feedback_step(c, kRod, kRope, s, {0.005, 0.21, false}).saturated);
+}
+
+TEST(Feedback, ATurnThatWentBackWithTheAdvanceAtTheArmsReachAboveZeroIsSaturation) {
+  const ControllerConfig c;
+  FeedbackState s = initial_feedback_state(c, kRod);
+  s.advance_m = 0.015;
+  s.advance_reach_m = 0.015;
+  const FeedbackStep step = feedback_step(c, kRod, kRope, s, {0.005, 0.88, true, true});
+  EXPECT_TRUE(step.saturated);
+  EXPECT_TRUE(step.at_reach);
+  // a reach below zero does not stop a rising
+  s.advance_m = -0.015;
+  s.advance_reach_m = -0.015;
+  const FeedbackStep rises = feedback_step(c, kRod, kRope, s, {0.005, 0.88, true, true});
+  EXPECT_FALSE(rises.saturated);
+  EXPECT_GT(rises.next.advance_m, s.advance_m);
+}
+
+TEST(Feedback, TheArmsReachIsDroppedWithTheBracketWhenRMoves) {
+  const ControllerConfig c;
+  FeedbackState s = initial_feedback_state(c, kRod);
+  s.advance_m = -0.025;
+  s.advance_reach_m = -0.025;
+  const FeedbackStep moved = feedback_step(c, kRod, kRope, s, {0.020, 0.3, false});  // h 20 mm: R -9.5 mm
+  EXPECT_FALSE(moved.next.advance_reach_m.has_value());
+  const FeedbackStep kept = feedback_step(c, kRod, kRope, s, {0.005, 0.3, false});
+  ASSERT_TRUE(kept.next.advance_reach_m.has_value());
+  EXPECT_NEAR(*kept.next.advance_reach_m, -0.025, 1e-12);
+}
+
+// the session's next try after a spiral it could not lay: the reach an earlier wrap found when
+// it lies between the ask and 0, else one a_unreachable_step toward 0
+TEST(Feedback, AnUnreachableAdvanceTriesTheKnownReachThenStepsTowardZero) {
+  EXPECT_NEAR(advance_toward_reach(-0.0289, -0.025, 0.005), -0.025, 1e-12);
+  EXPECT_NEAR(advance_toward_reach(-0.025, -0.025, 0.005), -0.020, 1e-12);  // the reach failed too
+  EXPECT_NEAR(advance_toward_reach(-0.0289, std::nullopt, 0.005), -0.0239, 1e-12);
+  EXPECT_NEAR(advance_toward_reach(-0.020, -0.025, 0.005), -0.015, 1e-12);  // the reach lies beyond
+  EXPECT_NEAR(advance_toward_reach(0.030, -0.025, 0.005), 0.025, 1e-12);    // on the other side of 0
+  EXPECT_NEAR(advance_toward_reach(-0.003, std::nullopt, 0.005), 0.0, 1e-12);
+}
+
 // rod1_rope3 at R 26.5 mm (1.26 r): a = 20 mm laid the turn 47 mm from the previous one; at R = r
 // the same a leaves 6.5 mm (docs/simulation.md's sweep)
 TEST(Feedback, ATurnFartherOutThanTheAdvanceCanLayItLowersRByTheStep) {

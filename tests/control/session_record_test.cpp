@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 namespace ropewrap::control {
 namespace {
 
@@ -15,7 +17,7 @@ TEST(SessionRecord, RoundTripsThroughJson) {
   r.rod_center_m = {0.45, -0.04, 0.4};
   r.hue_lo = 175.9;
   r.hue_hi = 4.86;
-  r.feedback = {0.0265, 0.0132, 0.164, true, 0.02, -0.0168};
+  r.feedback = {0.0265, 0.0132, 0.164, true, 0.02, -0.0168, -0.025};
   r.captures = 4;
   r.unwraps = 1;
   WrapRecord w;
@@ -36,10 +38,21 @@ TEST(SessionRecord, RoundTripsThroughJson) {
   EXPECT_EQ(back->feedback.q_a_prev, 0.164);
   EXPECT_EQ(back->feedback.advance_open_m, 0.02);
   EXPECT_EQ(back->feedback.advance_back_m, -0.0168);
+  EXPECT_EQ(back->feedback.advance_reach_m, -0.025);
   EXPECT_TRUE(back->wraps[0].truth.has_value());
   EXPECT_FALSE(back->wraps[1].truth.has_value());
   EXPECT_FALSE(back->wraps[0].sprung);
   EXPECT_TRUE(back->wraps[1].sprung);
+}
+
+TEST(SessionRecord, AFileWrittenBeforeTheArmsReachWasKeptReadsAsNoReach) {
+  SessionRecord r;
+  r.feedback.advance_reach_m = -0.025;
+  auto j = nlohmann::json::parse(session_to_json(r));
+  j["feedback"].erase("advance_reach_m");
+  auto back = session_from_json(j.dump());
+  ASSERT_TRUE(back.ok()) << back.error().brief();
+  EXPECT_FALSE(back->feedback.advance_reach_m.has_value());
 }
 
 TEST(SessionRecord, ACorruptFileIsAParseErrorNamingTheProblem) {
