@@ -250,17 +250,38 @@ class Runner {
   // Runs the motion. kMissedPick: the gripper closed on nothing (the rope was not where the
   // frame showed it), and the arm has opened and backed out along the way it came (the same path
   // reversed, collision-free by construction) to its start, out of the camera's view.
-  // kLostInSpiral: the rope was no longer in the gripper at the spiral's end (the spiral
-  // pulled the section's end through: it was shorter than the frame showed); the arm released
-  // and withdrew as planned, then went straight home: the alignment would push a section that
-  // is about to be unwrapped (the planned way home after it when the direct one collides).
+  // kLostInSpiral: the rope left the gripper during the spiral (the spiral pulled the section's
+  // end through: it was shorter than the frame showed). The robot watches the gripper in the
+  // spiral: the arm brakes to the next of the spiral's exits, opens and goes home from there.
+  // A robot that cannot watch finishes the spiral, releases and withdraws as planned, then goes
+  // straight home: the alignment would push a section that is about to be unwrapped (the
+  // planned way home after it when the direct one collides).
   Result<Ran> execute(const planning::WrapMotion& motion, int n) {
     bool lost = false;
     for (std::size_t i = 0; i < motion.segments.size(); ++i) {
       const planning::MotionSegment& seg = motion.segments[i];
       progress(n, seg.name);
-      if (Status st = s_.robot->execute(seg.trajectory); !st) return st.error();
-      if (seg.name == "spiral") {  // planning::plan_wrap_motion's name for it
+      if (seg.name == "spiral" && !motion.spiral_exits.empty()) {  // planning::plan_wrap_motion's name for it
+        std::vector<double> stops;
+        for (const planning::SpiralExit& e : motion.spiral_exits) stops.push_back(e.time_s);
+        auto stopped = s_.robot->execute_watching(seg.trajectory, robot::Arm::kLeft, stops, motion.exit_braking_s);
+        if (!stopped) return stopped.error();
+        if (stopped.value()) {
+          const planning::SpiralExit& exit = motion.spiral_exits[*stopped.value()];
+          std::ostringstream m;
+          m.precision(3);
+          m << "wrap " << n << ": the rope left the gripper in the spiral: the arm stopped at " << exit.time_s
+            << " s of " << seg.trajectory.duration_s() << " s and went home";
+          log(m.str());
+          progress(n, "home");
+          if (Status st = s_.robot->set_gripper(robot::Arm::kLeft, false); !st) return st.error();
+          if (Status st = s_.robot->execute(exit.home); !st) return st.error();
+          return Ran::kLostInSpiral;
+        }
+      } else if (Status st = s_.robot->execute(seg.trajectory); !st) {
+        return st.error();
+      }
+      if (seg.name == "spiral") {
         auto held = s_.robot->holding(robot::Arm::kLeft);
         if (!held) return held.error();
         lost = !held.value();

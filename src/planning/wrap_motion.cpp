@@ -112,6 +112,22 @@ Result<WrapMotion> plan_aux_motions(const IkSolver& ik, const CollisionChecker& 
   return out;
 }
 
+namespace {
+
+std::vector<SpiralExit> spiral_exits(const IkSolver& ik, const CollisionChecker& collisions,
+                                     const JointTrajectory& spiral, const Eigen::VectorXd& q_home,
+                                     const FeasibilityOptions& o, double every_s) {
+  std::vector<SpiralExit> out;
+  if (!(every_s > 0)) return out;
+  for (double t = every_s; t < spiral.duration_s(); t += every_s) {
+    auto home = timed_free(ik, collisions, "home", {position_at(spiral, t), q_home}, o);
+    if (home) out.push_back({t, std::move(home).value()});
+  }
+  return out;
+}
+
+}  // namespace
+
 Result<WrapMotion> plan_wrap_motion(const IkSolver& ik, const CollisionChecker& collisions, const Pose& T_world_rod,
                                     double rod_radius_m, const SpiralParams& start, const Eigen::VectorXd& q_start,
                                     const std::function<Eigen::Vector3d(const SpiralParams&)>& grasp_point,
@@ -128,6 +144,9 @@ Result<WrapMotion> plan_wrap_motion(const IkSolver& ik, const CollisionChecker& 
   auto f = find_feasible_spiral(ik, collisions, T_world_rod, rod_radius_m, start, q_start, o);
   if (!f) return f.error();
   motion->spiral = std::move(f).value();
+  motion->spiral_exits = spiral_exits(ik, collisions, motion->spiral.trajectory, q_start, options,
+                                      aux.spiral_exit_every_s);
+  motion->exit_braking_s = aux.exit_braking_s;
   return std::move(*motion);
 }
 

@@ -31,9 +31,21 @@ struct MotionSegment {
   GripperCommand after{GripperCommand::kNone};
 };
 
+//! A place along the spiral where the arm can leave it for home: if the rope leaves the gripper
+//! part-way (its end pulled through), the arm brakes along the spiral to rest at `time_s` and
+//! runs `home`, instead of finishing a spiral, slide and withdrawal that hold nothing.
+struct SpiralExit {
+  double time_s{0};      //!< along the spiral's trajectory [s]
+  JointTrajectory home;  //!< from the spiral's configuration at time_s, collision-checked
+};
+
 struct WrapMotion {
   FeasibleSpiral spiral;
   std::vector<MotionSegment> segments;
+  //! Every AuxOptions::spiral_exit_every_s along the spiral where the straight way home is free
+  //! of contacts (none where the arm would pass the rod), in time order.
+  std::vector<SpiralExit> spiral_exits;
+  double exit_braking_s{0};  //!< how long the arm takes to brake to an exit (AuxOptions)
   //! Straight home from the end of "withdraw", for a wrap whose rope is no longer in the gripper
   //! after the spiral: the alignment would push a section that is about to be unwrapped. Empty
   //! when that move is not collision-free (the segments' own way home serves then).
@@ -49,7 +61,8 @@ Result<WrapMotion> plan_aux_motions(const IkSolver& ik, const CollisionChecker& 
                                     const FeasibilityOptions& options = {}, const AuxOptions& aux = {});
 
 //! The feasibility search with the auxiliary motions as part of the test: the first (R, L′) whose
-//! spiral and pick/connection/release/withdraw/align motions all plan. `grasp_point(spiral)`
+//! spiral and pick/connection/release/withdraw/align motions all plan; the chosen spiral's exits
+//! are then found. `grasp_point(spiral)`
 //! gives the active section's grasp point for that spiral's L (perception's, or
 //! geometric_grasp_point). Errors as find_feasible_spiral's, the aux failures in the list.
 Result<WrapMotion> plan_wrap_motion(const IkSolver& ik, const CollisionChecker& collisions, const Pose& T_world_rod,

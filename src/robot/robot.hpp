@@ -3,7 +3,9 @@
 // trajectory controllers). A trajectory's joint names say which arm moves; the planner has
 // already checked it against the limits and for collisions.
 
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "core/result.hpp"
 #include "planning/trajectory.hpp"
@@ -18,6 +20,18 @@ class Robot {
   //! Runs the trajectory to its end. Errors: kInvalidArgument (a joint the robot lacks, an
   //! empty trajectory), the backend's execution errors.
   virtual Status execute(const planning::JointTrajectory& trajectory) = 0;
+  //! Runs the trajectory as execute() does while watching `arm`'s gripper: once it no longer
+  //! holds, the arm brakes along the path (for `braking_s`) to rest at the first of `stops_s`
+  //! (times along the trajectory, increasing) that it can still reach so, and the call returns
+  //! that stop's index; nothing when it ran to the end (the gripper held, or no stop was left).
+  //! This default cannot watch: it runs to the end (a backend that can — YuMi's gripper reports
+  //! its finger position during a motion — overrides it). Errors: as execute()'s.
+  virtual Result<std::optional<std::size_t>> execute_watching(const planning::JointTrajectory& trajectory, Arm arm,
+                                                              const std::vector<double>& stops_s, double braking_s) {
+    (void)arm, (void)stops_s, (void)braking_s;
+    if (Status st = execute(trajectory); !st) return st.error();
+    return std::optional<std::size_t>{};
+  }
   //! Closes or opens a gripper and waits until it has.
   virtual Status set_gripper(Arm arm, bool closed) = 0;
   //! Whether a closed gripper has something between its fingers (YuMi: the fingers stopped

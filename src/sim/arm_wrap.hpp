@@ -8,6 +8,8 @@
 // it from there, as on the real robot.
 
 #include <functional>
+#include <optional>
+#include <vector>
 
 #include "core/result.hpp"
 #include "planning/arm_model.hpp"
@@ -29,6 +31,18 @@ struct ArmWrapScript {
 //! robot lacks, an empty trajectory; nothing moves then), SimWorld::advance's errors.
 Status play_trajectory(SimWorld& world, const planning::ArmModel& arm, const planning::JointTrajectory& trajectory,
                        const std::function<void(double)>& observer = nullptr);
+
+//! play_trajectory with a look every 10 physics steps at whether the gripper `holds()`: once it
+//! does not, the arm brakes along the path for `braking_s` (its speed along the path falling
+//! linearly to zero) to rest at the first of `stops_s` (times along the trajectory, in order)
+//! still ahead by half that, and the call returns that stop's index; nothing when it ran to the
+//! end. A run that keeps holding steps exactly as play_trajectory. Errors: play_trajectory's, and
+//! kInvalidArgument (a braking time <= 0, stops out of order).
+Result<std::optional<std::size_t>> play_trajectory_watching(SimWorld& world, const planning::ArmModel& arm,
+                                                            const planning::JointTrajectory& trajectory,
+                                                            const std::function<bool()>& holds,
+                                                            const std::vector<double>& stops_s, double braking_s,
+                                                            const std::function<void(double)>& observer = nullptr);
 
 //! Closes the left gripper (the slot squeezes what lies in it) or opens it (the slot no longer
 //! touches the rope), then waits `seconds`.

@@ -61,6 +61,16 @@ Status SimBackend::execute(const planning::JointTrajectory& trajectory) {
   return play_trajectory(*world_, left_, trajectory, observer_);
 }
 
+Result<std::optional<std::size_t>> SimBackend::execute_watching(const planning::JointTrajectory& trajectory,
+                                                                robot::Arm arm, const std::vector<double>& stops_s,
+                                                                double braking_s) {
+  const auto holds = [&] {
+    auto h = holding(arm);
+    return !h || h.value();  // a failed look is not a loss: execute() would not stop either
+  };
+  return play_trajectory_watching(*world_, left_, trajectory, holds, stops_s, braking_s, observer_);
+}
+
 Status SimBackend::set_gripper(robot::Arm arm, bool closed) {
   if (arm == robot::Arm::kRight) {
     // the rope's end is welded where the right gripper (the clamped one, the fixture) holds it

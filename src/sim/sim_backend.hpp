@@ -37,6 +37,9 @@ class SimBackend final : public robot::Camera, public robot::Robot {
 
   Result<RgbdFrame> capture() override;
   Status execute(const planning::JointTrajectory& trajectory) override;
+  //! Looks at the gripper every 10 ms of simulated time (play_trajectory_watching).
+  Result<std::optional<std::size_t>> execute_watching(const planning::JointTrajectory& trajectory, robot::Arm arm,
+                                                      const std::vector<double>& stops_s, double braking_s) override;
   Status set_gripper(robot::Arm arm, bool closed) override;
   Result<bool> holding(robot::Arm arm) override;
   Status reset_rope() override;

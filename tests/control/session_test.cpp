@@ -18,17 +18,50 @@
 namespace ropewrap::control {
 namespace {
 
+// The spiral up to `t_s`, where the arm comes to rest (what a robot that watched the gripper
+// ran before it stopped there; the braking's detail does not matter here).
+planning::JointTrajectory spiral_up_to(const planning::JointTrajectory& t, double t_s) {
+  planning::JointTrajectory part = t;
+  part.points.clear();
+  for (const auto& p : t.points) {
+    if (p.time_s < t_s) part.points.push_back(p);
+  }
+  planning::TrajectoryPoint end;
+  end.time_s = t_s;
+  end.q = planning::position_at(t, t_s);
+  end.qd = end.qdd = Eigen::VectorXd::Zero(end.q.size());
+  part.points.push_back(end);
+  return part;
+}
+
 // The simulator's robot, except that its first `misses` grips report nothing held (the rope
-// "was not where the frame showed it"), and its `lost_in_spiral`-th check after a spiral
-// reports the rope gone (its end was pulled through the gripper). Records every trajectory.
+// "was not where the frame showed it"), and its `lost_in_spiral`-th spiral loses the rope (its
+// end was pulled through the gripper): a robot that cannot watch the gripper in a motion
+// (`watches` false) finds it gone when it checks after the spiral; one that can stops at the
+// middle one of the stops it is given. Records every trajectory.
 class FaultyRobot : public robot::Robot {
  public:
-  FaultyRobot(robot::Robot& inner, int misses, int lost_in_spiral)
-      : inner_(inner), misses_(misses), lost_in_spiral_(lost_in_spiral) {}
+  FaultyRobot(robot::Robot& inner, int misses, int lost_in_spiral, bool watches = false)
+      : inner_(inner), misses_(misses), lost_in_spiral_(lost_in_spiral), watches_(watches) {}
   Status execute(const planning::JointTrajectory& t) override {
     executed.push_back(t);
     moved_since_close_ = true;
     return inner_.execute(t);
+  }
+  Result<std::optional<std::size_t>> execute_watching(const planning::JointTrajectory& t, robot::Arm arm,
+                                                      const std::vector<double>& stops_s, double braking_s) override {
+    if (!watches_) return Robot::execute_watching(t, arm, stops_s, braking_s);
+    watched_stops = stops_s;
+    moved_since_close_ = true;
+    if (++spirals_ != lost_in_spiral_ || stops_s.empty()) {
+      executed.push_back(t);
+      return inner_.execute_watching(t, arm, stops_s, braking_s);
+    }
+    const std::size_t k = stops_s.size() / 2;
+    const planning::JointTrajectory part = spiral_up_to(t, stops_s[k]);
+    executed.push_back(part);
+    if (Status st = inner_.execute(part); !st) return st.error();
+    return std::optional<std::size_t>(k);
   }
   Status set_gripper(robot::Arm arm, bool closed) override {
     if (closed) closes.push_back(executed.size());
@@ -37,7 +70,7 @@ class FaultyRobot : public robot::Robot {
     return inner_.set_gripper(arm, closed);
   }
   Result<bool> holding(robot::Arm arm) override {
-    if (closed_ && moved_since_close_ && ++spirals_ == lost_in_spiral_) return false;
+    if (!watches_ && closed_ && moved_since_close_ && ++spirals_ == lost_in_spiral_) return false;
     if (!moved_since_close_ && misses_ > 0) {
       --misses_;
       return false;
@@ -48,11 +81,13 @@ class FaultyRobot : public robot::Robot {
 
   std::vector<planning::JointTrajectory> executed;
   std::vector<std::size_t> closes;  //!< trajectories run before each close
+  std::vector<double> watched_stops;  //!< the last watched spiral's
 
  private:
   robot::Robot& inner_;
   int misses_;
   int lost_in_spiral_;
+  bool watches_;
   int spirals_{0};
   bool closed_{false};
   bool moved_since_close_{false};
@@ -63,12 +98,13 @@ struct SessionRun {
   std::vector<std::string> frames, log;
   std::vector<planning::JointTrajectory> executed;
   std::vector<std::size_t> closes;
+  std::vector<double> watched_stops;
 };
 
 //! rod1_rope1 for up to `max_wraps` wraps on a FaultyRobot(misses, lost_in_spiral), into
 //! `run` (a fatal failure, not a crash, when the data files do not load: call it in
 //! ASSERT_NO_FATAL_FAILURE).
-void faulty_session(int misses, int lost_in_spiral, int max_wraps, SessionRun& run) {
+void faulty_session(int misses, int lost_in_spiral, int max_wraps, SessionRun& run, bool watches = false) {
   auto sc = load_scenario(data_path("scenarios/paper/rod1_rope1.yaml"));
   ASSERT_TRUE(sc.ok()) << sc.error().brief();
   auto backend = sim::SimBackend::create(sc.value(), sim::SimOptions{});
@@ -79,7 +115,7 @@ void faulty_session(int misses, int lost_in_spiral, int max_wraps, SessionRun& r
   ASSERT_TRUE(marker_pose.ok()) << marker_pose.error().brief();
   auto controller = load_controller_config(data_path("config/default.yaml"), sc->controller);
   ASSERT_TRUE(controller.ok()) << controller.error().brief();
-  FaultyRobot robot(*backend.value(), misses, lost_in_spiral);
+  FaultyRobot robot(*backend.value(), misses, lost_in_spiral, watches);
   SessionSetup setup;
   setup.camera = backend.value().get();
   setup.robot = &robot;
@@ -97,6 +133,7 @@ void faulty_session(int misses, int lost_in_spiral, int max_wraps, SessionRun& r
   run.record = run_session(setup, start);
   run.executed = robot.executed;
   run.closes = robot.closes;
+  run.watched_stops = robot.watched_stops;
 }
 
 //! One wrap whose first `misses` picks close on nothing.
@@ -165,6 +202,34 @@ TEST(Session, ARopeGoneAfterTheSpiralIsUnwrappedAndTheWrapRunAgain) {
   };
   EXPECT_FALSE(at_home(r.executed[withdraw]));
   EXPECT_TRUE(at_home(r.executed[withdraw + 1]));
+}
+
+// A robot that watches the gripper in the spiral stops at one of the spiral's exits when the
+// rope goes, and the arm goes home from there: no rest of the spiral, slide or withdrawal.
+TEST(Session, ARopeGoneInAWatchedSpiralStopsTheArmAtAnExitAndGoesHomeFromThere) {
+  SessionRun r;
+  ASSERT_NO_FATAL_FAILURE(faulty_session(0, 2, 2, r, true));
+  ASSERT_EQ(r.record.wraps.size(), 2u) << r.record.stop_reason;
+  EXPECT_EQ(r.record.stop_reason.find("rope_lost"), std::string::npos) << r.record.stop_reason;
+  EXPECT_TRUE(logged(r, "wrap 2: the rope left the gripper in the spiral: the arm stopped at"));
+  EXPECT_TRUE(logged(r, "wrap 2: the rope left the left gripper during the spiral (wrap 2) -> unwrapping the rope"));
+  EXPECT_TRUE(r.record.wraps[1].unwrapped_before);
+  EXPECT_EQ(r.record.unwraps, 1);
+  ASSERT_FALSE(r.watched_stops.empty());
+  // the lost wrap: connect, the spiral up to the middle exit, then home from there
+  ASSERT_EQ(r.closes.size(), 3u);
+  const std::size_t part = r.closes[1] + 1, home = part + 1;
+  ASSERT_GT(r.executed.size(), home + 1);
+  const double stop = r.watched_stops[r.watched_stops.size() / 2];
+  EXPECT_NEAR(r.executed[part].duration_s(), stop, 1e-12);
+  EXPECT_LT((r.executed[home].points.front().q - r.executed[part].points.back().q).norm(), 1e-9);
+  auto q_home = load_joint_values(data_path("robots/yumi/home.yaml"));
+  ASSERT_TRUE(q_home.ok()) << q_home.error().brief();
+  auto q = select_joints(q_home.value(), r.executed[home].joint_names);
+  ASSERT_TRUE(q.ok()) << q.error().brief();
+  EXPECT_LT((r.executed[home].points.back().q - q.value()).norm(), 1e-9);
+  // and the wrap run again from home: its approach next
+  EXPECT_LT((r.executed[home + 1].points.front().q - q.value()).norm(), 1e-9);
 }
 
 TEST(Session, ARopeGoneAfterTheFirstSpiralStopsTheSessionAsRopeLost) {

@@ -89,6 +89,34 @@ TEST(WrapMotion, AWayHomeFromTheWithdrawalSkipsTheAlignment) {
             w.motion->segments[6].trajectory.duration_s() + w.motion->segments[7].trajectory.duration_s());
 }
 
+// For a rope that leaves the gripper part-way through the spiral: every 0.5 s a way home from
+// the spiral's configuration at that time, collision-free; none where the straight way home
+// (a line in joint space) would meet something.
+TEST(WrapMotion, TheSpiralsExitsLeadHomeFromWhereTheSpiralIsAtTheirTimes) {
+  const PlannedWrap& w = planned();
+  ASSERT_TRUE(w.motion.ok()) << w.motion.error().brief();
+  const JointTrajectory& spiral = w.motion->spiral.trajectory;
+  const auto& exits = w.motion->spiral_exits;
+  ASSERT_FALSE(exits.empty());
+  EXPECT_DOUBLE_EQ(w.motion->exit_braking_s, AuxOptions{}.exit_braking_s);
+  std::size_t next = 0;
+  for (int k = 1; 0.5 * k < spiral.duration_s(); ++k) {
+    const double t = 0.5 * k;
+    const Eigen::VectorXd q = position_at(spiral, t);
+    if (next < exits.size() && std::abs(exits[next].time_s - t) < 1e-9) {
+      const JointTrajectory& home = exits[next++].home;
+      EXPECT_LT((home.points.front().q - q).norm(), 1e-9) << t;
+      EXPECT_LT((home.points.back().q - w.home).norm(), 1e-9) << t;
+      for (const auto& p : home.points) EXPECT_FALSE(w.cc->first_contact(p.q).has_value()) << t;
+      continue;
+    }
+    bool meets = false;
+    for (int i = 0; i <= 200 && !meets; ++i) meets = w.cc->first_contact(q + (w.home - q) * (i / 200.0)).has_value();
+    EXPECT_TRUE(meets) << "no exit at t = " << t << " s, yet its way home is free";
+  }
+  EXPECT_EQ(next, exits.size()) << "exits off the 0.5 s grid or out of order";
+}
+
 TEST(WrapMotion, TheAlignmentPushComesToRestWhereItTurnsBack) {
   const PlannedWrap& w = planned();
   ASSERT_TRUE(w.motion.ok()) << w.motion.error().brief();

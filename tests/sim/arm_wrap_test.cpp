@@ -128,5 +128,59 @@ TEST_F(ArmWrapStart, AJointTheRobotLacksIsRejectedBeforeAnyStep) {
   EXPECT_EQ(world_->time_s(), t0);
 }
 
+// The approach of a planned wrap (2.7 s from home, the rope untouched): a trajectory to watch.
+planning::JointTrajectory approach_of(const planning::WrapPlanner& planner) {
+  planning::SpiralParams start;
+  start.radius_m = 0.0265;
+  start.advance_m = 0.02;
+  auto m = planner.plan(start, [&](const planning::SpiralParams& sp) {
+    return planning::geometric_grasp_point(planner.T_world_rod(), planner.rod().radius_m, 0.007, sp);
+  });
+  EXPECT_TRUE(m.ok()) << m.error().brief();
+  return m.ok() ? m->segments.front().trajectory : planning::JointTrajectory{};
+}
+
+TEST_F(ArmWrapStart, AWatchedTrajectoryThatKeepsHoldingStepsExactlyAsPlayTrajectory) {
+  const planning::JointTrajectory approach = approach_of(planner_);
+  ASSERT_FALSE(approach.points.empty());
+  SimOptions physics;
+  physics.render = false;
+  auto other = SimWorld::create(sc_, physics, {false, 0.0265, 0.06});
+  ASSERT_TRUE(other.ok()) << other.error().brief();
+  ASSERT_TRUE(play_trajectory(*world_, planner_.arm(), approach).ok());
+  auto watched = play_trajectory_watching(*other.value(), planner_.arm(), approach, [] { return true; },
+                                          {0.5, 1.0, 1.5}, 0.3);
+  ASSERT_TRUE(watched.ok()) << watched.error().brief();
+  EXPECT_FALSE(watched->has_value());
+  EXPECT_EQ(other.value()->save_state(), world_->save_state());
+}
+
+TEST_F(ArmWrapStart, ALossBrakesTheArmAlongThePathToRestAtTheNextStopItCanReach) {
+  const planning::JointTrajectory approach = approach_of(planner_);
+  ASSERT_FALSE(approach.points.empty());
+  const double t0 = world_->time_s();
+  // the gripper "lets go" 0.8 s in: 1.0 s is the first stop still half a braking time ahead
+  const auto holds = [&] { return world_->time_s() - t0 < 0.8 - 1e-9; };
+  auto stopped = play_trajectory_watching(*world_, planner_.arm(), approach, holds, {0.5, 1.0, 1.5}, 0.3);
+  ASSERT_TRUE(stopped.ok()) << stopped.error().brief();
+  ASSERT_TRUE(stopped->has_value());
+  EXPECT_EQ(stopped->value(), 1u);
+  EXPECT_NEAR(world_->time_s() - t0, 1.0 - 0.15 + 0.3, 1e-9);  // braking from 0.85 s for 0.3 s
+  const Eigen::VectorXd q = planning::position_at(approach, 1.0);
+  const auto& joints = world_->arm_joints();
+  for (std::size_t j = 0; j < approach.joint_names.size(); ++j) {
+    EXPECT_NEAR(joints.at(approach.joint_names[j]), q[static_cast<int>(j)], 1e-12) << approach.joint_names[j];
+  }
+}
+
+TEST_F(ArmWrapStart, WatchingWithoutABrakingTimeIsRejectedBeforeAnyStep) {
+  const planning::JointTrajectory approach = approach_of(planner_);
+  const double t0 = world_->time_s();
+  auto r = play_trajectory_watching(*world_, planner_.arm(), approach, [] { return true; }, {1.0}, 0.0);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, ErrorCode::kInvalidArgument);
+  EXPECT_EQ(world_->time_s(), t0);
+}
+
 }  // namespace
 }  // namespace ropewrap::sim
