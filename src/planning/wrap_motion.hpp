@@ -61,10 +61,10 @@ Result<WrapMotion> plan_aux_motions(const IkSolver& ik, const CollisionChecker& 
                                     const FeasibilityOptions& options = {}, const AuxOptions& aux = {});
 
 //! The feasibility search with the auxiliary motions as part of the test: the first (R, L′) whose
-//! spiral and pick/connection/release/withdraw/align motions all plan; the chosen spiral's exits
-//! are then found. `grasp_point(spiral)`
-//! gives the active section's grasp point for that spiral's L (perception's, or
-//! geometric_grasp_point). Errors as find_feasible_spiral's, the aux failures in the list.
+//! spiral and pick/connection/release/withdraw/align motions all plan, with the chosen spiral's
+//! exits. `grasp_point(spiral)` gives the active section's grasp point for that spiral's L
+//! (perception's, or geometric_grasp_point). Errors as find_feasible_spiral's, the aux failures
+//! in the list.
 Result<WrapMotion> plan_wrap_motion(const IkSolver& ik, const CollisionChecker& collisions, const Pose& T_world_rod,
                                     double rod_radius_m, const SpiralParams& start, const Eigen::VectorXd& q_start,
                                     const std::function<Eigen::Vector3d(const SpiralParams&)>& grasp_point,

@@ -1,7 +1,7 @@
 #include "sim/arm_wrap.hpp"
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <map>
 
