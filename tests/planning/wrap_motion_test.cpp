@@ -89,9 +89,9 @@ TEST(WrapMotion, AWayHomeFromTheWithdrawalSkipsTheAlignment) {
             w.motion->segments[6].trajectory.duration_s() + w.motion->segments[7].trajectory.duration_s());
 }
 
-// For a rope that leaves the gripper part-way through the spiral: every 0.5 s a way home from
-// the spiral's configuration at that time, collision-free; none where the straight way home
-// (a line in joint space) would meet something.
+// For a rope that leaves the gripper part-way through the spiral: every spiral_exit_every_s a
+// way home from the spiral's configuration at that time, collision-free; none where the straight
+// way home (a line in joint space) would meet something.
 TEST(WrapMotion, TheSpiralsExitsLeadHomeFromWhereTheSpiralIsAtTheirTimes) {
   const PlannedWrap& w = planned();
   ASSERT_TRUE(w.motion.ok()) << w.motion.error().brief();
@@ -99,9 +99,10 @@ TEST(WrapMotion, TheSpiralsExitsLeadHomeFromWhereTheSpiralIsAtTheirTimes) {
   const auto& exits = w.motion->spiral_exits;
   ASSERT_FALSE(exits.empty());
   EXPECT_DOUBLE_EQ(w.motion->exit_braking_s, AuxOptions{}.exit_braking_s);
+  const double every = AuxOptions{}.spiral_exit_every_s;
   std::size_t next = 0;
-  for (int k = 1; 0.5 * k < spiral.duration_s(); ++k) {
-    const double t = 0.5 * k;
+  for (int k = 1; every * k < spiral.duration_s(); ++k) {
+    const double t = every * k;
     const Eigen::VectorXd q = position_at(spiral, t);
     if (next < exits.size() && std::abs(exits[next].time_s - t) < 1e-9) {
       const JointTrajectory& home = exits[next++].home;
@@ -114,7 +115,7 @@ TEST(WrapMotion, TheSpiralsExitsLeadHomeFromWhereTheSpiralIsAtTheirTimes) {
     for (int i = 0; i <= 200 && !meets; ++i) meets = w.cc->first_contact(q + (w.home - q) * (i / 200.0)).has_value();
     EXPECT_TRUE(meets) << "no exit at t = " << t << " s, yet its way home is free";
   }
-  EXPECT_EQ(next, exits.size()) << "exits off the 0.5 s grid or out of order";
+  EXPECT_EQ(next, exits.size()) << "exits off the grid or out of order";
 }
 
 TEST(WrapMotion, TheAlignmentPushComesToRestWhereItTurnsBack) {
