@@ -12,63 +12,32 @@ namespace ropewrap::sim {
 
 namespace {
 
-// Poses the robot at time t along a trajectory: the joints, and the left slot on the arm's tip
-// when the trajectory moves the left arm. The first failure is kept in `status`.
-class TrajectoryCommand {
- public:
-  TrajectoryCommand(SimWorld& world, const planning::ArmModel& arm, const planning::JointTrajectory& traj)
-      : world_(world), arm_(arm), traj_(traj), moves_slot_(traj.joint_names == arm.joint_names()),
-        tip_to_slot_(planning::spiral_to_tip().inverse()) {}
-  void operator()(double t) {
-    const Eigen::VectorXd q = planning::position_at(traj_, t);
-    for (std::size_t j = 0; j < traj_.joint_names.size(); ++j) joints_[traj_.joint_names[j]] = q[static_cast<int>(j)];
-    if (Status st = world_.set_arm_joints(joints_); !st && status) status = st;
-    if (moves_slot_) world_.set_gripper_pose(arm_.fk(q) * tip_to_slot_);
-  }
-  Status status;
-
- private:
-  SimWorld& world_;
-  const planning::ArmModel& arm_;
-  const planning::JointTrajectory& traj_;
-  const bool moves_slot_;
-  const Pose tip_to_slot_;
-  std::map<std::string, double> joints_;
+// What play_trajectory_watching looks at, and where it may stop.
+struct Watch {
+  const std::function<bool()>& holds;
+  const std::vector<double>& stops_s;
+  double braking_s;
 };
 
-}  // namespace
-
-Status play_trajectory(SimWorld& world, const planning::ArmModel& arm, const planning::JointTrajectory& traj,
-                       const std::function<void(double)>& observer) {
+// play_trajectory, and play_trajectory_watching when `watch` is given: the same physics steps,
+// in one call of advance() or in chunks with a look at the gripper between them (a run that
+// keeps holding steps exactly as an unwatched one). The stop's index, or nothing.
+Result<std::optional<std::size_t>> play(SimWorld& world, const planning::ArmModel& arm,
+                                        const planning::JointTrajectory& traj, const Watch* watch,
+                                        const std::function<void(double)>& observer) {
   if (traj.points.empty()) return make_error(ErrorCode::kInvalidArgument, "an empty trajectory");
-  TrajectoryCommand command(world, arm, traj);
+  const bool moves_slot = traj.joint_names == arm.joint_names();
+  const Pose tip_to_slot = planning::spiral_to_tip().inverse();
+  std::map<std::string, double> joints;
+  Status command_status;
+  auto command = [&](double t_in) {
+    const Eigen::VectorXd q = planning::position_at(traj, t_in);
+    for (std::size_t j = 0; j < traj.joint_names.size(); ++j) joints[traj.joint_names[j]] = q[static_cast<int>(j)];
+    if (Status st = world.set_arm_joints(joints); !st && command_status) command_status = st;
+    if (moves_slot) world.set_gripper_pose(arm.fk(q) * tip_to_slot);
+  };
   command(0.0);
-  if (!command.status) return command.status;
-  const double t0 = world.time_s();
-  Status st = world.advance(traj.duration_s(), [&](double t) {
-    command(t - t0);
-    if (observer) observer(t);
-  });
-  if (!st) return st;
-  command(traj.duration_s());
-  return command.status;
-}
-
-Result<std::optional<std::size_t>> play_trajectory_watching(SimWorld& world, const planning::ArmModel& arm,
-                                                            const planning::JointTrajectory& traj,
-                                                            const std::function<bool()>& holds,
-                                                            const std::vector<double>& stops_s, double braking_s,
-                                                            const std::function<void(double)>& observer) {
-  if (traj.points.empty()) return make_error(ErrorCode::kInvalidArgument, "an empty trajectory");
-  if (!(braking_s > 0) || !std::is_sorted(stops_s.begin(), stops_s.end())) {
-    return make_error(ErrorCode::kInvalidArgument, "watching a trajectory: expected a positive braking time and "
-                                                   "stops in time order");
-  }
-  TrajectoryCommand command(world, arm, traj);
-  command(0.0);
-  if (!command.status) return command.status.error();
-  // the steps play_trajectory would take, in chunks with a look at the gripper between them
-  // (the same steps and commands: a run that keeps the rope is play_trajectory's, bit for bit)
+  if (!command_status) return command_status.error();
   constexpr long kWatchEverySteps = 10;
   const double dt = world.options().timestep_s;
   long total = std::lround(traj.duration_s() / dt);
@@ -78,31 +47,54 @@ Result<std::optional<std::size_t>> play_trajectory_watching(SimWorld& world, con
   // zero, so the arm comes to rest half a braking time past brake_from, at the stop
   const auto path_time = [&](double t) {
     if (!stop || t <= brake_from) return t;
-    const double u = std::min(t - brake_from, braking_s);
-    return brake_from + u - u * u / (2 * braking_s);
+    const double u = std::min(t - brake_from, watch->braking_s);
+    return brake_from + u - u * u / (2 * watch->braking_s);
   };
   const double t0 = world.time_s();
   for (long k = 0; k < total;) {
-    const long n = std::min(kWatchEverySteps, total - k);
+    const long n = watch ? std::min(kWatchEverySteps, total - k) : total;
     Status st = world.advance(static_cast<double>(n) * dt, [&](double t) {
       command(path_time(t - t0));
       if (observer) observer(t);
     });
     if (!st) return st.error();
     k += n;
-    if (stop || holds()) continue;
+    if (!watch || stop || watch->holds()) continue;
     const double now = static_cast<double>(k) * dt;
-    for (std::size_t i = 0; i < stops_s.size(); ++i) {
-      if (stops_s[i] - 0.5 * braking_s < now || stops_s[i] > traj.duration_s()) continue;
+    const std::vector<double>& stops = watch->stops_s;
+    for (std::size_t i = 0; i < stops.size(); ++i) {
+      if (stops[i] - 0.5 * watch->braking_s < now || stops[i] > traj.duration_s()) continue;
       stop = i;
-      brake_from = stops_s[i] - 0.5 * braking_s;
-      total = std::lround((brake_from + braking_s) / dt);
+      brake_from = stops[i] - 0.5 * watch->braking_s;
+      total = std::lround((brake_from + watch->braking_s) / dt);
       break;
     }
   }
-  command(stop ? stops_s[*stop] : traj.duration_s());
-  if (!command.status) return command.status.error();
+  command(stop ? watch->stops_s[*stop] : traj.duration_s());
+  if (!command_status) return command_status.error();
   return stop;
+}
+
+}  // namespace
+
+Status play_trajectory(SimWorld& world, const planning::ArmModel& arm, const planning::JointTrajectory& traj,
+                       const std::function<void(double)>& observer) {
+  auto played = play(world, arm, traj, nullptr, observer);
+  if (!played) return played.error();
+  return {};
+}
+
+Result<std::optional<std::size_t>> play_trajectory_watching(SimWorld& world, const planning::ArmModel& arm,
+                                                            const planning::JointTrajectory& traj,
+                                                            const std::function<bool()>& holds,
+                                                            const std::vector<double>& stops_s, double braking_s,
+                                                            const std::function<void(double)>& observer) {
+  if (!(braking_s > 0) || !std::is_sorted(stops_s.begin(), stops_s.end())) {
+    return make_error(ErrorCode::kInvalidArgument, "watching a trajectory: expected a positive braking time and "
+                                                   "stops in time order");
+  }
+  const Watch watch{holds, stops_s, braking_s};
+  return play(world, arm, traj, &watch, observer);
 }
 
 Status actuate_gripper(SimWorld& world, bool close, double seconds, const std::function<void(double)>& observer) {
