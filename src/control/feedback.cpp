@@ -13,8 +13,12 @@ FeedbackState initial_feedback_state(const ControllerConfig& c, double rod_radiu
   return s;
 }
 
+bool reach_short_of(double a, const std::optional<double>& reach) {
+  return reach && *reach * a > 0 && std::abs(*reach) < std::abs(a);
+}
+
 double advance_toward_reach(double asked, const std::optional<double>& reach, double step) {
-  if (reach && *reach * asked > 0 && std::abs(*reach) < std::abs(asked)) return *reach;
+  if (reach_short_of(asked, reach)) return *reach;
   return asked - std::copysign(std::min(step, std::abs(asked)), asked);
 }
 

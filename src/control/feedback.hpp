@@ -71,9 +71,12 @@ struct FeedbackStep {
 //! The controller's first state: R₀ = R0_rod_radii · r, a₀.
 FeedbackState initial_feedback_state(const ControllerConfig& config, double rod_radius_m);
 
-//! The a to plan when the spiral at `asked_m` cannot be laid: `reach_m` when it lies strictly
-//! between `asked_m` and 0 (the arm laid it on an earlier wrap), else `asked_m` moved toward 0 by
-//! `step_m` (to 0 at most). Precondition: step_m > 0.
+//! Whether `reach_m` lies strictly between `advance_m` and 0: the arm's reach falls short of it.
+bool reach_short_of(double advance_m, const std::optional<double>& reach_m);
+
+//! The a to plan when the spiral at `asked_m` cannot be laid: `reach_m` when it falls short of
+//! `asked_m` (the arm laid it on an earlier wrap), else `asked_m` moved toward 0 by `step_m` (to 0
+//! at most). Precondition: step_m > 0.
 double advance_toward_reach(double asked_m, const std::optional<double>& reach_m, double step_m);
 
 //! One update from the wrap just done with `state`'s R and a. `rope_diameter_m` sets t_R.

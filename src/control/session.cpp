@@ -448,7 +448,7 @@ class Runner {
     used.advance_m = w.advance_m;  // and the a it laid
     if (cut) {
       used.advance_reach_m = w.advance_m;
-    } else if (reach && w.advance_m * *reach > 0 && std::abs(w.advance_m) > std::abs(*reach)) {
+    } else if (reach_short_of(w.advance_m, reach)) {
       used.advance_reach_m.reset();  // laid past it: the arm reaches farther from here
     }
     const FeedbackStep step = feedback_step(s_.controller, est_.rod.radius_m, est_.rope.diameter_m, used,

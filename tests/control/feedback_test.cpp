@@ -299,6 +299,12 @@ TEST(Feedback, AnUnreachableAdvanceTriesTheKnownReachThenStepsTowardZero) {
   EXPECT_NEAR(advance_toward_reach(-0.020, -0.025, 0.005), -0.015, 1e-12);  // the reach lies beyond
   EXPECT_NEAR(advance_toward_reach(0.030, -0.025, 0.005), 0.025, 1e-12);    // on the other side of 0
   EXPECT_NEAR(advance_toward_reach(-0.003, std::nullopt, 0.005), 0.0, 1e-12);
+  // the session drops a reach once an a is laid past it
+  EXPECT_TRUE(reach_short_of(-0.0289, -0.025));
+  EXPECT_FALSE(reach_short_of(-0.025, -0.025));
+  EXPECT_FALSE(reach_short_of(-0.020, -0.025));
+  EXPECT_FALSE(reach_short_of(0.030, -0.025));
+  EXPECT_FALSE(reach_short_of(-0.030, std::nullopt));
 }
 
 // rod1_rope3 at R 26.5 mm (1.26 r): a = 20 mm laid the turn 47 mm from the previous one; at R = r
