@@ -401,6 +401,7 @@ class Runner {
     }
     if (!motion) return motion.error();
     const auto sim0 = std::chrono::steady_clock::now();
+    const double clock0 = s_.robot->clock_s();
     auto ran = run_motion(motion, w, n, retry);
     if (!ran) return ran.error();
     if (ran.value() == Ran::kLostInSpiral) {
@@ -423,6 +424,7 @@ class Runner {
     w.lprime_m = motion->spiral.spiral.lprime_m;
     w.pairs_rejected = static_cast<int>(motion->spiral.rejected.size());
     w.sim_wall_s = 1e-3 * ms_since(sim0);
+    w.execution_s = s_.robot->clock_s() - clock0;
     ++r_.wraps_since_unwrap;
 
     progress(n, "wrap quality");

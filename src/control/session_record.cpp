@@ -65,7 +65,7 @@ std::string session_to_json(const SessionRecord& r) {
                {"gap_m", w.gap_m},         {"crossed", w.crossed},         {"went_back", w.went_back},
                {"sprung", w.sprung},
                {"grasp_ms", w.grasp_ms},   {"motion_ms", w.motion_ms},     {"feedback_ms", w.feedback_ms},
-               {"sim_wall_s", w.sim_wall_s},
+               {"sim_wall_s", w.sim_wall_s},       {"execution_s", opt(w.execution_s)},
                {"unwrapped_before", w.unwrapped_before}, {"pairs_rejected", w.pairs_rejected},
                {"note", w.note}};
     jw["truth"] = w.truth ? truth_json(*w.truth) : json(nullptr);
@@ -126,6 +126,7 @@ Result<SessionRecord> session_from_json(const std::string& text) {
       w.motion_ms = jw.at("motion_ms").get<double>();
       w.feedback_ms = jw.at("feedback_ms").get<double>();
       w.sim_wall_s = jw.at("sim_wall_s").get<double>();
+      if (jw.contains("execution_s")) w.execution_s = opt_in(jw.at("execution_s"));  // absent before it
       w.unwrapped_before = jw.at("unwrapped_before").get<bool>();
       w.pairs_rejected = jw.at("pairs_rejected").get<int>();
       w.note = jw.at("note").get<std::string>();

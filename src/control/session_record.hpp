@@ -33,6 +33,9 @@ struct WrapRecord {
   bool sprung{false};          //!< the feedback found the turn sprang off its helix
   std::optional<TruthSample> truth;
   double grasp_ms{0}, motion_ms{0}, feedback_ms{0}, sim_wall_s{0};
+  //! The robot's time (Robot::clock_s) from the first motion to the last, a lost rope's unwrap
+  //! and rerun included [s]; none in the session files of the version before it.
+  std::optional<double> execution_s;
   bool unwrapped_before{false};  //!< the rope was reset to its initial drape before this wrap
   int pairs_rejected{0};         //!< (R, L′) pairs the search rejected
   std::string note;              //!< the controller's update, in words

@@ -22,6 +22,9 @@ struct PaperTime {
 constexpr PaperTime kPaperTimes[] = {{"rod_estimation", 13200}, {"rope_estimation", 1040},
                                      {"grasp_selection", 4450}, {"motion_generation", 2300},
                                      {"feedback", 310}};
+// The paper's total execution time of one wrap of Rod1 x Rope1 (§VI-D: its computation and
+// the picking, wrapping and releasing motions on YuMi) [ms].
+constexpr double kPaperWrapExecutionMs = 63933;
 
 double mean(const std::vector<control::WrapRecord>& w, double control::WrapRecord::*field) {
   if (w.empty()) return 0;
@@ -30,13 +33,24 @@ double mean(const std::vector<control::WrapRecord>& w, double control::WrapRecor
   return s / static_cast<double>(w.size());
 }
 
+//! The mean robot time of the wraps that recorded one [ms]; null when none did.
+json mean_execution_ms(const std::vector<control::WrapRecord>& wraps) {
+  double s = 0;
+  int n = 0;
+  for (const auto& w : wraps) {
+    if (w.execution_s) s += *w.execution_s, ++n;
+  }
+  return n > 0 ? json(1e3 * s / n) : json(nullptr);
+}
+
 json timing(const control::SessionRecord& r) {
   return {{"rod_estimation", r.rod_ms},
           {"rope_estimation", r.rope_ms},
           {"grasp_selection", mean(r.wraps, &control::WrapRecord::grasp_ms)},
           {"motion_generation", mean(r.wraps, &control::WrapRecord::motion_ms)},
           {"feedback", mean(r.wraps, &control::WrapRecord::feedback_ms)},
-          {"sim_wall_per_wrap", 1e3 * mean(r.wraps, &control::WrapRecord::sim_wall_s)}};
+          {"sim_wall_per_wrap", 1e3 * mean(r.wraps, &control::WrapRecord::sim_wall_s)},
+          {"execution_per_wrap", mean_execution_ms(r.wraps)}};
 }
 
 }  // namespace
@@ -64,6 +78,7 @@ std::string result_json(const control::SessionRecord& r, const ScenarioTruth& t)
                {"q_a", w.q_a},
                {"measured", {{"gap_mm", 1e3 * w.gap_m}, {"sag_mm", 1e3 * w.height_m}, {"crossed", w.crossed}}},
                {"unwrapped_before", w.unwrapped_before},
+               {"execution_s", w.execution_s ? json(*w.execution_s) : json(nullptr)},
                {"note", w.note}};
     if (w.truth) {
       jw["truth"] = {{"gap_mm", mm(w.truth->gap_m)},
@@ -123,7 +138,8 @@ std::string session_report_html(const control::SessionRecord& r, const ScenarioT
 
   h << "<h2>Wraps</h2><table><tr><th>wrap</th><th>a [mm]</th><th>R [mm]</th><th>L′ [mm]</th><th>h [mm]</th>"
        "<th>q_a</th><th>gap [mm]</th><th>true sag [mm]</th><th>true gap [mm]</th><th>crossed (meas/true)</th>"
-       "<th>grasp [ms]</th><th>motion [ms]</th><th>feedback [ms]</th><th>sim wall [s]</th><th>controller</th></tr>\n";
+       "<th>grasp [ms]</th><th>motion [ms]</th><th>feedback [ms]</th><th>robot time [s]</th><th>sim wall [s]</th>"
+       "<th>controller</th></tr>\n";
   for (const auto& w : r.wraps) {
     h << "<tr><td>" << w.index << (w.unwrapped_before ? " (unwrapped)" : "") << "</td><td>" << 1e3 * w.advance_m
       << "</td><td>" << 1e3 * w.radius_m << "</td><td>" << 1e3 * w.lprime_m << "</td><td>" << 1e3 * w.height_m << "</td><td>"
@@ -131,7 +147,8 @@ std::string session_report_html(const control::SessionRecord& r, const ScenarioT
       << (w.truth && w.truth->sag_m ? std::to_string(1e3 * *w.truth->sag_m) : "") << "</td><td>"
       << (w.truth && w.truth->gap_at_front_m ? std::to_string(1e3 * *w.truth->gap_at_front_m) : "") << "</td><td>"
       << (w.crossed ? "yes" : "no") << " / " << (w.truth ? (w.truth->crossed ? "yes" : "no") : "") << "</td><td>"
-      << w.grasp_ms << "</td><td>" << w.motion_ms << "</td><td>" << w.feedback_ms << "</td><td>" << w.sim_wall_s
+      << w.grasp_ms << "</td><td>" << w.motion_ms << "</td><td>" << w.feedback_ms << "</td><td>"
+      << (w.execution_s ? std::to_string(*w.execution_s) : "") << "</td><td>" << w.sim_wall_s
       << "</td><td style=\"text-align:left\">" << html_escape(w.note) << "</td></tr>\n";
   }
   h << "</table>\n";
@@ -142,6 +159,14 @@ std::string session_report_html(const control::SessionRecord& r, const ScenarioT
     const double ours = tm.at(p.step).get<double>();
     h << "<tr><td>" << p.step << "</td><td>" << ours << "</td><td>" << p.ms << "</td><td>"
       << (ours > 0 ? p.ms / ours : 0) << "×</td></tr>\n";
+  }
+  if (tm.at("execution_per_wrap").is_number()) {
+    // the paper's figure is its computation and its motions together: so is this row
+    const double ours = tm.at("execution_per_wrap").get<double>() + tm.at("grasp_selection").get<double>() +
+                        tm.at("motion_generation").get<double>() + tm.at("feedback").get<double>();
+    h << "<tr><td>one wrap's execution (computation + the robot's time for its motions)</td><td>" << ours
+      << "</td><td>" << kPaperWrapExecutionMs << " (Rod1 × Rope1)</td><td>" << kPaperWrapExecutionMs / ours
+      << "×</td></tr>\n";
   }
   h << "<tr><td>simulated wrap (wall)</td><td>" << tm.at("sim_wall_per_wrap").get<double>()
     << "</td><td></td><td></td></tr></table>\n";

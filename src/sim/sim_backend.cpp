@@ -39,6 +39,7 @@ Status SimBackend::reset_rope() {
   std::map<std::string, double> joints;
   bool right_closed = false;
   if (world_) joints = world_->arm_joints(), right_closed = world_->right_gripper_closed();
+  if (world_) clock_before_reset_s_ += world_->time_s();
   world_.reset();
   auto w = SimWorld::create(scenario_, options_, parked);
   if (!w) return w.error();
@@ -49,6 +50,8 @@ Status SimBackend::reset_rope() {
   world_->set_right_gripper_closed(right_closed);
   return world_->advance(0.5);  // the drape comes to rest
 }
+
+double SimBackend::clock_s() const { return clock_before_reset_s_ + world_->time_s(); }
 
 Result<RgbdFrame> SimBackend::capture() {
   // one noise seed per frame, from the scenario's seed and the frame's number
@@ -108,7 +111,8 @@ control::TruthSample SimBackend::truth() const {
 
 Status SimBackend::save_state(const std::filesystem::path& path) const {
   std::ostringstream s;
-  s << "ropewrap-sim-state 2 " << captures_ << "\n" << world_->save_state();
+  s.precision(17);  // the clock's offset round-trips exactly
+  s << "ropewrap-sim-state 3 " << captures_ << " " << clock_before_reset_s_ << "\n" << world_->save_state();
   return write_file_atomically(path, s.str());
 }
 
@@ -117,13 +121,16 @@ Status SimBackend::restore_state(const std::filesystem::path& path) {
   if (!in) return make_error(ErrorCode::kFileNotFound, "simulator state " + path.string() + " cannot be opened");
   std::string magic;
   int version = 0, captures = 0;
+  double clock_before_reset_s = 0;  // version 2 (before the robot had a clock): none kept
   in >> magic >> version >> captures;
-  if (magic != "ropewrap-sim-state" || version != 2 || in.get() != '\n') {
+  if (version == 3) in >> clock_before_reset_s;
+  if (magic != "ropewrap-sim-state" || (version != 2 && version != 3) || in.get() != '\n') {
     return make_error(ErrorCode::kParseError, "simulator state " + path.string() + ": not a ropewrap state file");
   }
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (Status st = world_->restore_state(bytes); !st) return st;
   captures_ = captures;
+  clock_before_reset_s_ = clock_before_reset_s;
   return {};
 }
 

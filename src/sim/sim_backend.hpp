@@ -43,6 +43,9 @@ class SimBackend final : public robot::Camera, public robot::Robot {
   Status set_gripper(robot::Arm arm, bool closed) override;
   Result<bool> holding(robot::Arm arm) override;
   Status reset_rope() override;
+  //! The simulated time, counted on across reset_rope() (which re-creates the scene at time 0);
+  //! restore_state() sets it back to the saved state's.
+  double clock_s() const override;
 
   //! Called after the commands of every physics step of execute() (e.g. to film the run).
   void set_observer(std::function<void(double)> observer) { observer_ = std::move(observer); }
@@ -64,6 +67,7 @@ class SimBackend final : public robot::Camera, public robot::Robot {
   std::unique_ptr<SimWorld> world_;
   int captures_{0};
   double grip_settle_s_{0.3};
+  double clock_before_reset_s_{0};  //!< simulated time of the worlds reset_rope() replaced [s]
   std::function<void(double)> observer_;
 };
 

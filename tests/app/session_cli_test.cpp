@@ -82,7 +82,8 @@ TEST_F(SessionCli, ASessionWritesTheResultKeysTheReportAndEveryWrapsFrames) {
   EXPECT_NEAR(j["rope_estimate"]["diameter_mm"].get<double>(), 7.0, 1.0);
   ASSERT_GE(j["wraps"].size(), 1u);
   const auto& w = j["wraps"][0];
-  for (const char* k : {"index", "advance_mm", "R_mm", "Lprime_mm", "height_px", "q_a", "measured", "truth"}) {
+  for (const char* k :
+       {"index", "advance_mm", "R_mm", "Lprime_mm", "height_px", "q_a", "measured", "truth", "execution_s"}) {
     EXPECT_TRUE(w.contains(k)) << k;
   }
   EXPECT_EQ(w["advance_mm"].get<double>(), 20.0);                  // a0
@@ -91,7 +92,7 @@ TEST_F(SessionCli, ASessionWritesTheResultKeysTheReportAndEveryWrapsFrames) {
   // the first wrap really wrapped: one more turn on the rod than the drape's half turn
   EXPECT_GT(w["truth"]["winding_deg"].get<double>(), 500.0);
   for (const char* k : {"rod_estimation", "rope_estimation", "grasp_selection", "motion_generation", "feedback",
-                        "sim_wall_per_wrap"}) {
+                        "sim_wall_per_wrap", "execution_per_wrap"}) {
     EXPECT_GT(j["timing_ms"][k].get<double>(), 0.0) << k;
   }
   EXPECT_TRUE(fs::exists(out / "report.html"));

@@ -25,6 +25,7 @@ TEST(SessionRecord, RoundTripsThroughJson) {
   w.advance_m = 0.02;
   w.height_m = 0.0029;
   w.note = "h 2.9 mm <= t_R";
+  w.execution_s = 17.71;
   w.truth = TruthSample{0.0019, 0.0001, 0.0038, 0.009, 9.71, false};
   r.wraps.push_back(w);
   WrapRecord w2 = w;
@@ -39,20 +40,28 @@ TEST(SessionRecord, RoundTripsThroughJson) {
   EXPECT_EQ(back->feedback.advance_open_m, 0.02);
   EXPECT_EQ(back->feedback.advance_back_m, -0.0168);
   EXPECT_EQ(back->feedback.advance_reach_m, -0.025);
+  EXPECT_EQ(back->wraps[0].execution_s, 17.71);
   EXPECT_TRUE(back->wraps[0].truth.has_value());
   EXPECT_FALSE(back->wraps[1].truth.has_value());
   EXPECT_FALSE(back->wraps[0].sprung);
   EXPECT_TRUE(back->wraps[1].sprung);
 }
 
-TEST(SessionRecord, AFileWrittenBeforeTheArmsReachWasKeptReadsAsNoReach) {
+// The keys added since the first session files: the arm's reach, a wrap's robot time.
+TEST(SessionRecord, AFileWrittenBeforeTheArmsReachAndTheRobotsTimeWereKeptReadsAsNeither) {
   SessionRecord r;
   r.feedback.advance_reach_m = -0.025;
+  WrapRecord w;
+  w.execution_s = 17.71;
+  r.wraps.push_back(w);
   auto j = nlohmann::json::parse(session_to_json(r));
   j["feedback"].erase("advance_reach_m");
+  j["wraps"][0].erase("execution_s");
   auto back = session_from_json(j.dump());
   ASSERT_TRUE(back.ok()) << back.error().brief();
   EXPECT_FALSE(back->feedback.advance_reach_m.has_value());
+  ASSERT_EQ(back->wraps.size(), 1u);
+  EXPECT_FALSE(back->wraps[0].execution_s.has_value());
 }
 
 TEST(SessionRecord, ACorruptFileIsAParseErrorNamingTheProblem) {

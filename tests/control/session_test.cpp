@@ -78,6 +78,7 @@ class FaultyRobot : public robot::Robot {
     return inner_.holding(arm);
   }
   Status reset_rope() override { return inner_.reset_rope(); }
+  double clock_s() const override { return inner_.clock_s(); }
 
   std::vector<planning::JointTrajectory> executed;
   std::vector<std::size_t> closes;  //!< trajectories run before each close
@@ -167,6 +168,13 @@ TEST(Session, APickThatClosedOnNothingBacksOutLooksAgainAndWraps) {
   // the second try starts from there, and its grip held
   EXPECT_EQ(r.executed[4].points.front().q, approach.points.front().q);
   EXPECT_EQ(r.closes[1], 6u);
+  // the robot's time for the wrap: every motion it ran and the 0.3 s of each gripper command
+  // (the miss's close and open, the pick's close, the release's open); the simulator rounds
+  // each motion to its 1 ms steps
+  double motions_s = 0;
+  for (const auto& t : r.executed) motions_s += t.duration_s();
+  ASSERT_TRUE(r.record.wraps[0].execution_s.has_value());
+  EXPECT_NEAR(*r.record.wraps[0].execution_s, motions_s + 4 * 0.3, 0.5e-3 * static_cast<double>(r.executed.size()));
 }
 
 TEST(Session, APickThatMissesTwiceStopsTheSessionAsRopeLost) {

@@ -1,17 +1,60 @@
-// The simulator as the session's robot with `hold: right_arm`: the right arm's planned grasp of
-// the fixed section runs on the kinematic YuMi, and its gripper holds the rope only where the
-// rope's end is.
+// The simulator as the session's robot: its clock, and with `hold: right_arm` the right arm's
+// planned grasp of the fixed section, which runs on the kinematic YuMi, its gripper holding the
+// rope only where the rope's end is.
 
 #include "sim/sim_backend.hpp"
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+#include <string>
+
 #include "core/data_paths.hpp"
 #include "core/scenario.hpp"
 #include "planning/wrap_planner.hpp"
+#include "testing/temp_dir.hpp"
 
 namespace ropewrap::sim {
 namespace {
+
+class SimBackendClock : public testing::TempDirTest {};
+
+TEST_F(SimBackendClock, CountsSimulatedTimeOnAcrossAnUnwrapAndBackToASavedState) {
+  auto sc = load_scenario(data_path("scenarios/paper/rod1_rope1.yaml"));
+  ASSERT_TRUE(sc.ok()) << sc.error().brief();
+  SimOptions o;
+  o.render = false;
+  auto b = SimBackend::create(sc.value(), o);
+  ASSERT_TRUE(b.ok()) << b.error().brief();
+  SimBackend& robot = *b.value();
+  EXPECT_NEAR(robot.clock_s(), 0.5, 1e-9);  // the drape's rest
+  ASSERT_TRUE(robot.set_gripper(robot::Arm::kLeft, true).ok());
+  EXPECT_NEAR(robot.clock_s(), 0.8, 1e-9);  // and the gripper's 0.3 s
+  // the unwrap re-creates the scene at time 0; the clock counts on, with the new drape's rest
+  ASSERT_TRUE(robot.reset_rope().ok());
+  EXPECT_NEAR(robot.world().time_s(), 0.5, 1e-9);
+  EXPECT_NEAR(robot.clock_s(), 1.3, 1e-9);
+  const std::filesystem::path state = dir_ / "state";
+  ASSERT_TRUE(robot.save_state(state).ok());
+  const double saved = robot.clock_s();
+  ASSERT_TRUE(robot.set_gripper(robot::Arm::kLeft, false).ok());
+  ASSERT_TRUE(robot.reset_rope().ok());
+  EXPECT_NEAR(robot.clock_s(), 2.1, 1e-9);
+  ASSERT_TRUE(robot.restore_state(state).ok());
+  EXPECT_EQ(robot.clock_s(), saved);
+  // a state file of the version before the clock ("ropewrap-sim-state 2 <captures>") restores
+  // with no earlier worlds counted: the clock is the saved world's time
+  std::ifstream in(state, std::ios::binary);
+  std::string header;
+  std::getline(in, header);
+  ASSERT_EQ(header.rfind("ropewrap-sim-state 3 ", 0), 0u) << header;
+  const std::string rest((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::filesystem::path old = dir_ / "old_state";
+  std::ofstream(old, std::ios::binary) << "ropewrap-sim-state 2 " << robot.captures() << "\n" << rest;
+  ASSERT_TRUE(robot.restore_state(old).ok());
+  EXPECT_NEAR(robot.clock_s(), 0.5, 1e-9);
+}
 
 class RightArmHold : public ::testing::Test {
  protected:
