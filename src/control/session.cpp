@@ -252,30 +252,39 @@ class Runner {
   // reversed, collision-free by construction) to its start, out of the camera's view.
   // kLostInSpiral: the rope left the gripper during the spiral (the spiral pulled the section's
   // end through: it was shorter than the frame showed). The robot watches the gripper in the
-  // spiral: the arm brakes to the next of the spiral's exits, opens and goes home from there.
+  // spiral: the arm brakes to the next of the spiral's stops, opens and goes home from there
+  // (the way planned then, its computation added to wrap w's).
   // A robot that cannot watch finishes the spiral, releases and withdraws as planned, then goes
   // straight home: the alignment would push a section that is about to be unwrapped (the
   // planned way home after it when the direct one collides).
-  Result<Ran> execute(const planning::WrapMotion& motion, int n) {
+  Result<Ran> execute(const planning::WrapMotion& motion, WrapRecord& w) {
+    const int n = w.index;
     bool lost = false;
     for (std::size_t i = 0; i < motion.segments.size(); ++i) {
       const planning::MotionSegment& seg = motion.segments[i];
       progress(n, seg.name);
-      if (seg.name == "spiral" && !motion.spiral_exits.empty()) {  // planning::plan_wrap_motion's name for it
-        std::vector<double> stops;
-        for (const planning::SpiralExit& e : motion.spiral_exits) stops.push_back(e.time_s);
-        auto stopped = s_.robot->execute_watching(seg.trajectory, robot::Arm::kLeft, stops, motion.exit_braking_s);
+      if (seg.name == "spiral" && !motion.spiral_stops_s.empty()) {  // planning::plan_wrap_motion's name for it
+        const std::vector<double>& stops = motion.spiral_stops_s;
+        auto stopped = s_.robot->execute_watching(seg.trajectory, robot::Arm::kLeft, stops, motion.stop_braking_s);
         if (!stopped) return stopped.error();
         if (stopped.value()) {
-          const planning::SpiralExit& exit = motion.spiral_exits[*stopped.value()];
+          const double at_s = stops[*stopped.value()];
+          const auto t0 = std::chrono::steady_clock::now();
+          auto exit = planner_->plan_spiral_exit(motion, at_s);
+          w.motion_ms += ms_since(t0);
+          if (!exit) return exit.error();
           std::ostringstream m;
           m.precision(3);
-          m << "wrap " << n << ": the rope left the gripper in the spiral: the arm stopped at " << exit.time_s
-            << " s of " << seg.trajectory.duration_s() << " s and went home";
+          m << "wrap " << n << ": the rope left the gripper in the spiral: the arm stopped at " << at_s << " s of "
+            << seg.trajectory.duration_s() << " s and went home"
+            << (exit->size() > 1 ? " (back along the spiral first: the straight way home meets the rod or the robot)"
+                                 : "");
           log(m.str());
           progress(n, "home");
           if (Status st = s_.robot->set_gripper(robot::Arm::kLeft, false); !st) return st.error();
-          if (Status st = s_.robot->execute(exit.home); !st) return st.error();
+          for (const planning::JointTrajectory& t : exit.value()) {
+            if (Status st = s_.robot->execute(t); !st) return st.error();
+          }
           return Ran::kLostInSpiral;
         }
       } else if (Status st = s_.robot->execute(seg.trajectory); !st) {
@@ -312,7 +321,7 @@ class Runner {
   // once (appended to `retry`). kWrapped or kLostInSpiral.
   Result<Ran> run_motion(Result<planning::WrapMotion>& motion, WrapRecord& w, int n, std::string& retry) {
     for (int look = 1;; ++look) {
-      auto ran = execute(motion.value(), n);
+      auto ran = execute(motion.value(), w);
       if (!ran) return ran.error();
       if (ran.value() != Ran::kMissedPick) return ran.value();
       if (look == 2) {

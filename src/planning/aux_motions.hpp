@@ -29,8 +29,8 @@ struct AuxOptions {
   double align_turn_rad{0};       //!< turn about the vertical before pushing (paper: 90°; 0 here:
                                   //!< the turned pose has no IK solution near the rod on YuMi)
   double step_m{0.01};            //!< straight-line segments are sampled this densely [m]
-  double spiral_exit_every_s{1.0};  //!< spacing of the spiral's exits (0: none) [s]
-  double exit_braking_s{0.3};       //!< the arm's braking along the spiral to an exit [s]
+  double spiral_stop_every_s{1.0};  //!< spacing of the spiral's stops (0: none) [s]
+  double stop_braking_s{0.3};       //!< the arm's braking along the spiral to a stop [s]
 };
 
 struct PickPoses {

@@ -112,21 +112,56 @@ Result<WrapMotion> plan_aux_motions(const IkSolver& ik, const CollisionChecker& 
   return out;
 }
 
-namespace {
-
-std::vector<SpiralExit> spiral_exits(const IkSolver& ik, const CollisionChecker& collisions,
-                                     const JointTrajectory& spiral, const Eigen::VectorXd& q_home,
-                                     const FeasibilityOptions& o, double every_s) {
-  std::vector<SpiralExit> out;
-  if (!(every_s > 0)) return out;
-  for (double t = every_s; t < spiral.duration_s(); t += every_s) {
-    auto home = timed_free(ik, collisions, "home", {position_at(spiral, t), q_home}, o);
-    if (home) out.push_back({t, std::move(home).value()});
+Result<std::vector<JointTrajectory>> plan_spiral_exit(const IkSolver& ik, const CollisionChecker& collisions,
+                                                      const WrapMotion& motion, double stop_s,
+                                                      const FeasibilityOptions& o) {
+  const auto& seg = motion.segments;
+  if (seg.size() < 4 || seg[0].name != "approach" || seg[1].name != "pick" || seg[2].name != "connect" ||
+      seg[3].name != "spiral" || seg[0].trajectory.points.empty()) {
+    return make_error(ErrorCode::kInvalidArgument,
+                      "a spiral exit needs the wrap's approach, pick, connect and spiral, in that order");
   }
+  const JointTrajectory& spiral = seg[3].trajectory;
+  if (!(stop_s > 0 && stop_s < spiral.duration_s())) {
+    std::ostringstream m;
+    m << "a spiral exit from t = " << stop_s << " s, expected inside the spiral's " << spiral.duration_s() << " s";
+    return make_error(ErrorCode::kInvalidArgument, m.str());
+  }
+  const Eigen::VectorXd& q_home = seg[0].trajectory.points.front().q;
+  // the stop itself, then the earlier stops, latest first, then the spiral's start
+  std::vector<double> from{stop_s};
+  for (auto t = motion.spiral_stops_s.rbegin(); t != motion.spiral_stops_s.rend(); ++t) {
+    if (*t < stop_s - 1e-9) from.push_back(*t);
+  }
+  std::vector<JointTrajectory> out;
+  const auto back_along_spiral_to = [&](double t_end) -> Status {
+    // knots every 0.1 s of the spiral (its waypoints lie 5° of θ, about 0.1 s, apart), timed
+    // afresh: the arm starts from rest at the stop
+    constexpr double kKnotEvery_s = 0.1;
+    std::vector<Eigen::VectorXd> knots{position_at(spiral, stop_s)};
+    for (double t = stop_s - kKnotEvery_s; t > t_end + 0.5 * kKnotEvery_s; t -= kKnotEvery_s) {
+      knots.push_back(position_at(spiral, t));
+    }
+    knots.push_back(position_at(spiral, t_end));
+    auto back = timed_free(ik, collisions, "spiral back", knots, o);
+    if (!back) return back.error();
+    out.push_back(std::move(back).value());
+    return {};
+  };
+  for (const double t : from) {
+    auto home = timed_free(ik, collisions, "home", {position_at(spiral, t), q_home}, o);
+    if (!home) continue;
+    if (t < stop_s) {
+      if (Status st = back_along_spiral_to(t); !st) return st.error();
+    }
+    out.push_back(std::move(home).value());
+    return out;
+  }
+  // no line home from any stop: back the way the arm came
+  if (Status st = back_along_spiral_to(0.0); !st) return st.error();
+  for (int k = 2; k >= 0; --k) out.push_back(reversed(seg[static_cast<std::size_t>(k)].trajectory));
   return out;
 }
-
-}  // namespace
 
 Result<WrapMotion> plan_wrap_motion(const IkSolver& ik, const CollisionChecker& collisions, const Pose& T_world_rod,
                                     double rod_radius_m, const SpiralParams& start, const Eigen::VectorXd& q_start,
@@ -144,9 +179,12 @@ Result<WrapMotion> plan_wrap_motion(const IkSolver& ik, const CollisionChecker& 
   auto f = find_feasible_spiral(ik, collisions, T_world_rod, rod_radius_m, start, q_start, o);
   if (!f) return f.error();
   motion->spiral = std::move(f).value();
-  motion->spiral_exits = spiral_exits(ik, collisions, motion->spiral.trajectory, q_start, options,
-                                      aux.spiral_exit_every_s);
-  motion->exit_braking_s = aux.exit_braking_s;
+  if (aux.spiral_stop_every_s > 0) {
+    for (double t = aux.spiral_stop_every_s; t < motion->spiral.trajectory.duration_s(); t += aux.spiral_stop_every_s) {
+      motion->spiral_stops_s.push_back(t);
+    }
+  }
+  motion->stop_braking_s = aux.stop_braking_s;
   return std::move(*motion);
 }
 

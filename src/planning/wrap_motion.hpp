@@ -31,21 +31,15 @@ struct MotionSegment {
   GripperCommand after{GripperCommand::kNone};
 };
 
-//! A place along the spiral where the arm can leave it for home: if the rope leaves the gripper
-//! part-way (its end pulled through), the arm brakes along the spiral to rest at `time_s` and
-//! runs `home`, instead of finishing a spiral, slide and withdrawal that hold nothing.
-struct SpiralExit {
-  double time_s{0};      //!< along the spiral's trajectory [s]
-  JointTrajectory home;  //!< from the spiral's configuration at time_s, collision-checked
-};
-
 struct WrapMotion {
   FeasibleSpiral spiral;
   std::vector<MotionSegment> segments;
-  //! Every AuxOptions::spiral_exit_every_s along the spiral where the straight way home is free
-  //! of contacts (none where the arm would pass the rod), in time order.
-  std::vector<SpiralExit> spiral_exits;
-  double exit_braking_s{0};  //!< how long the arm takes to brake to an exit (AuxOptions)
+  //! Where the arm may come to rest in the spiral when the rope leaves the gripper part-way (its
+  //! end pulled through), instead of finishing a spiral, slide and withdrawal that hold nothing:
+  //! every AuxOptions::spiral_stop_every_s along the spiral's trajectory [s], increasing. The way
+  //! home from a stop is planned once the arm is there (plan_spiral_exit).
+  std::vector<double> spiral_stops_s;
+  double stop_braking_s{0};  //!< how long the arm takes to brake to a stop (AuxOptions)
   //! Straight home from the end of "withdraw", for a wrap whose rope is no longer in the gripper
   //! after the spiral: the alignment would push a section that is about to be unwrapped. Empty
   //! when that move is not collision-free (the segments' own way home serves then).
@@ -62,13 +56,25 @@ Result<WrapMotion> plan_aux_motions(const IkSolver& ik, const CollisionChecker& 
 
 //! The feasibility search with the auxiliary motions as part of the test: the first (R, L′) whose
 //! spiral and pick/connection/release/withdraw/align motions all plan, with the chosen spiral's
-//! exits. `grasp_point(spiral)` gives the active section's grasp point for that spiral's L
+//! stops. `grasp_point(spiral)` gives the active section's grasp point for that spiral's L
 //! (perception's, or geometric_grasp_point). Errors as find_feasible_spiral's, the aux failures
 //! in the list.
 Result<WrapMotion> plan_wrap_motion(const IkSolver& ik, const CollisionChecker& collisions, const Pose& T_world_rod,
                                     double rod_radius_m, const SpiralParams& start, const Eigen::VectorXd& q_start,
                                     const std::function<Eigen::Vector3d(const SpiralParams&)>& grasp_point,
                                     const FeasibilityOptions& options = {}, const AuxOptions& aux = {});
+
+//! The way home from the spiral stopped at `stop_s` (the arm at rest there, the rope gone), as
+//! trajectories to run in order, each timed from rest to rest and collision-checked: the
+//! straight joint-space line home where it meets nothing; else back along the spiral to the
+//! latest of the earlier stops whose line home is free, then that line; else back to the
+//! spiral's start and the connection, pick and approach run backwards (the way the arm came,
+//! free by construction). Home is where the approach starts. Errors: kInvalidArgument (a stop
+//! outside the spiral, a motion without its approach, pick, connect and spiral), kUnreachable
+//! (the way back along the spiral did not time or check, which its forward run rules out).
+Result<std::vector<JointTrajectory>> plan_spiral_exit(const IkSolver& ik, const CollisionChecker& collisions,
+                                                      const WrapMotion& motion, double stop_s,
+                                                      const FeasibilityOptions& options = {});
 
 //! The active section's grasp length l_gp below the rod's lower edge for a spiral: L − r_rod.
 //! The spiral starts with rope length L from the front tangent point B, which lies at the rod

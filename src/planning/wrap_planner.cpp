@@ -66,6 +66,11 @@ Result<WrapMotion> WrapPlanner::plan(const SpiralParams& start,
                           s.options.feasibility, s.options.aux);
 }
 
+Result<std::vector<JointTrajectory>> WrapPlanner::plan_spiral_exit(const WrapMotion& motion, double stop_s) const {
+  const Impl& s = *impl_;
+  return planning::plan_spiral_exit(*s.ik, *s.collisions, motion, stop_s, s.options.feasibility);
+}
+
 Result<FixedSectionHold> WrapPlanner::hold_fixed_section(double rope_diameter_m, double axial_m) {
   Impl& s = *impl_;
   const ArmModel& right = s.hold_ik->arm();

@@ -62,6 +62,10 @@ class WrapPlanner {
   Result<WrapMotion> plan(const SpiralParams& start,
                           const std::function<Eigen::Vector3d(const SpiralParams&)>& grasp_point) const;
 
+  //! The way home from `motion`'s spiral stopped at `stop_s` (plan_spiral_exit), around the
+  //! robot and the rod as planned. Errors as plan_spiral_exit's.
+  Result<std::vector<JointTrajectory>> plan_spiral_exit(const WrapMotion& motion, double stop_s) const;
+
   //! The right arm's approach and pick of the fixed section (rope diameter d, the section's
   //! rod-frame y `axial_m`); from then on the left arm plans around the right arm holding it.
   //! Errors as plan_fixed_section_hold's; the planner keeps the right arm at home then.

@@ -212,9 +212,9 @@ TEST(Session, ARopeGoneAfterTheSpiralIsUnwrappedAndTheWrapRunAgain) {
   EXPECT_TRUE(at_home(r.executed[withdraw + 1]));
 }
 
-// A robot that watches the gripper in the spiral stops at one of the spiral's exits when the
+// A robot that watches the gripper in the spiral stops at one of the spiral's stops when the
 // rope goes, and the arm goes home from there: no rest of the spiral, slide or withdrawal.
-TEST(Session, ARopeGoneInAWatchedSpiralStopsTheArmAtAnExitAndGoesHomeFromThere) {
+TEST(Session, ARopeGoneInAWatchedSpiralStopsTheArmInItAndGoesHomeFromThere) {
   SessionRun r;
   ASSERT_NO_FATAL_FAILURE(faulty_session(0, 2, 2, r, true));
   ASSERT_EQ(r.record.wraps.size(), 2u) << r.record.stop_reason;
@@ -224,20 +224,26 @@ TEST(Session, ARopeGoneInAWatchedSpiralStopsTheArmAtAnExitAndGoesHomeFromThere) 
   EXPECT_TRUE(r.record.wraps[1].unwrapped_before);
   EXPECT_EQ(r.record.unwraps, 1);
   ASSERT_FALSE(r.watched_stops.empty());
-  // the lost wrap: connect, the spiral up to the middle exit, then home from there
+  // the lost wrap: connect, the spiral up to the middle stop, then the way home planned there
+  // (one or more motions, each starting where the last ended)
   ASSERT_EQ(r.closes.size(), 3u);
-  const std::size_t part = r.closes[1] + 1, home = part + 1;
-  ASSERT_GT(r.executed.size(), home + 1);
+  const std::size_t part = r.closes[1] + 1;
   const double stop = r.watched_stops[r.watched_stops.size() / 2];
+  ASSERT_GT(r.executed.size(), part + 2);
   EXPECT_NEAR(r.executed[part].duration_s(), stop, 1e-12);
-  EXPECT_LT((r.executed[home].points.front().q - r.executed[part].points.back().q).norm(), 1e-9);
   auto q_home = load_joint_values(data_path("robots/yumi/home.yaml"));
   ASSERT_TRUE(q_home.ok()) << q_home.error().brief();
-  auto q = select_joints(q_home.value(), r.executed[home].joint_names);
+  auto q = select_joints(q_home.value(), r.executed[part].joint_names);
   ASSERT_TRUE(q.ok()) << q.error().brief();
-  EXPECT_LT((r.executed[home].points.back().q - q.value()).norm(), 1e-9);
+  std::size_t i = part + 1;
+  for (; i < r.executed.size(); ++i) {
+    EXPECT_LT((r.executed[i].points.front().q - r.executed[i - 1].points.back().q).norm(), 1e-9) << i;
+    if ((r.executed[i].points.back().q - q.value()).norm() < 1e-9) break;
+  }
+  ASSERT_LT(i + 1, r.executed.size()) << "the arm did not get home after the stop";
+  EXPECT_LE(i, part + 5) << "more than the way back along the spiral, the connection, the pick and the approach";
   // and the wrap run again from home: its approach next
-  EXPECT_LT((r.executed[home + 1].points.front().q - q.value()).norm(), 1e-9);
+  EXPECT_LT((r.executed[i + 1].points.front().q - q.value()).norm(), 1e-9);
 }
 
 TEST(Session, ARopeGoneAfterTheFirstSpiralStopsTheSessionAsRopeLost) {

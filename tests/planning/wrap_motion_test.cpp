@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <optional>
 
 #include "core/data_paths.hpp"
@@ -14,27 +15,28 @@ namespace ropewrap::planning {
 namespace {
 
 // The paper scenarios' rod (its free end beyond the wrist's path), the right arm at home, a
-// spiral search from R = 1.5 r: planned once for every test (built in place: the collision
-// checker refers to the tree and the arm).
+// spiral search from R (1.5 r by default) and advance a: planned once per test binary (built in
+// place: the collision checker refers to the tree and the arm).
 struct PlannedWrap {
-  PlannedWrap()
+  explicit PlannedWrap(double radius_m = 0.0315, double advance_m = 0.02)
       : arm(ArmModel::load(data_path("robots/yumi/yumi.urdf"), {"world", "gripper_l_rope"}).value()),
         tree(RobotTree::load(data_path("robots/yumi/yumi.urdf").string()).value()) {
-    const IkSolver ik(arm, WrapPlannerOptions{}.ik);  // the planner's IK budget
+    ik.emplace(arm, WrapPlannerOptions{}.ik);  // the planner's IK budget
     const auto home_joints = load_joint_values(data_path("robots/yumi/home.yaml")).value();  // right arm stays
     cc = CollisionChecker::create(tree, arm, home_joints, {rod_body(rod, 0.021, 0.12), table_body()}).value();
     home = select_joints(home_joints, arm.joint_names()).value();
     SpiralParams start;
-    start.radius_m = 0.0315;
-    start.advance_m = 0.02;
+    start.radius_m = radius_m;
+    start.advance_m = advance_m;
     start.axial_origin_m = 0.03;
-    motion = plan_wrap_motion(ik, *cc, rod, 0.021, start, home, [this](const SpiralParams& s) { return grasp_at(s); });
+    motion = plan_wrap_motion(*ik, *cc, rod, 0.021, start, home, [this](const SpiralParams& s) { return grasp_at(s); });
   }
   Eigen::Vector3d grasp_at(const SpiralParams& s) const { return geometric_grasp_point(rod, 0.021, 0.007, s); }
 
   ArmModel arm;
   RobotTree tree;
   Pose rod{rod_frame({0.45, -0.04, 0.40}, Eigen::Vector3d::UnitY())};
+  std::optional<IkSolver> ik;
   std::optional<CollisionChecker> cc;
   Eigen::VectorXd home;
   Result<WrapMotion> motion{make_error(ErrorCode::kInvalidArgument, "not planned")};
@@ -89,33 +91,87 @@ TEST(WrapMotion, AWayHomeFromTheWithdrawalSkipsTheAlignment) {
             w.motion->segments[6].trajectory.duration_s() + w.motion->segments[7].trajectory.duration_s());
 }
 
-// For a rope that leaves the gripper part-way through the spiral: every spiral_exit_every_s a
-// way home from the spiral's configuration at that time, collision-free; none where the straight
-// way home (a line in joint space) would meet something.
-TEST(WrapMotion, TheSpiralsExitsLeadHomeFromWhereTheSpiralIsAtTheirTimes) {
+// For a rope that leaves the gripper part-way through the spiral: a stop every
+// spiral_stop_every_s, and from each a way home that starts where the spiral is then, ends home
+// and meets nothing — the straight line in joint space where that is free, else back along the
+// spiral first to an earlier stop (or the start) and home from there. With a = 0 at R 25.5 mm
+// the line from 3 s into the spiral passes the gripper base through the rod.
+TEST(WrapMotion, FromEachStopInTheSpiralTheWayHomeBacksAlongTheSpiralWhereTheLineHomeMeetsSomething) {
+  static const PlannedWrap flat(0.0255, 0.0);
+  int backs = 0;
+  for (const PlannedWrap* w : {&planned(), &flat}) {
+    ASSERT_TRUE(w->motion.ok()) << w->motion.error().brief();
+    const JointTrajectory& spiral = w->motion->spiral.trajectory;
+    const std::vector<double>& stops = w->motion->spiral_stops_s;
+    EXPECT_DOUBLE_EQ(w->motion->stop_braking_s, AuxOptions{}.stop_braking_s);
+    const double every = AuxOptions{}.spiral_stop_every_s;
+    ASSERT_EQ(stops.size(), static_cast<std::size_t>(std::ceil(spiral.duration_s() / every)) - 1);
+    for (std::size_t k = 0; k < stops.size(); ++k) {
+      const double t = stops[k];
+      EXPECT_NEAR(t, every * static_cast<double>(k + 1), 1e-9);
+      auto exit = plan_spiral_exit(*w->ik, *w->cc, w->motion.value(), t);
+      ASSERT_TRUE(exit.ok()) << t << ": " << exit.error().brief();
+      ASSERT_FALSE(exit->empty());
+      const Eigen::VectorXd q = position_at(spiral, t);
+      EXPECT_LT((exit->front().points.front().q - q).norm(), 1e-9) << t;
+      for (std::size_t i = 0; i < exit->size(); ++i) {
+        const JointTrajectory& part = exit.value()[i];
+        if (i > 0) {
+          EXPECT_LT((part.points.front().q - exit.value()[i - 1].points.back().q).norm(), 1e-9) << t;
+        }
+        EXPECT_TRUE(part.points.front().qd.isZero() && part.points.back().qd.isZero()) << t << ": from rest to rest";
+        for (const auto& p : part.points) EXPECT_FALSE(w->cc->first_contact(p.q).has_value()) << t;
+      }
+      EXPECT_LT((exit->back().points.back().q - w->home).norm(), 1e-9) << t;
+      bool meets = false;
+      for (int i = 0; i <= 200 && !meets; ++i) meets = w->cc->first_contact(q + (w->home - q) * (i / 200.0)).has_value();
+      if (!meets) {
+        EXPECT_EQ(exit->size(), 1u) << t << ": the line home is free";
+        continue;
+      }
+      ++backs;
+      // back along the spiral to an earlier stop, or to its start
+      ASSERT_GE(exit->size(), 2u) << t;
+      const Eigen::VectorXd& back_at = exit->front().points.back().q;
+      bool on_spiral = (back_at - position_at(spiral, 0.0)).norm() < 1e-9;
+      for (std::size_t j = 0; j < k; ++j) on_spiral = on_spiral || (back_at - position_at(spiral, stops[j])).norm() < 1e-9;
+      EXPECT_TRUE(on_spiral) << t << ": the way back ends off the spiral's stops";
+    }
+  }
+  EXPECT_GT(backs, 0) << "no stop whose line home meets something: the way back is untested";
+}
+
+// With no earlier stop to back up to (the stops cleared), the way home from where the line meets
+// the rod runs back to the spiral's start and out the way the arm came in.
+TEST(WrapMotion, WithNoEarlierStopWhoseLineHomeIsFreeTheWayHomeIsTheWayTheArmCame) {
   const PlannedWrap& w = planned();
   ASSERT_TRUE(w.motion.ok()) << w.motion.error().brief();
-  const JointTrajectory& spiral = w.motion->spiral.trajectory;
-  const auto& exits = w.motion->spiral_exits;
-  ASSERT_FALSE(exits.empty());
-  EXPECT_DOUBLE_EQ(w.motion->exit_braking_s, AuxOptions{}.exit_braking_s);
-  const double every = AuxOptions{}.spiral_exit_every_s;
-  std::size_t next = 0;
-  for (int k = 1; every * k < spiral.duration_s(); ++k) {
-    const double t = every * k;
-    const Eigen::VectorXd q = position_at(spiral, t);
-    if (next < exits.size() && std::abs(exits[next].time_s - t) < 1e-9) {
-      const JointTrajectory& home = exits[next++].home;
-      EXPECT_LT((home.points.front().q - q).norm(), 1e-9) << t;
-      EXPECT_LT((home.points.back().q - w.home).norm(), 1e-9) << t;
-      for (const auto& p : home.points) EXPECT_FALSE(w.cc->first_contact(p.q).has_value()) << t;
-      continue;
-    }
-    bool meets = false;
-    for (int i = 0; i <= 200 && !meets; ++i) meets = w.cc->first_contact(q + (w.home - q) * (i / 200.0)).has_value();
-    EXPECT_TRUE(meets) << "no exit at t = " << t << " s, yet its way home is free";
+  WrapMotion m = w.motion.value();
+  m.spiral_stops_s.clear();
+  const double t = 3.0;  // the line home from here passes the gripper base through the rod
+  auto exit = plan_spiral_exit(*w.ik, *w.cc, m, t);
+  ASSERT_TRUE(exit.ok()) << exit.error().brief();
+  ASSERT_EQ(exit->size(), 4u);  // back along the spiral, then connect, pick and approach reversed
+  const JointTrajectory& spiral = m.segments[3].trajectory;
+  EXPECT_LT((exit.value()[0].points.front().q - position_at(spiral, t)).norm(), 1e-9);
+  EXPECT_LT((exit.value()[0].points.back().q - spiral.points.front().q).norm(), 1e-9);
+  for (std::size_t i = 1; i < exit->size(); ++i) {
+    const JointTrajectory& forward = m.segments[3 - i].trajectory;
+    EXPECT_EQ(exit.value()[i].points.front().q, forward.points.back().q) << m.segments[3 - i].name;
+    EXPECT_EQ(exit.value()[i].points.back().q, forward.points.front().q) << m.segments[3 - i].name;
   }
-  EXPECT_EQ(next, exits.size()) << "exits off the grid or out of order";
+  EXPECT_LT((exit->back().points.back().q - w.home).norm(), 1e-9);
+}
+
+TEST(WrapMotion, ASpiralExitFromOutsideTheSpiralIsRejected) {
+  const PlannedWrap& w = planned();
+  ASSERT_TRUE(w.motion.ok()) << w.motion.error().brief();
+  for (const double t : {0.0, -1.0, w.motion->spiral.trajectory.duration_s() + 1.0}) {
+    auto exit = plan_spiral_exit(*w.ik, *w.cc, w.motion.value(), t);
+    ASSERT_FALSE(exit.ok()) << t;
+    EXPECT_EQ(exit.error().code, ErrorCode::kInvalidArgument);
+    EXPECT_NE(exit.error().message.find("inside the spiral"), std::string::npos) << exit.error().message;
+  }
 }
 
 TEST(WrapMotion, TheAlignmentPushComesToRestWhereItTurnsBack) {
