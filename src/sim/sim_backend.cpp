@@ -38,8 +38,11 @@ Status SimBackend::reset_rope() {
   // the arms stay where they are (the right one may hold the fixed section)
   std::map<std::string, double> joints;
   bool right_closed = false;
-  if (world_) joints = world_->arm_joints(), right_closed = world_->right_gripper_closed();
-  if (world_) clock_before_reset_s_ += world_->time_s();
+  if (world_) {
+    joints = world_->arm_joints();
+    right_closed = world_->right_gripper_closed();
+    clock_before_reset_s_ += world_->time_s();
+  }
   world_.reset();
   auto w = SimWorld::create(scenario_, options_, parked);
   if (!w) return w.error();
@@ -51,7 +54,9 @@ Status SimBackend::reset_rope() {
   return world_->advance(0.5);  // the drape comes to rest
 }
 
-double SimBackend::clock_s() const { return clock_before_reset_s_ + world_->time_s(); }
+double SimBackend::clock_s() const {
+  return clock_before_reset_s_ + (world_ ? world_->time_s() : 0.0);  // (none after a failed reset)
+}
 
 Result<RgbdFrame> SimBackend::capture() {
   // one noise seed per frame, from the scenario's seed and the frame's number
