@@ -22,7 +22,9 @@ struct ControllerConfig {
   double steady_max_q_a{0.333};  //!< a steady q_a above this (a gap wider than d/2) is not learnt
   //! A gap wider than max(a, 0) + this many rope diameters is a turn that sprang off its helix
   double sprung_gap_excess_rope_diameters{2.0};
-  double R_sprung_step_m{0.005};  //!< R's step down after a turn sprang (the paper's 5 mm R step)
+  //! R's step down after a turn sprang, and before a spiral on the initial drape that lost the
+  //! rope runs again (the paper's 5 mm R step)
+  double R_sprung_step_m{0.005};
   double a0_m{0.02};
   double R0_rod_radii{1.5};
   double R_min_rod_radii{1.0};

@@ -1,5 +1,6 @@
 #include "control/session.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -15,6 +16,14 @@
 
 namespace ropewrap::control {
 namespace {
+
+//! A length in millimetres, three significant digits (for the log and the stop reasons).
+std::string mm_text(double m) {
+  std::ostringstream s;
+  s.precision(3);
+  s << m_to_mm(m);
+  return s.str();
+}
 
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -415,11 +424,23 @@ class Runner {
     if (!ran) return ran.error();
     if (ran.value() == Ran::kLostInSpiral) {
       const std::string why = "the rope left the left gripper during the spiral (wrap " + std::to_string(n) + ")";
-      if (r_.wraps_since_unwrap == 0) {
-        return make_error(ErrorCode::kRopeLost, why + ", on the initial drape: the active section is too short");
+      // the section's end passed through the gripper during the spiral: it ran short. After
+      // earlier wraps the unwrap gives it back; on the initial drape, where no unwrap can, the
+      // spiral takes less of it: R one step (the paper's 5 mm) smaller, L = 2πR + L′ shorter
+      const double R_laid = motion->spiral.spiral.radius_m;
+      const double R_min = s_.controller.R_min_rod_radii * est_.rod.radius_m;
+      const double R_less = std::max(R_laid - s_.controller.R_sprung_step_m, R_min);
+      const bool on_drape = r_.wraps_since_unwrap == 0;
+      if (on_drape && !(R_less < R_laid - 1e-9)) {
+        return make_error(ErrorCode::kRopeLost, why + ", on the initial drape at R " + mm_text(R_laid) +
+                                                    " mm, the smallest R: the active section is too short");
       }
-      // the section's end passed through the gripper during the spiral: it ran short
       if (Status st = unwrap(w, why); !st) return st.error();
+      if (on_drape) {
+        r_.feedback.radius_m = R_less;
+        log("wrap " + std::to_string(n) + ": on the initial drape: R " + mm_text(R_laid) + " -> " + mm_text(R_less) +
+            " mm, a shorter spiral");
+      }
       motion = plan_again(w);
       if (!motion) return motion.error();
       ran = run_motion(motion, w, n, retry);
@@ -427,7 +448,9 @@ class Runner {
       if (ran.value() == Ran::kLostInSpiral) {
         return make_error(ErrorCode::kRopeLost, why + ", again after unwrapping the rope");
       }
-      append_note(retry, "the rope left the gripper during the spiral: unwrapped, planned again");
+      append_note(retry, on_drape ? "the rope left the gripper during the spiral on the initial drape: reset, R "
+                                    "one step smaller, planned again"
+                                  : "the rope left the gripper during the spiral: unwrapped, planned again");
     }
     w.radius_m = motion->spiral.spiral.radius_m;
     w.lprime_m = motion->spiral.spiral.lprime_m;

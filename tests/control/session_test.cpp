@@ -35,14 +35,14 @@ planning::JointTrajectory spiral_up_to(const planning::JointTrajectory& t, doubl
 }
 
 // The simulator's robot, except that its first `misses` grips report nothing held (the rope
-// "was not where the frame showed it"), and its `lost_in_spiral`-th spiral loses the rope (its
-// end was pulled through the gripper): a robot that cannot watch the gripper in a motion
-// (`watches` false) finds it gone when it checks after the spiral; one that can stops at the
-// middle one of the stops it is given. Records every trajectory.
+// "was not where the frame showed it"), and from its `lost_in_spiral`-th spiral on `lost_count`
+// spirals lose the rope (its end was pulled through the gripper): a robot that cannot watch the
+// gripper in a motion (`watches` false) finds it gone when it checks after the spiral; one that
+// can stops at the middle one of the stops it is given. Records every trajectory.
 class FaultyRobot : public robot::Robot {
  public:
-  FaultyRobot(robot::Robot& inner, int misses, int lost_in_spiral, bool watches = false)
-      : inner_(inner), misses_(misses), lost_in_spiral_(lost_in_spiral), watches_(watches) {}
+  FaultyRobot(robot::Robot& inner, int misses, int lost_in_spiral, bool watches = false, int lost_count = 1)
+      : inner_(inner), misses_(misses), lost_in_spiral_(lost_in_spiral), lost_count_(lost_count), watches_(watches) {}
   Status execute(const planning::JointTrajectory& t) override {
     executed.push_back(t);
     moved_since_close_ = true;
@@ -53,7 +53,7 @@ class FaultyRobot : public robot::Robot {
     if (!watches_) return Robot::execute_watching(t, arm, stops_s, braking_s);
     watched_stops = stops_s;
     moved_since_close_ = true;
-    if (++spirals_ != lost_in_spiral_ || stops_s.empty()) {
+    if (!loses(++spirals_) || stops_s.empty()) {
       executed.push_back(t);
       return inner_.execute_watching(t, arm, stops_s, braking_s);
     }
@@ -70,7 +70,7 @@ class FaultyRobot : public robot::Robot {
     return inner_.set_gripper(arm, closed);
   }
   Result<bool> holding(robot::Arm arm) override {
-    if (!watches_ && closed_ && moved_since_close_ && ++spirals_ == lost_in_spiral_) return false;
+    if (!watches_ && closed_ && moved_since_close_ && loses(++spirals_)) return false;
     if (!moved_since_close_ && misses_ > 0) {
       --misses_;
       return false;
@@ -85,9 +85,12 @@ class FaultyRobot : public robot::Robot {
   std::vector<double> watched_stops;  //!< the last watched spiral's
 
  private:
+  bool loses(int spiral) const { return spiral >= lost_in_spiral_ && spiral < lost_in_spiral_ + lost_count_; }
+
   robot::Robot& inner_;
   int misses_;
   int lost_in_spiral_;
+  int lost_count_;
   bool watches_;
   int spirals_{0};
   bool closed_{false};
@@ -102,10 +105,11 @@ struct SessionRun {
   std::vector<double> watched_stops;
 };
 
-//! rod1_rope1 for up to `max_wraps` wraps on a FaultyRobot(misses, lost_in_spiral), into
-//! `run` (a fatal failure, not a crash, when the data files do not load: call it in
-//! ASSERT_NO_FATAL_FAILURE).
-void faulty_session(int misses, int lost_in_spiral, int max_wraps, SessionRun& run, bool watches = false) {
+//! rod1_rope1 for up to `max_wraps` wraps on a FaultyRobot(misses, lost_in_spiral, watches,
+//! lost_count), into `run` (a fatal failure, not a crash, when the data files do not load: call
+//! it in ASSERT_NO_FATAL_FAILURE).
+void faulty_session(int misses, int lost_in_spiral, int max_wraps, SessionRun& run, bool watches = false,
+                    int lost_count = 1) {
   auto sc = load_scenario(data_path("scenarios/paper/rod1_rope1.yaml"));
   ASSERT_TRUE(sc.ok()) << sc.error().brief();
   auto backend = sim::SimBackend::create(sc.value(), sim::SimOptions{});
@@ -116,7 +120,7 @@ void faulty_session(int misses, int lost_in_spiral, int max_wraps, SessionRun& r
   ASSERT_TRUE(marker_pose.ok()) << marker_pose.error().brief();
   auto controller = load_controller_config(data_path("config/default.yaml"), sc->controller);
   ASSERT_TRUE(controller.ok()) << controller.error().brief();
-  FaultyRobot robot(*backend.value(), misses, lost_in_spiral, watches);
+  FaultyRobot robot(*backend.value(), misses, lost_in_spiral, watches, lost_count);
   SessionSetup setup;
   setup.camera = backend.value().get();
   setup.robot = &robot;
@@ -246,12 +250,28 @@ TEST(Session, ARopeGoneInAWatchedSpiralStopsTheArmInItAndGoesHomeFromThere) {
   EXPECT_LT((r.executed[i + 1].points.front().q - q.value()).norm(), 1e-9);
 }
 
-TEST(Session, ARopeGoneAfterTheFirstSpiralStopsTheSessionAsRopeLost) {
+// On the initial drape no unwrap gives the section more rope: the drape is laid again and the
+// spiral made shorter, R one step (5 mm) smaller than the one that lost the rope.
+TEST(Session, ARopeGoneInTheFirstSpiralIsRunAgainFromTheDrapeWithASmallerR) {
   SessionRun r;
   ASSERT_NO_FATAL_FAILURE(faulty_session(0, 1, 1, r));
+  ASSERT_EQ(r.record.wraps.size(), 1u) << r.record.stop_reason;
+  EXPECT_EQ(r.record.stop_reason.find("rope_lost"), std::string::npos) << r.record.stop_reason;
+  EXPECT_TRUE(logged(r, "wrap 1: on the initial drape: R 26.5 -> 21.5 mm, a shorter spiral"));
+  EXPECT_TRUE(r.record.wraps[0].unwrapped_before);
+  EXPECT_EQ(r.record.unwraps, 1);
+  EXPECT_LT(r.record.wraps[0].radius_m, 0.0265 - 1e-6);  // the search may climb back from 21.5 mm
+  EXPECT_NE(r.record.wraps[0].note.find("on the initial drape: reset, R one step smaller"), std::string::npos)
+      << r.record.wraps[0].note;
+}
+
+TEST(Session, ARopeGoneInTheFirstSpiralAgainWithTheSmallerRStopsTheSessionAsRopeLost) {
+  SessionRun r;
+  ASSERT_NO_FATAL_FAILURE(faulty_session(0, 1, 1, r, false, 2));
   EXPECT_TRUE(r.record.wraps.empty());
   EXPECT_EQ(r.record.stop_reason.rfind("rope_lost", 0), 0u) << r.record.stop_reason;
-  EXPECT_NE(r.record.stop_reason.find("during the spiral (wrap 1), on the initial drape"), std::string::npos)
+  EXPECT_NE(r.record.stop_reason.find("during the spiral (wrap 1), again after unwrapping the rope"),
+            std::string::npos)
       << r.record.stop_reason;
 }
 
