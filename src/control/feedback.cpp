@@ -22,6 +22,10 @@ double advance_toward_reach(double asked, const std::optional<double>& reach, do
   return asked - std::copysign(std::min(step, std::abs(asked)), asked);
 }
 
+double radius_one_step_smaller(const ControllerConfig& c, double rod_radius_m, double radius_m) {
+  return std::clamp(radius_m - c.R_sprung_step_m, c.R_min_rod_radii * rod_radius_m, c.R0_rod_radii * rod_radius_m);
+}
+
 FeedbackStep feedback_step(const ControllerConfig& c, double rod_radius_m, double rope_diameter_m,
                            const FeedbackState& s, const WrapFeedback& w) {
   FeedbackStep out;
@@ -45,7 +49,8 @@ FeedbackStep feedback_step(const ControllerConfig& c, double rod_radius_m, doubl
                       w.gap_m > std::max(s.advance_m, 0.0) + c.sprung_gap_excess_rope_diameters * rope_diameter_m;
   out.sprung = sprung;
   if (sprung) {
-    out.next.radius_m = std::clamp(std::min(out.next.radius_m, s.radius_m - c.R_sprung_step_m), R_min, R_max);
+    out.next.radius_m =
+        std::clamp(std::min(out.next.radius_m, radius_one_step_smaller(c, rod_radius_m, s.radius_m)), R_min, R_max);
     note << "; the turn sprang (gap " << 1e3 * w.gap_m << " mm at a " << 1e3 * s.advance_m << " mm): R -> "
          << 1e3 * out.next.radius_m << " mm";
   }

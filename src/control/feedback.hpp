@@ -71,6 +71,11 @@ struct FeedbackStep {
 //! The controller's first state: R₀ = R0_rod_radii · r, a₀.
 FeedbackState initial_feedback_state(const ControllerConfig& config, double rod_radius_m);
 
+//! R one R_sprung_step_m (the paper's 5 mm) smaller than `radius_m`, within R's bounds
+//! [R_min_rod_radii, R0_rod_radii] · r: after a turn that sprang, and before a spiral on the
+//! initial drape that lost the rope runs again.
+double radius_one_step_smaller(const ControllerConfig& config, double rod_radius_m, double radius_m);
+
 //! Whether `reach_m` lies strictly between `advance_m` and 0: the arm's reach falls short of it.
 bool reach_short_of(double advance_m, const std::optional<double>& reach_m);
 

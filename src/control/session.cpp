@@ -428,8 +428,7 @@ class Runner {
       // earlier wraps the unwrap gives it back; on the initial drape, where no unwrap can, the
       // spiral takes less of it: R one step (the paper's 5 mm) smaller, L = 2πR + L′ shorter
       const double R_laid = motion->spiral.spiral.radius_m;
-      const double R_min = s_.controller.R_min_rod_radii * est_.rod.radius_m;
-      const double R_less = std::max(R_laid - s_.controller.R_sprung_step_m, R_min);
+      const double R_less = radius_one_step_smaller(s_.controller, est_.rod.radius_m, R_laid);
       const bool on_drape = r_.wraps_since_unwrap == 0;
       if (on_drape && !(R_less < R_laid - 1e-9)) {
         return make_error(ErrorCode::kRopeLost, why + ", on the initial drape at R " + mm_text(R_laid) +

@@ -44,6 +44,13 @@ TEST(Feedback, RIsClampedToTheRodRadius) {
   EXPECT_NEAR(step.next.radius_m, kRod, 1e-12);
 }
 
+TEST(Feedback, OneRStepSmallerIsFiveMillimetresDownToTheRodRadius) {
+  const ControllerConfig c;  // R in [1.0, 1.5] r
+  EXPECT_NEAR(radius_one_step_smaller(c, kRod, 1.5 * kRod), 1.5 * kRod - 0.005, 1e-12);
+  EXPECT_NEAR(radius_one_step_smaller(c, kRod, kRod + 0.0025), kRod, 1e-12);
+  EXPECT_NEAR(radius_one_step_smaller(c, kRod, kRod), kRod, 1e-12);
+}
+
 TEST(Feedback, AdvanceIsLearntWhenTheGapRatioIsZeroOrSteady) {
   const ControllerConfig c;
   FeedbackState s = initial_feedback_state(c, kRod);
