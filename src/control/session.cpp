@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "core/units.hpp"
@@ -218,8 +219,9 @@ class Runner {
     return {};
   }
 
-  // grasp point, then the plan; errors say which
-  Result<planning::WrapMotion> plan(WrapRecord& w) {
+  // grasp point, then the plan (R climbing no higher than `radius_ceiling_m` when given: the
+  // planner's options' ceiling else); errors say which
+  Result<planning::WrapMotion> plan(WrapRecord& w, std::optional<double> radius_ceiling_m = std::nullopt) {
     planning::SpiralParams start;
     start.radius_m = r_.feedback.radius_m;
     start.lprime_m = s_.controller.lprime_max_m;
@@ -240,15 +242,15 @@ class Runner {
     auto motion = planner_->plan(start, [&](const planning::SpiralParams& sp) {
       auto g = grasp_point(sections.value(), sp);
       return g ? g.value() : Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
-    });
+    }, radius_ceiling_m);
     w.motion_ms = ms_since(t0);
     return motion;
   }
 
   // plan() once more within wrap w, whose computation then counts every plan
-  Result<planning::WrapMotion> plan_again(WrapRecord& w) {
+  Result<planning::WrapMotion> plan_again(WrapRecord& w, std::optional<double> radius_ceiling_m = std::nullopt) {
     const double grasp_ms = w.grasp_ms, motion_ms = w.motion_ms;
-    auto motion = plan(w);
+    auto motion = plan(w, radius_ceiling_m);
     w.grasp_ms += grasp_ms;
     w.motion_ms += motion_ms;
     return motion;
@@ -426,7 +428,9 @@ class Runner {
       const std::string why = "the rope left the left gripper during the spiral (wrap " + std::to_string(n) + ")";
       // the section's end passed through the gripper during the spiral: it ran short. After
       // earlier wraps the unwrap gives it back; on the initial drape, where no unwrap can, the
-      // spiral takes less of it: R one step (the paper's 5 mm) smaller, L = 2πR + L′ shorter
+      // spiral takes less of it: R one step (the paper's 5 mm) smaller, L = 2πR + L′ shorter.
+      // Where nothing at or below that R plans, the search climbs, but to one climb step below
+      // the R that lost the rope at most (R₀, its ceiling otherwise, may be that R itself)
       const double R_laid = motion->spiral.spiral.radius_m;
       const double R_less = radius_one_step_smaller(s_.controller, est_.rod.radius_m, R_laid);
       const bool on_drape = r_.wraps_since_unwrap == 0;
@@ -437,10 +441,20 @@ class Runner {
       if (Status st = unwrap(w, why); !st) return st.error();
       if (on_drape) {
         r_.feedback.radius_m = R_less;
-        log("wrap " + std::to_string(n) + ": on the initial drape: R " + mm_text(R_laid) + " -> " + mm_text(R_less) +
-            " mm, a shorter spiral");
+        const double ceiling = R_laid - planner_options().feasibility.radius_up_step_m;
+        motion = plan_again(w, ceiling);
+        if (!motion) {
+          return make_error(motion.error().code, why + "; on the initial drape no spiral with R from " +
+                                                     mm_text(R_less) + " mm down, or up to " + mm_text(ceiling) +
+                                                     " mm, plans: " + motion.error().message);
+        }
+        const double R_now = motion->spiral.spiral.radius_m;
+        log("wrap " + std::to_string(n) + ": on the initial drape: R " + mm_text(R_laid) + " -> " + mm_text(R_now) +
+            " mm, a shorter spiral" +
+            (R_now > R_less + 1e-9 ? " (nothing at " + mm_text(R_less) + " mm or below plans)" : ""));
+      } else {
+        motion = plan_again(w);
       }
-      motion = plan_again(w);
       if (!motion) return motion.error();
       ran = run_motion(motion, w, n, retry);
       if (!ran) return ran.error();

@@ -60,10 +60,13 @@ Result<WrapPlanner> WrapPlanner::create(const std::filesystem::path& urdf, const
 }
 
 Result<WrapMotion> WrapPlanner::plan(const SpiralParams& start,
-                                     const std::function<Eigen::Vector3d(const SpiralParams&)>& grasp_point) const {
+                                     const std::function<Eigen::Vector3d(const SpiralParams&)>& grasp_point,
+                                     std::optional<double> radius_ceiling_m) const {
   const Impl& s = *impl_;
+  FeasibilityOptions feasibility = s.options.feasibility;
+  if (radius_ceiling_m) feasibility.radius_ceiling_m = *radius_ceiling_m;
   return plan_wrap_motion(*s.ik, *s.collisions, s.T_world_rod, s.rod.radius_m, start, s.home, grasp_point,
-                          s.options.feasibility, s.options.aux);
+                          feasibility, s.options.aux);
 }
 
 Result<std::vector<JointTrajectory>> WrapPlanner::plan_spiral_exit(const WrapMotion& motion, double stop_s) const {

@@ -12,6 +12,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "core/result.hpp"
@@ -57,10 +58,13 @@ class WrapPlanner {
   WrapPlanner& operator=(WrapPlanner&&) noexcept;
 
   //! One wrap from the home configuration: the L′/R search starting at `start` (its a and
-  //! axial origin kept), each candidate's grasp point from `grasp_point`. Errors as
-  //! plan_wrap_motion's.
+  //! axial origin kept), each candidate's grasp point from `grasp_point`. `radius_ceiling_m`,
+  //! when given, replaces the options' `feasibility.radius_ceiling_m` for this plan (the R the
+  //! search may climb to when nothing at or below `start`'s is feasible; at or below `start`'s:
+  //! no climb). Errors as plan_wrap_motion's.
   Result<WrapMotion> plan(const SpiralParams& start,
-                          const std::function<Eigen::Vector3d(const SpiralParams&)>& grasp_point) const;
+                          const std::function<Eigen::Vector3d(const SpiralParams&)>& grasp_point,
+                          std::optional<double> radius_ceiling_m = std::nullopt) const;
 
   //! The way home from `motion`'s spiral stopped at `stop_s` (plan_spiral_exit), around the
   //! robot and the rod as planned. Errors as plan_spiral_exit's.
