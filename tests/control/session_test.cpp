@@ -257,12 +257,12 @@ TEST(Session, ARopeGoneInTheFirstSpiralIsRunAgainFromTheDrapeWithASmallerR) {
   ASSERT_NO_FATAL_FAILURE(faulty_session(0, 1, 1, r));
   ASSERT_EQ(r.record.wraps.size(), 1u) << r.record.stop_reason;
   EXPECT_EQ(r.record.stop_reason.find("rope_lost"), std::string::npos) << r.record.stop_reason;
-  // nothing plans at 21.5 mm on this rod (r 17.7 mm): the search climbs, to 24.5 mm at most
+  // nothing plans at 21.5 mm on this rod (r 21 mm): the search climbs, to 24.5 mm at most
   EXPECT_TRUE(logged(r, "wrap 1: on the initial drape: R 26.5 -> 23.5 mm, a shorter spiral (nothing at 21.5 mm or "
                         "below plans)"));
   EXPECT_TRUE(r.record.wraps[0].unwrapped_before);
   EXPECT_EQ(r.record.unwraps, 1);
-  EXPECT_NEAR(r.record.wraps[0].radius_m, 0.0235, 1e-4);  // R₀ from the estimated radius
+  EXPECT_NEAR(r.record.wraps[0].radius_m, 0.0235, 1e-4);  // 1.5 r (estimated) - 5 - 5 + 2 mm
   EXPECT_NE(r.record.wraps[0].note.find("on the initial drape: reset, R one step smaller"), std::string::npos)
       << r.record.wraps[0].note;
 }
