@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -106,10 +107,10 @@ struct SessionRun {
 };
 
 //! rod1_rope1 for up to `max_wraps` wraps on a FaultyRobot(misses, lost_in_spiral, watches,
-//! lost_count), into `run` (a fatal failure, not a crash, when the data files do not load: call
-//! it in ASSERT_NO_FATAL_FAILURE).
+//! lost_count), the default controller changed by `configure` when given, into `run` (a fatal
+//! failure, not a crash, when the data files do not load: call it in ASSERT_NO_FATAL_FAILURE).
 void faulty_session(int misses, int lost_in_spiral, int max_wraps, SessionRun& run, bool watches = false,
-                    int lost_count = 1) {
+                    int lost_count = 1, const std::function<void(ControllerConfig&)>& configure = nullptr) {
   auto sc = load_scenario(data_path("scenarios/paper/rod1_rope1.yaml"));
   ASSERT_TRUE(sc.ok()) << sc.error().brief();
   auto backend = sim::SimBackend::create(sc.value(), sim::SimOptions{});
@@ -128,6 +129,7 @@ void faulty_session(int misses, int lost_in_spiral, int max_wraps, SessionRun& r
   setup.T_world_marker = marker_pose.value();
   setup.controller = controller.value();
   setup.controller.max_wraps = max_wraps;
+  if (configure) configure(setup.controller);
   setup.urdf = data_path("robots/yumi/yumi.urdf");
   setup.home_yaml = data_path("robots/yumi/home.yaml");
   setup.on_frame = [&](const std::string& name, const RgbdFrame&) { run.frames.push_back(name); };
@@ -265,6 +267,22 @@ TEST(Session, ARopeGoneInTheFirstSpiralIsRunAgainFromTheDrapeWithASmallerR) {
   EXPECT_NEAR(r.record.wraps[0].radius_m, 0.0235, 1e-4);  // 1.5 r (estimated) - 5 - 5 + 2 mm
   EXPECT_NE(r.record.wraps[0].note.find("on the initial drape: reset, R one step smaller"), std::string::npos)
       << r.record.wraps[0].note;
+}
+
+// R₀ = 1.185 r (24.9 mm on the 21 mm rod) lays the first spiral; one step smaller is R's bound
+// r, where the gripper's base meets the rod, and the climb from there (23.0 mm) is above the
+// retry's ceiling, one climb step below 24.9 mm: no spiral, and the session says why.
+TEST(Session, ARetryOnTheDrapeWithNoSpiralBelowTheLostRStopsTheSessionNamingBothBounds) {
+  SessionRun r;
+  ASSERT_NO_FATAL_FAILURE(faulty_session(0, 1, 1, r, false, 1, [](ControllerConfig& c) { c.R0_rod_radii = 1.185; }));
+  EXPECT_TRUE(r.record.finished);
+  EXPECT_TRUE(r.record.wraps.empty());
+  EXPECT_EQ(r.record.stop_reason.rfind("unreachable", 0), 0u) << r.record.stop_reason;
+  EXPECT_NE(r.record.stop_reason.find("during the spiral (wrap 1); on the initial drape no spiral with R from 21 mm "
+                                      "down, or up to 22.9 mm, plans: "),
+            std::string::npos)
+      << r.record.stop_reason;
+  EXPECT_TRUE(logged(r, "unwrapping the rope to its initial drape"));
 }
 
 TEST(Session, ARopeGoneInTheFirstSpiralAgainWithTheSmallerRStopsTheSessionAsRopeLost) {
