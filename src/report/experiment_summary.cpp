@@ -1,0 +1,92 @@
+#include "report/experiment_summary.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace ropewrap::report {
+namespace {
+
+constexpr double kTightGapD = 0.5, kTightSagD = 1.5, kAgreeD = 0.5;
+constexpr double kComputationTargetMs = 50, kWallTargetS = 20;
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+double max_of(const std::vector<double>& v) { return v.empty() ? 0 : *std::max_element(v.begin(), v.end()); }
+
+bool within(const std::optional<double>& x, double limit) { return x && *x <= limit; }
+
+bool tight(const control::WrapRecord& last, double d) {
+  if (!last.truth) return false;
+  const control::TruthSample& t = *last.truth;
+  return within(t.gap_at_front_m, kTightGapD * d) && within(t.gap_m, kTightGapD * d) &&
+         within(t.sag_m, kTightSagD * d) && !t.crossed;
+}
+
+bool agrees(const control::WrapRecord& w, double d) {
+  const control::TruthSample& t = *w.truth;
+  return t.gap_at_front_m && t.sag_m && std::abs(w.gap_m - *t.gap_at_front_m) <= kAgreeD * d &&
+         std::abs(w.height_m - *t.sag_m) <= kAgreeD * d;
+}
+
+}  // namespace
+
+ExperimentSummary summarise_experiment(const std::vector<ExperimentSession>& sessions) {
+  ExperimentSummary s;
+  std::vector<double> computation_ms, wall_s;
+  for (const ExperimentSession& e : sessions) {
+    const control::SessionRecord& r = e.record;
+    const double d = e.true_rope_diameter_m;
+    ++s.sessions;
+    if (r.converged && !r.wraps.empty()) {
+      ++s.converged;
+      s.most_wraps_to_converge = std::max(s.most_wraps_to_converge, r.wraps_to_converge.value_or(0));
+      if (tight(r.wraps.back(), d)) ++s.tight;
+    }
+    for (const control::WrapRecord& w : r.wraps) {
+      ++s.wraps;
+      if (w.truth) {
+        ++s.wraps_with_truth;
+        if (agrees(w, d)) ++s.wraps_agreeing;
+      }
+      computation_ms.push_back(w.grasp_ms + w.motion_ms + w.feedback_ms);
+      wall_s.push_back(w.sim_wall_s);
+      if (w.sim_wall_s <= kWallTargetS) ++s.wraps_within_wall_target;
+    }
+  }
+  s.computation_ms_median = median(computation_ms);
+  s.computation_ms_max = max_of(computation_ms);
+  s.wall_s_median = median(wall_s);
+  s.wall_s_max = max_of(wall_s);
+  return s;
+}
+
+std::string experiment_summary_markdown(const ExperimentSummary& s) {
+  std::ostringstream m;
+  m.precision(3);
+  const auto of = [](int k, int n) { return std::to_string(k) + " of " + std::to_string(n); };
+  m << "\n## Acceptance: the measures of the wrapping issue\n\n"
+    << "| measure | target | measured |\n|---|---|---|\n"
+    << "| sessions converged (both stop rules) | all | " << of(s.converged, s.sessions) << " |\n"
+    << "| wraps to converge, at most | 5 (goal 4) | " << s.most_wraps_to_converge << " |\n"
+    << "| converged and tight by the truth: last turn's gap <= " << kTightGapD
+    << " d at the front and over the turn, sag <= " << kTightSagD << " d, no crossing | all converged | "
+    << of(s.tight, s.converged) << " |\n"
+    << "| perception's gap and h within " << kAgreeD << " d of the truth | 90 % of wraps | "
+    << of(s.wraps_agreeing, s.wraps_with_truth);
+  if (s.wraps_with_truth > 0) m << " (" << 100.0 * s.wraps_agreeing / s.wraps_with_truth << " %)";
+  m << " |\n"
+    << "| computation per wrap (grasp + motion + feedback) | <= " << kComputationTargetMs << " ms | median "
+    << s.computation_ms_median << ", at most " << s.computation_ms_max << " ms |\n"
+    << "| simulated wall time per wrap | <= " << kWallTargetS << " s | median " << s.wall_s_median << ", at most "
+    << s.wall_s_max << " s; " << of(s.wraps_within_wall_target, s.wraps) << " wraps within |\n\n"
+    << "The times are this machine's, with the experiment's sessions running side by side.\n";
+  return m.str();
+}
+
+}  // namespace ropewrap::report
