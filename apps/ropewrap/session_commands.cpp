@@ -21,6 +21,7 @@
 #include "core/scenario.hpp"
 #include "core/scenario_variants.hpp"
 #include "exit_codes.hpp"
+#include "report/experiment_summary.hpp"
 #include "report/session_report.hpp"
 #include "sim/sim_backend.hpp"
 
@@ -266,14 +267,30 @@ int run_experiment(const ExperimentArgs& a, const std::string& self) {
   t2.precision(3);
   t2 << "\n## Table II equivalent: selected R and L' per wrap [mm]\n\n| scenario | R per wrap | L' per wrap |\n|---|---|---|\n";
   bool all = true;
+  std::vector<report::ExperimentSession> sessions;
   for (const std::string& n : names) {
+    // the acceptance measures read the session's own record (its times per wrap included); a
+    // session without one counts as one that did not converge
+    report::ExperimentSession session{n, {}, 0};
     auto text = read_text(fs::path(a.out) / n / "result.json");
     if (!text) {
       md << "| " << n << " | no result | | | | | |\n";
       all = false;
+      sessions.push_back(std::move(session));
       continue;
     }
     const auto j = nlohmann::json::parse(text.value());
+    session.true_rope_diameter_m = 1e-3 * j["truth"]["rope_diameter_mm"].get<double>();
+    auto session_text = read_text(fs::path(a.out) / n / "session.json");
+    auto record = session_text ? control::session_from_json(session_text.value())
+                               : Result<control::SessionRecord>(session_text.error());
+    if (record) {
+      session.record = std::move(record).value();
+    } else {
+      std::cerr << "experiment: " << n << " counts as not converged in the acceptance measures: "
+                << record.error().brief() << "\n";
+    }
+    sessions.push_back(std::move(session));
     std::ostringstream adv, R, L;
     adv.precision(3), R.precision(3), L.precision(3);
     nlohmann::json row{{"scenario", n}, {"converged", j["converged"]}, {"wraps_to_converge", j["wraps_to_converge"]},
@@ -301,7 +318,7 @@ int run_experiment(const ExperimentArgs& a, const std::string& self) {
     all = all && j["converged"].get<bool>();
     tables.push_back(row);
   }
-  md << t2.str();
+  md << t2.str() << report::experiment_summary_markdown(report::summarise_experiment(sessions));
   if (Status s = write_file_atomically(fs::path(a.out) / "tables.md", md.str()); !s) return report_failure(s.error());
   if (Status s = write_file_atomically(fs::path(a.out) / "tables.json", tables.dump(1) + "\n"); !s) {
     return report_failure(s.error());

@@ -1,6 +1,7 @@
 // `ropewrap sim` end to end in the simulator: a session on a paper scenario writes DESIGN
 // §3.3's result.json and a report, and a killed session resumed from its folder ends with the
-// same result.json as one that ran through.
+// same result.json as one that ran through; `ropewrap experiment` runs the paper's six scenes
+// and tabulates them.
 
 #include <gtest/gtest.h>
 
@@ -8,6 +9,8 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "core/scenario_variants.hpp"
 #include "testing/cli_run.hpp"
@@ -305,6 +308,47 @@ TEST_F(SessionCli, TheParacordOnRod1ConvergesTightAtANegativeAdvanceWithinFiveWr
   EXPECT_TRUE(wraps[1]["unwrapped_before"].get<bool>()) << wraps[1].dump();
   const std::string log = file_text((out / "session.log").string());
   EXPECT_NE(log.find("the last turn sprang off its helix -> unwrapping the rope"), std::string::npos) << log;
+}
+
+// The paper's experiment cut to one wrap a session: the six scenes, each into its folder, then
+// Tables III and II and the acceptance measures, which must say what the sessions' files say.
+TEST_F(SessionCli, TheExperimentRunsTheSixPaperScenesAndWritesTheTablesAndTheAcceptanceMeasures) {
+  const fs::path out = dir_ / "experiment";
+  const auto r = testing::run_cli("experiment --max-wraps 1 --out " + out.string());
+  ASSERT_TRUE(r.code == 0 || r.code == 1) << r.output;
+  const std::vector<std::string> names{"rod1_rope1", "rod1_rope2", "rod1_rope3",
+                                       "rod2_rope1", "rod2_rope2", "rod2_rope3"};
+  int converged = 0, wraps = 0, agreeing = 0;
+  for (const auto& n : names) {
+    const auto j = read_json(out / n / "result.json");
+    EXPECT_EQ(j["scenario"], n);
+    ASSERT_EQ(j["wraps"].size(), 1u) << n << ": " << j["stop_reason"];
+    converged += j["converged"].get<bool>() ? 1 : 0;
+    const double d = j["truth"]["rope_diameter_mm"].get<double>();
+    for (const auto& w : j["wraps"]) {
+      ++wraps;
+      const bool gap = std::abs(w["measured"]["gap_mm"].get<double>() - w["truth"]["gap_at_front_mm"].get<double>()) <=
+                       0.5 * d;
+      const bool sag = std::abs(w["measured"]["sag_mm"].get<double>() - w["truth"]["sag_mm"].get<double>()) <= 0.5 * d;
+      agreeing += gap && sag ? 1 : 0;
+    }
+  }
+  EXPECT_EQ(r.code, converged == 6 ? 0 : 1);
+  const auto tables = read_json(out / "tables.json");
+  ASSERT_EQ(tables.size(), 6u);
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    EXPECT_EQ(tables[i]["scenario"], names[i]);
+    EXPECT_EQ(tables[i]["advance_mm"][0].get<double>(), 20.0);  // a0
+  }
+  const std::string md = file_text((out / "tables.md").string());
+  EXPECT_NE(md.find("## Table III equivalent"), std::string::npos) << md;
+  EXPECT_NE(md.find("## Table II equivalent"), std::string::npos) << md;
+  EXPECT_NE(md.find("| sessions converged (both stop rules) | all | " + std::to_string(converged) + " of 6 |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| 90 % of wraps | " + std::to_string(agreeing) + " of " + std::to_string(wraps)),
+            std::string::npos)
+      << md;
 }
 
 TEST_F(SessionCli, SimWithoutAScenarioIsBadInput) {
