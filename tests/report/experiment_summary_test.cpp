@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 namespace ropewrap::report {
 namespace {
 
@@ -49,18 +51,13 @@ TEST(ExperimentSummary, CountsConvergedTightAndAgreeingByTheTruthsTolerancesInDi
       session("c", false, {wrap(0.02, 0.02, 0.01, 0.02, 0.0119, 60, 30)}),
   };
   const ExperimentSummary s = summarise_experiment(sessions);
-  EXPECT_EQ(s.sessions, 3);
-  EXPECT_EQ(s.converged, 2);
-  EXPECT_EQ(s.most_wraps_to_converge, 3);
-  EXPECT_EQ(s.tight, 1);
-  EXPECT_EQ(s.wraps, 5);
-  EXPECT_EQ(s.wraps_with_truth, 5);
-  EXPECT_EQ(s.wraps_agreeing, 4);
-  EXPECT_DOUBLE_EQ(s.computation_ms_median, 30);
-  EXPECT_DOUBLE_EQ(s.computation_ms_max, 60);
-  EXPECT_DOUBLE_EQ(s.wall_s_median, 18);
-  EXPECT_DOUBLE_EQ(s.wall_s_max, 30);
-  EXPECT_EQ(s.wraps_within_wall_target, 3);
+  // sessions, converged, most wraps to converge, tight, wraps, with a truth, agreeing, within 20 s
+  EXPECT_EQ(std::make_tuple(s.sessions, s.converged, s.most_wraps_to_converge, s.tight, s.wraps, s.wraps_with_truth,
+                            s.wraps_agreeing, s.wraps_within_wall_target),
+            std::make_tuple(3, 2, 3, 1, 5, 5, 4, 3));
+  // computation 10, 20, 30, 40, 60 ms and wall 12, 15, 18, 25, 30 s per wrap (exact in binary)
+  EXPECT_EQ(std::make_tuple(s.computation_ms_median, s.computation_ms_max, s.wall_s_median, s.wall_s_max),
+            std::make_tuple(30.0, 60.0, 18.0, 30.0));
 }
 
 TEST(ExperimentSummary, ACrossedLastTurnOrOneWithoutTruthIsNotTight) {
@@ -70,27 +67,15 @@ TEST(ExperimentSummary, ACrossedLastTurnOrOneWithoutTruthIsNotTight) {
   unseen.truth.reset();
   const ExperimentSummary s =
       summarise_experiment({session("crossed", true, {crossed}), session("unseen", true, {unseen})});
-  EXPECT_EQ(s.converged, 2);
-  EXPECT_EQ(s.tight, 0);
-  EXPECT_EQ(s.wraps, 2);
-  EXPECT_EQ(s.wraps_with_truth, 1);
-  EXPECT_EQ(s.wraps_agreeing, 1);
+  // converged, tight, wraps, with a truth, agreeing
+  EXPECT_EQ(std::make_tuple(s.converged, s.tight, s.wraps, s.wraps_with_truth, s.wraps_agreeing),
+            std::make_tuple(2, 0, 2, 1, 1));
 }
 
 TEST(ExperimentSummary, TheMarkdownNamesEachMeasureItsTargetAndTheNumbers) {
-  ExperimentSummary s;
-  s.sessions = 12;
-  s.converged = 12;
-  s.most_wraps_to_converge = 5;
-  s.tight = 12;
-  s.wraps = 30;
-  s.wraps_with_truth = 30;
-  s.wraps_agreeing = 29;
-  s.computation_ms_median = 26.3;
-  s.computation_ms_max = 42.6;
-  s.wall_s_median = 21.1;
-  s.wall_s_max = 41.8;
-  s.wraps_within_wall_target = 10;
+  // 12 sessions, 12 converged, in 5 wraps at most, 12 tight; 30 wraps, 30 with a truth, 29
+  // agreeing; computation median 26.3, most 42.6 ms; wall median 21.1, most 41.8 s, 10 within
+  const ExperimentSummary s{12, 12, 5, 12, 30, 30, 29, 26.3, 42.6, 21.1, 41.8, 10};
   const std::string md = experiment_summary_markdown(s);
   EXPECT_NE(md.find("| sessions converged (both stop rules) | all | 12 of 12 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| wraps to converge, at most | 5 (goal 4) | 5 |"), std::string::npos) << md;
