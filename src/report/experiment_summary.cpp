@@ -70,7 +70,7 @@ std::string experiment_summary_markdown(const ExperimentSummary& s) {
   std::ostringstream m;
   m.precision(3);
   const auto of = [](int k, int n) { return std::to_string(k) + " of " + std::to_string(n); };
-  m << "\n## Acceptance: the measures of the wrapping issue\n\n"
+  m << "\n## Acceptance measures\n\n"
     << "| measure | target | measured |\n|---|---|---|\n"
     << "| sessions converged (both stop rules) | all | " << of(s.converged, s.sessions) << " |\n"
     << "| wraps to converge, at most | 5 (goal 4) | " << s.most_wraps_to_converge << " |\n"

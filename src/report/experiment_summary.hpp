@@ -1,9 +1,9 @@
 #pragma once
-// How an experiment's sessions measure against the acceptance list of the wrapping issue: how
-// many converged and in how many wraps, whether the converged helices are tight by the
-// simulator's truth, how often perception's gap and sag agreed with that truth, and the
-// computation and simulated wall time per wrap. `ropewrap experiment` writes it under its
-// tables; the numbers come from the sessions' records, the targets are the issue's.
+// How an experiment's sessions measure against the project's acceptance targets for the
+// wrapping loop (docs/control.md): how many converged and in how many wraps, whether the
+// converged helices are tight by the simulator's truth, how often perception's gap and sag
+// agreed with that truth, and the computation and simulated wall time per wrap.
+// `ropewrap experiment` writes it under its tables; the numbers come from the sessions' records.
 
 #include <string>
 #include <vector>
