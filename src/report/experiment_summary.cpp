@@ -46,13 +46,23 @@ ExperimentSummary summarise_experiment(const std::vector<ExperimentSession>& ses
     if (r.converged && !r.wraps.empty()) {
       ++s.converged;
       s.most_wraps_to_converge = std::max(s.most_wraps_to_converge, r.wraps_to_converge.value_or(0));
-      if (tight(r.wraps.back(), d)) ++s.tight;
+      if (tight(r.wraps.back(), d)) {
+        ++s.tight;
+      } else {
+        s.not_tight.push_back(e.name);
+      }
+    } else {
+      s.not_converged.push_back(e.name);
     }
     for (const control::WrapRecord& w : r.wraps) {
       ++s.wraps;
       if (w.truth) {
         ++s.wraps_with_truth;
-        if (agrees(w, d)) ++s.wraps_agreeing;
+        if (agrees(w, d)) {
+          ++s.wraps_agreeing;
+        } else {
+          s.disagreeing.push_back(e.name + " wrap " + std::to_string(w.index));
+        }
       }
       computation_ms.push_back(w.grasp_ms + w.motion_ms + w.feedback_ms);
       wall_s.push_back(w.sim_wall_s);
@@ -86,6 +96,15 @@ std::string experiment_summary_markdown(const ExperimentSummary& s) {
     << "| simulated wall time per wrap | <= " << kWallTargetS << " s | median " << s.wall_s_median << ", at most "
     << s.wall_s_max << " s; " << of(s.wraps_within_wall_target, s.wraps) << " wraps within |\n\n"
     << "The times are this machine's, with the experiment's sessions running side by side.\n";
+  const auto list = [&](const char* what, const std::vector<std::string>& names) {
+    if (names.empty()) return;
+    m << "\n" << what << ":";
+    for (std::size_t i = 0; i < names.size(); ++i) m << (i == 0 ? " " : ", ") << names[i];
+    m << "\n";
+  };
+  list("Not converged", s.not_converged);
+  list("Converged, not tight", s.not_tight);
+  list("Perception off the truth", s.disagreeing);
   return m.str();
 }
 

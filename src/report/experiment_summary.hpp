@@ -34,12 +34,15 @@ struct ExperimentSummary {
   double computation_ms_median{0}, computation_ms_max{0};
   double wall_s_median{0}, wall_s_max{0};  //!< simulated wall time per wrap [s]
   int wraps_within_wall_target{0};         //!< ≤ 20 s
+  //! Which ones missed: session names, and "name wrap N" for the wraps that disagreed.
+  std::vector<std::string> not_converged, not_tight, disagreeing;
 };
 
 //! The measures over `sessions` (sessions without wraps count as not converged).
 ExperimentSummary summarise_experiment(const std::vector<ExperimentSession>& sessions);
 
-//! A Markdown section: one row per measure, its target and what was measured.
+//! A Markdown section: one row per measure, its target and what was measured, then which
+//! sessions and wraps missed.
 std::string experiment_summary_markdown(const ExperimentSummary& summary);
 
 }  // namespace ropewrap::report

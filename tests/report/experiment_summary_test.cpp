@@ -33,6 +33,7 @@ ExperimentSession session(std::string name, bool converged, std::vector<control:
   s.name = std::move(name);
   s.record.converged = converged;
   if (converged) s.record.wraps_to_converge = static_cast<int>(wraps.size());
+  for (std::size_t i = 0; i < wraps.size(); ++i) wraps[i].index = static_cast<int>(i) + 1;
   s.record.wraps = std::move(wraps);
   s.true_rope_diameter_m = kD;
   return s;
@@ -58,6 +59,9 @@ TEST(ExperimentSummary, CountsConvergedTightAndAgreeingByTheTruthsTolerancesInDi
   // computation 10, 20, 30, 40, 60 ms and wall 12, 15, 18, 25, 30 s per wrap (exact in binary)
   EXPECT_EQ(std::make_tuple(s.computation_ms_median, s.computation_ms_max, s.wall_s_median, s.wall_s_max),
             std::make_tuple(30.0, 60.0, 18.0, 30.0));
+  EXPECT_EQ(s.not_converged, std::vector<std::string>{"c"});
+  EXPECT_EQ(s.not_tight, std::vector<std::string>{"b"});
+  EXPECT_EQ(s.disagreeing, std::vector<std::string>{"a wrap 1"});
 }
 
 TEST(ExperimentSummary, ACrossedLastTurnOrOneWithoutTruthIsNotTight) {
@@ -70,12 +74,13 @@ TEST(ExperimentSummary, ACrossedLastTurnOrOneWithoutTruthIsNotTight) {
   // converged, tight, wraps, with a truth, agreeing
   EXPECT_EQ(std::make_tuple(s.converged, s.tight, s.wraps, s.wraps_with_truth, s.wraps_agreeing),
             std::make_tuple(2, 0, 2, 1, 1));
+  EXPECT_EQ(s.not_tight, (std::vector<std::string>{"crossed", "unseen"}));
 }
 
 TEST(ExperimentSummary, TheMarkdownNamesEachMeasureItsTargetAndTheNumbers) {
   // 12 sessions, 12 converged, in 5 wraps at most, 12 tight; 30 wraps, 30 with a truth, 29
   // agreeing; computation median 26.3, most 42.6 ms; wall median 21.1, most 41.8 s, 10 within
-  const ExperimentSummary s{12, 12, 5, 12, 30, 30, 29, 26.3, 42.6, 21.1, 41.8, 10};
+  ExperimentSummary s{12, 12, 5, 12, 30, 30, 29, 26.3, 42.6, 21.1, 41.8, 10, {}, {}, {"variant_1_5 wrap 4"}};
   const std::string md = experiment_summary_markdown(s);
   EXPECT_NE(md.find("| sessions converged (both stop rules) | all | 12 of 12 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| wraps to converge, at most | 5 (goal 4) | 5 |"), std::string::npos) << md;
@@ -83,6 +88,10 @@ TEST(ExperimentSummary, TheMarkdownNamesEachMeasureItsTargetAndTheNumbers) {
   EXPECT_NE(md.find("| 90 % of wraps | 29 of 30 (96.7 %) |"), std::string::npos) << md;
   EXPECT_NE(md.find("| <= 50 ms | median 26.3, at most 42.6 ms |"), std::string::npos) << md;
   EXPECT_NE(md.find("| <= 20 s | median 21.1, at most 41.8 s; 10 of 30 wraps within |"), std::string::npos) << md;
+  EXPECT_NE(md.find("\nPerception off the truth: variant_1_5 wrap 4\n"), std::string::npos) << md;
+  EXPECT_EQ(md.find("Not converged"), std::string::npos) << md;  // no list where none missed
+  s.not_converged = {"rod1_rope3", "variant_2_5"};
+  EXPECT_NE(experiment_summary_markdown(s).find("\nNot converged: rod1_rope3, variant_2_5\n"), std::string::npos);
 }
 
 }  // namespace
