@@ -49,8 +49,8 @@ FeedbackStep feedback_step(const ControllerConfig& c, double rod_radius_m, doubl
                       w.gap_m > std::max(s.advance_m, 0.0) + c.sprung_gap_excess_rope_diameters * rope_diameter_m;
   out.sprung = sprung;
   if (sprung) {
-    out.next.radius_m =
-        std::clamp(std::min(out.next.radius_m, radius_one_step_smaller(c, rod_radius_m, s.radius_m)), R_min, R_max);
+    // both lie in [R_min, R_max] already
+    out.next.radius_m = std::min(out.next.radius_m, radius_one_step_smaller(c, rod_radius_m, s.radius_m));
     note << "; the turn sprang (gap " << 1e3 * w.gap_m << " mm at a " << 1e3 * s.advance_m << " mm): R -> "
          << 1e3 * out.next.radius_m << " mm";
   }
