@@ -128,7 +128,8 @@ Result<std::vector<JointTrajectory>> plan_spiral_exit(const IkSolver& ik, const 
     return make_error(ErrorCode::kInvalidArgument, m.str());
   }
   const Eigen::VectorXd& q_home = seg[0].trajectory.points.front().q;
-  // the stop itself, then the earlier stops, latest first, then the spiral's start
+  // a line home from the stop itself, else from the earlier stops, latest first (backing along
+  // the spiral to it), else, after the loop, back the way the arm came from the spiral's start
   std::vector<double> from{stop_s};
   for (auto t = motion.spiral_stops_s.rbegin(); t != motion.spiral_stops_s.rend(); ++t) {
     if (*t < stop_s - 1e-9) from.push_back(*t);
