@@ -56,11 +56,21 @@ std::vector<Run> runs_right_to_left(const cv::Mat& mask, int v, int u0, int u1) 
   return out;
 }
 
+//! Where a strand followed up from below the rod ends up (follow_up).
+struct FollowedStrand {
+  double column{std::numeric_limits<double>::quiet_NaN()};  //!< NaN: the strand ended on the way
+  //! the strand met another one below the rod's lower edge: which of the two it continues
+  //! above the junction, the image cannot tell
+  bool joined_below_rod{false};
+};
+
 //! The column where the strand through `run` at row `v0` crosses row `v1` < `v0`, followed up
 //! row by row: at each row the run nearest the column predicted from the strand's slope over
 //! the last d rows, within d/2 of it; through a run wider than `merged_px` (strands touching)
-//! the prediction is kept. NaN when the strand ends before `v1`.
-double follow_up(const cv::Mat& mask, const Run& run, int v0, int v1, int u0, int u1, double d, double merged_px) {
+//! the prediction is kept. Such a run at or below `v_edge` (the rod's lower edge) is a junction.
+FollowedStrand follow_up(const cv::Mat& mask, const Run& run, int v0, int v1, int v_edge, int u0, int u1, double d,
+                         double merged_px) {
+  FollowedStrand out;
   std::vector<double> track{run.centre()};
   const std::size_t window = static_cast<std::size_t>(std::max(2.0, std::ceil(d)));
   for (int v = v0 - 1; v >= v1; --v) {
@@ -73,10 +83,13 @@ double follow_up(const cv::Mat& mask, const Run& run, int v0, int v1, int u0, in
       if (predicted < r.start - 0.5 * d || predicted > r.end - 1 + 0.5 * d) continue;
       if (!best || std::abs(r.centre() - predicted) < std::abs(best->centre() - predicted)) best = &r;
     }
-    if (!best) return std::numeric_limits<double>::quiet_NaN();
-    track.push_back(best->length() > merged_px ? predicted : best->centre());
+    if (!best) return out;
+    const bool merged = best->length() > merged_px;
+    if (merged && v >= v_edge) out.joined_below_rod = true;
+    track.push_back(merged ? predicted : best->centre());
   }
-  return track.back();
+  out.column = track.back();
+  return out;
 }
 
 //! The row of the rotated image (`M`) where a strand on the rod's front meridian (the side
@@ -318,10 +331,15 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, c
       const auto& front = face_runs[fi];
       // A turn that sprang forward leaves the hanging section slanting back under the rod: there
       // it lies left of the face's rightmost strand, but followed up it is that strand (three
-      // paracord turns that sprang 13-37 mm read as gone back).
-      const double followed = hanging.empty() ? std::numeric_limits<double>::quiet_NaN()
-                                              : follow_up(mask, hanging[0], probe, face_rows[fi], u_lo, u_hi, d, merged_px);
-      const bool hanging_is_rightmost = !front.empty() && followed >= front[0].start - 0.5 * d;  // false for NaN
+      // paracord turns that sprang 13-37 mm read as gone back). Not when it met another strand
+      // below the rod: a light-yarn turn that went back 15 mm between earlier ones, the previous
+      // turn's end hanging as a loop into the section, read as one that sprang.
+      const FollowedStrand followed =
+          hanging.empty() ? FollowedStrand{}
+                          : follow_up(mask, hanging[0], probe, face_rows[fi], static_cast<int>(std::floor(v_bottom)),
+                                      u_lo, u_hi, d, merged_px);
+      const bool hanging_is_rightmost = !front.empty() && !followed.joined_below_rod &&
+                                        followed.column >= front[0].start - 0.5 * d;  // false for NaN
       if (!hanging.empty() && !front.empty() && front[0].centre() > hanging[0].centre() + d && !hanging_is_rightmost) {
         std::ostringstream m;
         m.precision(4);

@@ -22,7 +22,9 @@
 // `crossing_min_slope_diff` cross; and rope on the rod's face beyond the hanging active
 // section (which continues the last wrap) means the last wrap went back over earlier turns —
 // unless the section, followed up row by row, is the face's rightmost strand (a turn that
-// sprang forward, its section slanting back under the rod) —
+// sprang forward, its section slanting back under the rod) without meeting another strand below
+// the rod (where an earlier turn's end joins the section, which of the two it continues is not
+// in the image: read as gone back) —
 // and the gap is then the hanging section's signed distance from the rightmost of them minus d
 // (the truth's front gap: a turn laid exactly over the previous one reads −d), measured in the
 // row where the rod's front meridian (level with its axis, facing the camera) lies.

@@ -238,6 +238,39 @@ TEST_F(TightYarnWrap, AHangingSectionSlantingBackUnderTheRodIsNotATurnThatWentBa
   EXPECT_GT(q->gap_m, 2 * rope.diameter_m) << "the painted strand lies ~5 d right of the tight wrap's last turn";
 }
 
+// A last turn that went back between earlier turns (a generated light-yarn variant at a = -12
+// mm: its front pass 15 mm on the fixed section's side of the previous turn, whose end hung as
+// a loop under the rod). Below the rod that turn's end meets the hanging section, and followed
+// up through the junction the section led to it, the face's rightmost strand: read as a turn
+// that sprang forward, "converged" on a crossed turn. Painted right of the tight wrap: the last
+// turn's front pass and, 1.5 d beyond it, the previous turn, both running down the face and
+// joining 2.5 d below the rod, the hanging section slanting on from the junction as a sprung
+// turn's does.
+TEST_F(TightYarnWrap, AHangingSectionThatJoinsAnotherStrandBelowTheRodIsATurnThatWentBack) {
+  const auto& [after, rod, rope, tight] = *shared_;
+  auto [painted, rope_colour, w, top, right] = canvas();
+  const double d = rope.diameter_px;
+  const int last = static_cast<int>(tight.valley_px.x + 3 * w);
+  const int previous = last + static_cast<int>(std::lround(1.5 * w));
+  const int edge = static_cast<int>(std::lround(0.5 * (rod.outline_px[2].y + rod.outline_px[3].y)));
+  ASSERT_LT(previous + w, right);
+  const cv::Point junction((last + previous) / 2, static_cast<int>(edge + 2.5 * d));
+  const cv::Point slanted(static_cast<int>(junction.x - d), static_cast<int>(edge + 8 * d));
+  for (const int x : {last, previous}) {
+    cv::line(painted.color, {x, top}, {x, static_cast<int>(edge + d)}, rope_colour, w - 2);
+    cv::line(painted.color, {x, static_cast<int>(edge + d)}, junction, rope_colour, w - 2);
+  }
+  cv::line(painted.color, junction, slanted, rope_colour, w - 2);
+  cv::line(painted.color, slanted, {slanted.x, painted.color.rows - 1}, rope_colour, w - 2);
+  auto q = check_wrap(painted, rod, rope, WrapQualityConfig{});
+  ASSERT_TRUE(q.ok()) << q.error().brief();
+  EXPECT_TRUE(q->went_back) << "gap " << m_to_mm(q->gap_m) << " mm";
+  EXPECT_TRUE(q->crossed);
+  // the last turn's front pass 1.5 w on the fixed section's side of the previous turn: -(1.5 w + d)
+  const double scale = rod.front_scale_m_per_px(painted.intrinsics.fx);
+  EXPECT_NEAR(q->gap_m, -((previous - last) + d) * scale, 0.5 * rope.diameter_m) << q->crossing_note;
+}
+
 // The arm went round but the rope stayed draped (a generated variant, r = 20.5 mm): one strand
 // on the face must not read as q_a = 0, h = 0, i.e. converged.
 TEST(WrapQuality, TheUnwrappedDrapeIsAFailedWrap) {
