@@ -67,9 +67,9 @@ struct FollowedStrand {
 //! The column where the strand through `run` at row `v0` crosses row `v1` < `v0`, followed up
 //! row by row: at each row the run nearest the column predicted from the strand's slope over
 //! the last d rows, within d/2 of it; through a run wider than `merged_px` (strands touching)
-//! the prediction is kept. Such a run at or below `v_edge` (the rod's lower edge) is a junction.
-FollowedStrand follow_up(const cv::Mat& mask, const Run& run, int v0, int v1, int v_edge, int u0, int u1, double d,
-                         double merged_px) {
+//! the prediction is kept. Such a run below `v_junction` is a junction of two strands.
+FollowedStrand follow_up(const cv::Mat& mask, const Run& run, int v0, int v1, double v_junction, int u0, int u1,
+                         double d, double merged_px) {
   FollowedStrand out;
   std::vector<double> track{run.centre()};
   const std::size_t window = static_cast<std::size_t>(std::max(2.0, std::ceil(d)));
@@ -85,7 +85,7 @@ FollowedStrand follow_up(const cv::Mat& mask, const Run& run, int v0, int v1, in
     }
     if (!best) return out;
     const bool merged = best->length() > merged_px;
-    if (merged && v >= v_edge) out.joined_below_rod = true;
+    if (merged && v > v_junction) out.joined_below_rod = true;
     track.push_back(merged ? predicted : best->centre());
   }
   out.column = track.back();
@@ -333,11 +333,11 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, c
       // it lies left of the face's rightmost strand, but followed up it is that strand (three
       // paracord turns that sprang 13-37 mm read as gone back). Not when it met another strand
       // below the rod: a light-yarn turn that went back 15 mm between earlier ones, the previous
-      // turn's end hanging as a loop into the section, read as one that sprang.
+      // turn's end hanging as a loop into the section, read as one that sprang. Below the rod:
+      // more than d/2 below its lower edge, where the earlier turns pass under it.
       const FollowedStrand followed =
           hanging.empty() ? FollowedStrand{}
-                          : follow_up(mask, hanging[0], probe, face_rows[fi], static_cast<int>(std::floor(v_bottom)),
-                                      u_lo, u_hi, d, merged_px);
+                          : follow_up(mask, hanging[0], probe, face_rows[fi], v_bottom + 0.5 * d, u_lo, u_hi, d, merged_px);
       const bool hanging_is_rightmost = !front.empty() && !followed.joined_below_rod &&
                                         followed.column >= front[0].start - 0.5 * d;  // false for NaN
       if (!hanging.empty() && !front.empty() && front[0].centre() > hanging[0].centre() + d && !hanging_is_rightmost) {
