@@ -335,9 +335,10 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, c
       // below the rod: a light-yarn turn that went back 15 mm between earlier ones, the previous
       // turn's end hanging as a loop into the section, read as one that sprang. Below the rod:
       // more than d/2 below its lower edge, where the earlier turns pass under it.
+      const double v_junction = v_bottom + 0.5 * d;
       const FollowedStrand followed =
           hanging.empty() ? FollowedStrand{}
-                          : follow_up(mask, hanging[0], probe, face_rows[fi], v_bottom + 0.5 * d, u_lo, u_hi, d, merged_px);
+                          : follow_up(mask, hanging[0], probe, face_rows[fi], v_junction, u_lo, u_hi, d, merged_px);
       const bool hanging_is_rightmost = !front.empty() && !followed.joined_below_rod &&
                                         followed.column >= front[0].start - 0.5 * d;  // false for NaN
       if (!hanging.empty() && !front.empty() && front[0].centre() > hanging[0].centre() + d && !hanging_is_rightmost) {

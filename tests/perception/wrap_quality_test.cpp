@@ -240,8 +240,8 @@ TEST_F(TightYarnWrap, AHangingSectionSlantingBackUnderTheRodIsNotATurnThatWentBa
 
 // A last turn that went back between earlier turns (a generated light-yarn variant at a = -12
 // mm: its front pass 15 mm on the fixed section's side of the previous turn, whose end hung as
-// a loop under the rod). Below the rod that turn's end meets the hanging section, and followed
-// up through the junction the section led to it, the face's rightmost strand: read as a turn
+// a loop under the rod). Below the rod the previous turn's end meets the hanging section, and
+// followed up through the junction the section led to it, the face's rightmost strand: read as a turn
 // that sprang forward, "converged" on a crossed turn. Painted right of the tight wrap: the last
 // turn's front pass and, 1.5 d beyond it, the previous turn, both running down the face and
 // joining 2.5 d below the rod, the hanging section slanting on from the junction as a sprung
