@@ -6,7 +6,8 @@
 //   point with the spiral's θ = 0 orientation, and the connection pose (the spiral's first
 //   waypoint);
 // - release: a straight line from the spiral's end down the rope, keeping the orientation,
-//   then the open gripper withdrawn along its base direction and up and forward;
+//   then the open gripper withdrawn along its base direction and up and forward (as far as the
+//   arm reaches, at least withdraw_min_m);
 // - alignment: the gripper (optionally turned about the vertical; the paper turns it 90°) in
 //   front of the hanging section, pushing it back toward the robot until it hangs under the
 //   rod, then away.
@@ -24,6 +25,9 @@ struct AuxOptions {
   double slide_m{0.15};           //!< release slide down the rope [m]
   double withdraw_m{0.08};        //!< open gripper: back along its base direction [m]
   double withdraw_lift_m{0.05};   //!< and up and forward [m]
+  //! The withdrawal ends where the arm's reach does, but only once the gripper has come this far
+  //! along it from the rope [m]
+  double withdraw_min_m{0.05};
   double align_front_m{0.05};     //!< alignment: this far in front of the rope's line [m]
   double align_below_m{0.12};     //!< and this far below the rod's lower edge [m]
   double align_turn_rad{0};       //!< turn about the vertical before pushing (paper: 90°; 0 here:

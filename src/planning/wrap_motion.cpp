@@ -11,6 +11,7 @@
 namespace ropewrap::planning {
 
 using detail::solve_poses;
+using detail::solve_poses_as_far_as_reached;
 using detail::timed_free;
 
 double WrapMotion::duration_s() const {
@@ -88,8 +89,15 @@ Result<WrapMotion> plan_aux_motions(const IkSolver& ik, const CollisionChecker& 
   // withdraw, then the alignment push, axis 6 held (7-joint solutions drift along the arm's
   // redundancy from one waypoint to the next)
   const Pose& after_slide = slide_line.back();
-  auto away = solve_poses(ik, "withdraw", straight_line(after_slide, withdraw_pose(after_slide, aux), aux.step_m),
-                          slide->back(), fixed_at(w_last), wi, wp.max_joint_step_rad);
+  // (the line's end is only farther from the rope: near the arm's reach it may end before it)
+  const std::vector<Pose> withdraw_line = straight_line(after_slide, withdraw_pose(after_slide, aux), aux.step_m);
+  std::size_t required = 1;  // up to the first waypoint withdraw_min_m from the rope
+  while (required < withdraw_line.size() &&
+         (withdraw_line[required - 1].translation() - after_slide.translation()).norm() < aux.withdraw_min_m) {
+    ++required;
+  }
+  auto away = solve_poses_as_far_as_reached(ik, "withdraw", withdraw_line, slide->back(), fixed_at(w_last), wi,
+                                            wp.max_joint_step_rad, required);
   if (!away) return away.error();
   if (Status s = add("withdraw", away.value(), GripperCommand::kNone); !s) return s.error();
   if (auto direct = timed_free(ik, collisions, "home", {away->back(), q_start}, o)) {

@@ -10,7 +10,10 @@
 // grasp and connection are solved backwards from the spiral's first configuration with axis 6
 // held at its value there (from the home seed the paper's 216° has no solution at the entry
 // pose; 7-joint solutions drift along the redundancy by up to 165° of axis 6); the release
-// keeps the spiral's last axis-6 value, and so do withdrawal and alignment.
+// keeps the spiral's last axis-6 value, and so do withdrawal and alignment. The withdrawal ends
+// where the arm's reach does once the gripper is AuxOptions::withdraw_min_m from the rope (its
+// far end only moves the gripper farther away; at a rod near the reach's edge it had rejected
+// every R but R ≈ r).
 
 #include <functional>
 #include <optional>

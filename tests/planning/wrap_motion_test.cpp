@@ -196,5 +196,39 @@ TEST(WrapMotion, TheAlignmentPushComesToRestWhereItTurnsBack) {
   EXPECT_LT(align.duration_s(), 4.0);
 }
 
+// Near the arm's reach (a 20.6 mm rod yawed −2.8° had the withdrawal's last waypoint 1 mm out of
+// reach at R = 26 mm, and the search fell to R ≈ r): the withdrawal ends at the last waypoint
+// the arm reaches once the gripper is withdraw_min_m from the rope, and fails only short of it.
+// Here a 0.6 m line back from the rope, beyond any reach of YuMi's arm.
+TEST(WrapMotion, AWithdrawalBeyondTheArmsReachEndsWhereTheReachEnds) {
+  const PlannedWrap& w = planned();
+  ASSERT_TRUE(w.motion.ok()) << w.motion.error().brief();
+  const FeasibleSpiral& spiral = w.motion->spiral;
+  AuxOptions far;
+  far.withdraw_m = 0.6;
+  auto m = plan_aux_motions(*w.ik, *w.cc, w.rod, 0.021, spiral, w.home, w.grasp_at(spiral.spiral), {}, far);
+  ASSERT_TRUE(m.ok()) << m.error().brief();
+  ASSERT_EQ(m->segments[5].name, "withdraw");
+  const JointTrajectory& away = m->segments[5].trajectory;
+  const Pose from = w.arm.fk(away.points.front().q), to = w.arm.fk(away.points.back().q);
+  const Eigen::Vector3d moved = to.translation() - from.translation();
+  EXPECT_GE(moved.norm(), far.withdraw_min_m - 1e-4);
+  EXPECT_LT(moved.norm(), 0.5 * far.withdraw_m) << "the arm does not reach that far";
+  // on the line: back along the gripper's base direction and up and forward, orientation kept
+  const Pose slid = from * spiral_to_tip().inverse();  // the rope frame the line is built in
+  const Eigen::Vector3d line = withdraw_pose(slid, far).translation() - slid.translation();
+  EXPECT_LT((moved - moved.dot(line.normalized()) * line.normalized()).norm(), 1e-3);
+  EXPECT_LT(Eigen::AngleAxisd(from.linear().transpose() * to.linear()).angle(), 1e-3);
+  for (const auto& s : m->segments) {
+    for (const auto& p : s.trajectory.points) EXPECT_FALSE(w.cc->first_contact(p.q).has_value()) << s.name;
+  }
+  // the whole line required: no motion, the reason names the withdrawal's waypoint
+  far.withdraw_min_m = far.withdraw_m;
+  auto all = plan_aux_motions(*w.ik, *w.cc, w.rod, 0.021, spiral, w.home, w.grasp_at(spiral.spiral), {}, far);
+  ASSERT_FALSE(all.ok());
+  EXPECT_EQ(all.error().code, ErrorCode::kUnreachable);
+  EXPECT_NE(all.error().message.find("withdraw waypoint"), std::string::npos) << all.error().message;
+}
+
 }  // namespace
 }  // namespace ropewrap::planning

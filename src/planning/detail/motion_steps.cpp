@@ -7,22 +7,24 @@
 
 namespace ropewrap::planning::detail {
 
-Result<std::vector<Eigen::VectorXd>> solve_poses(const IkSolver& ik, const std::string& name,
-                                                 const std::vector<Pose>& poses, const Eigen::VectorXd& seed,
-                                                 const std::function<std::optional<double>(std::size_t)>& wrist,
-                                                 int wrist_index, double max_step_rad, const Pose& to_tip) {
+Result<std::vector<Eigen::VectorXd>> solve_poses_as_far_as_reached(
+    const IkSolver& ik, const std::string& name, const std::vector<Pose>& poses, const Eigen::VectorXd& seed,
+    const std::function<std::optional<double>(std::size_t)>& wrist, int wrist_index, double max_step_rad,
+    std::size_t required, const Pose& to_tip) {
   std::vector<Eigen::VectorXd> knots{seed};
   for (std::size_t i = 0; i < poses.size(); ++i) {
     std::optional<FixedJoint> fixed;
     if (const auto w = wrist(i)) fixed = FixedJoint{wrist_index, *w};
     auto s = ik.solve(poses[i] * to_tip, knots.back(), fixed);
     if (!s) {
+      if (i >= required) break;
       return make_error(ErrorCode::kUnreachable, name + " waypoint " + std::to_string(i + 1) + " of " +
                                                      std::to_string(poses.size()) + ": " + s.error().message);
     }
     Eigen::Index joint;
     const double step = (s->q - knots.back()).cwiseAbs().maxCoeff(&joint);
     if (knots.size() > 1 && step > max_step_rad) {
+      if (i >= required) break;
       std::ostringstream m;
       m.precision(3);
       m << name << " waypoint " << i + 1 << ": branch jump, joint " << ik.arm().joint_names()[joint] << " moves "
@@ -32,6 +34,13 @@ Result<std::vector<Eigen::VectorXd>> solve_poses(const IkSolver& ik, const std::
     knots.push_back(s->q);
   }
   return knots;
+}
+
+Result<std::vector<Eigen::VectorXd>> solve_poses(const IkSolver& ik, const std::string& name,
+                                                 const std::vector<Pose>& poses, const Eigen::VectorXd& seed,
+                                                 const std::function<std::optional<double>(std::size_t)>& wrist,
+                                                 int wrist_index, double max_step_rad, const Pose& to_tip) {
+  return solve_poses_as_far_as_reached(ik, name, poses, seed, wrist, wrist_index, max_step_rad, poses.size(), to_tip);
 }
 
 Result<JointTrajectory> timed_free(const IkSolver& ik, const CollisionChecker& collisions, const std::string& name,

@@ -24,6 +24,15 @@ Result<std::vector<Eigen::VectorXd>> solve_poses(const IkSolver& ik, const std::
                                                  int wrist_index, double max_step_rad,
                                                  const Pose& to_tip = spiral_to_tip());
 
+//! As solve_poses, but only the first `required` waypoints must solve: the first one after them
+//! that does not (no IK solution, or a branch jump) ends the sequence at the waypoint before it.
+//! For a line whose far end is not needed, only its start (a withdrawal). Errors: kUnreachable
+//! naming a failed waypoint among the first `required`.
+Result<std::vector<Eigen::VectorXd>> solve_poses_as_far_as_reached(
+    const IkSolver& ik, const std::string& name, const std::vector<Pose>& poses, const Eigen::VectorXd& seed,
+    const std::function<std::optional<double>(std::size_t)>& wrist, int wrist_index, double max_step_rad,
+    std::size_t required, const Pose& to_tip = spiral_to_tip());
+
 //! Times `knots` and checks the trajectory for contacts. The arm comes to rest at the knot
 //! indices in `stops` (corners and reversals of the path: one spline through a reversal swings
 //! past it, and its curvature there times the whole path slowly): each piece between them is
