@@ -101,14 +101,14 @@ void BM_IK_KDL(benchmark::State& state, const char* side, int joints) {
   });
 }
 
-BENCHMARK_CAPTURE(BM_IK, left/7, "l", 7)->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_IK, left/6, "l", 6)->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_IK, right/7, "r", 7)->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_IK, right/6, "r", 6)->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_IK_KDL, left/7, "l", 7)->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_IK_KDL, left/6, "l", 6)->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_IK_KDL, right/7, "r", 7)->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_IK_KDL, right/6, "r", 6)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_IK, left / 7, "l", 7)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_IK, left / 6, "l", 6)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_IK, right / 7, "r", 7)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_IK, right / 6, "r", 6)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_IK_KDL, left / 7, "l", 7)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_IK_KDL, left / 6, "l", 6)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_IK_KDL, right / 7, "r", 7)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_IK_KDL, right / 6, "r", 6)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
 }  // namespace ropewrap::planning

@@ -29,7 +29,8 @@ void plan_motion_repeatedly(benchmark::State& state, double radius_m) {
   const auto home_joints = load_joint_values(data_path("robots/yumi/home.yaml")).value();
   const Eigen::VectorXd home = select_joints(home_joints, arm->joint_names()).value();
   const Pose rod = rod_frame({0.45, -0.04, 0.40}, Eigen::Vector3d::UnitY());
-  auto cc = CollisionChecker::create(tree.value(), arm.value(), home_joints, {rod_body(rod, 0.021, 0.12), table_body()});
+  auto cc = CollisionChecker::create(
+      tree.value(), arm.value(), home_joints, {rod_body(rod, 0.021, 0.12), table_body()});
   SpiralParams start;
   start.radius_m = radius_m;
   start.lprime_m = 0.06;
@@ -37,7 +38,9 @@ void plan_motion_repeatedly(benchmark::State& state, double radius_m) {
   start.axial_origin_m = 0.03;
   FeasibilityOptions search;
   search.radius_ceiling_m = 1.5 * 0.021;
-  const auto grasp_at = [&](const SpiralParams& s) { return geometric_grasp_point(rod, 0.021, 0.007, s); };
+  const auto grasp_at = [&](const SpiralParams& s) {
+    return geometric_grasp_point(rod, 0.021, 0.007, s);
+  };
   int pairs = 0;
   double R = 0;
   for (auto _ : state) {

@@ -72,8 +72,10 @@ const Frames* frames(std::string& error) {
     }
     out.drape = drape.value();
     out.after_wrap = after.value();
-    auto rod = estimate_rod(out.drape, *out.drape.T_world_camera, out.p_world_marker, RodEstimationConfig{});
-    auto rope = rod ? estimate_rope(out.drape, rod.value(), RopeEstimationConfig{}) : Result<RopeEstimate>(rod.error());
+    auto rod = estimate_rod(
+        out.drape, *out.drape.T_world_camera, out.p_world_marker, RodEstimationConfig{});
+    auto rope = rod ? estimate_rope(out.drape, rod.value(), RopeEstimationConfig{})
+                    : Result<RopeEstimate>(rod.error());
     if (!rope) {
       failure = rope.error().brief();
       error = failure;
@@ -103,7 +105,8 @@ void run(benchmark::State& state, double paper_ms, Step step) {
       state.SkipWithError("the perception step failed on the benchmark frame");
       return;
     }
-    total_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    total_ms +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   }
   state.counters["paper_ms"] = paper_ms;
   state.counters["speedup"] = paper_ms / (total_ms / static_cast<double>(state.iterations()));
@@ -111,7 +114,8 @@ void run(benchmark::State& state, double paper_ms, Step step) {
 
 void BM_RodEstimation(benchmark::State& state) {
   run(state, 13200, [](const Frames& f) {
-    auto r = estimate_rod(f.drape, *f.drape.T_world_camera, f.p_world_marker, RodEstimationConfig{});
+    auto r =
+        estimate_rod(f.drape, *f.drape.T_world_camera, f.p_world_marker, RodEstimationConfig{});
     benchmark::DoNotOptimize(r);
     return r.ok();
   });

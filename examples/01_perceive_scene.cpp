@@ -29,7 +29,8 @@ int fail(const Error& e) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const auto scenario = load_scenario(argc > 1 ? argv[1] : data_path("scenarios/paper/rod1_rope1.yaml"));
+  const auto scenario =
+      load_scenario(argc > 1 ? argv[1] : data_path("scenarios/paper/rod1_rope1.yaml"));
   if (!scenario) return fail(scenario.error());
 
   // the frame: rope hanging over the rod, the left gripper parked out of view
@@ -46,19 +47,22 @@ int main(int argc, char** argv) {
   auto camera = perception::localise_camera(frame.value(), marker.value(), T_world_marker.value());
   if (!camera) return fail(camera.error());
   const perception::PerceptionConfig config;
-  auto rod = perception::estimate_rod(frame.value(), camera->T_world_camera, T_world_marker->translation(),
-                                      config.rod);
+  auto rod = perception::estimate_rod(
+      frame.value(), camera->T_world_camera, T_world_marker->translation(), config.rod);
   if (!rod) return fail(rod.error());
   auto rope = perception::estimate_rope(frame.value(), rod.value(), config.rope);
   if (!rope) return fail(rope.error());
 
   const auto& truth = scenario->rod;
-  std::cout << "rod radius:    " << m_to_mm(rod->radius_m) << " mm (scene: " << m_to_mm(truth.radius_m) << " mm)\n"
-            << "rod length:    " << m_to_mm(rod->length_m) << " mm (scene: " << m_to_mm(truth.length_m) << " mm)\n"
-            << "rod centre:    " << rod->center_world.transpose() << " m (scene: " << truth.center_m.transpose()
-            << " m)\n"
-            << "rope diameter: " << m_to_mm(rope->diameter_m) << " mm (scene: "
-            << m_to_mm(scenario->rope.properties.diameter_m) << " mm)\n"
-            << "rope hue:      " << rope->hue.lo << " .. " << rope->hue.hi << " (OpenCV hue, 0-180)\n";
+  std::cout << "rod radius:    " << m_to_mm(rod->radius_m)
+            << " mm (scene: " << m_to_mm(truth.radius_m) << " mm)\n"
+            << "rod length:    " << m_to_mm(rod->length_m)
+            << " mm (scene: " << m_to_mm(truth.length_m) << " mm)\n"
+            << "rod centre:    " << rod->center_world.transpose()
+            << " m (scene: " << truth.center_m.transpose() << " m)\n"
+            << "rope diameter: " << m_to_mm(rope->diameter_m)
+            << " mm (scene: " << m_to_mm(scenario->rope.properties.diameter_m) << " mm)\n"
+            << "rope hue:      " << rope->hue.lo << " .. " << rope->hue.hi
+            << " (OpenCV hue, 0-180)\n";
   return 0;
 }

@@ -25,7 +25,8 @@ int fail(const Error& e) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const auto scenario = load_scenario(argc > 1 ? argv[1] : data_path("scenarios/paper/rod1_rope1.yaml"));
+  const auto scenario =
+      load_scenario(argc > 1 ? argv[1] : data_path("scenarios/paper/rod1_rope1.yaml"));
   if (!scenario) return fail(scenario.error());
   // the rod as the scenario places it (a session plans for perception's estimate instead)
   planning::RodModel rod;
@@ -33,7 +34,8 @@ int main(int argc, char** argv) {
   rod.axis = scenario->rod.axis();
   rod.radius_m = scenario->rod.radius_m;
   rod.length_m = scenario->rod.length_m;
-  auto planner = planning::WrapPlanner::create(data_path("robots/yumi/yumi.urdf"), data_path("robots/yumi/home.yaml"), rod);
+  auto planner = planning::WrapPlanner::create(
+      data_path("robots/yumi/yumi.urdf"), data_path("robots/yumi/home.yaml"), rod);
   if (!planner) return fail(planner.error());
 
   // the paper's first wrap: R0 = 1.5 r, a0 = 20 mm; the grasp point where a straight hanging
@@ -47,8 +49,9 @@ int main(int argc, char** argv) {
   });
   if (!motion) return fail(motion.error());
 
-  std::cout << "R " << m_to_mm(motion->spiral.spiral.radius_m) << " mm, L' " << m_to_mm(motion->spiral.spiral.lprime_m)
-            << " mm (" << motion->spiral.rejected.size() << " pairs rejected first)\n";
+  std::cout << "R " << m_to_mm(motion->spiral.spiral.radius_m) << " mm, L' "
+            << m_to_mm(motion->spiral.spiral.lprime_m) << " mm (" << motion->spiral.rejected.size()
+            << " pairs rejected first)\n";
   for (const std::string& why : motion->spiral.rejected) std::cout << "  rejected: " << why << "\n";
   for (const auto& segment : motion->segments) {
     std::cout << "  " << segment.name << ": " << segment.trajectory.duration_s() << " s, "

@@ -36,8 +36,8 @@ int main() {
     const double R = state.radius_m, a = state.advance_m;
     const control::FeedbackStep step =
         control::feedback_step(config.value(), rod_radius_m, rope_diameter_m, state, measured);
-    std::cout << "wrap " << ++n << " at R " << m_to_mm(R) << " mm, a " << m_to_mm(a) << " mm: " << step.note
-              << (step.converged ? " -> converged" : "") << "\n";
+    std::cout << "wrap " << ++n << " at R " << m_to_mm(R) << " mm, a " << m_to_mm(a)
+              << " mm: " << step.note << (step.converged ? " -> converged" : "") << "\n";
     state = step.next;
     if (step.converged) return 0;
   }

@@ -8,6 +8,8 @@
 //
 // `frame_fuzzer --make-seed DIR` writes one valid seed (a small synthetic rod and rope frame).
 
+#include <unistd.h>
+
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -15,7 +17,6 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "core/rgbd_frame.hpp"
@@ -32,13 +33,15 @@ using namespace ropewrap;
 namespace {
 
 const fs::path& scratch() {
-  static const fs::path dir = fs::temp_directory_path() / ("ropewrap-fuzz-" + std::to_string(getpid()));
+  static const fs::path dir =
+      fs::temp_directory_path() / ("ropewrap-fuzz-" + std::to_string(getpid()));
   fs::create_directories(dir);
   return dir;
 }
 
 void write_bytes(const fs::path& p, const std::uint8_t* data, std::size_t n) {
-  std::ofstream(p, std::ios::binary).write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(n));
+  std::ofstream(p, std::ios::binary)
+      .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(n));
 }
 
 void run_perception(const RgbdFrame& frame) {
@@ -48,7 +51,8 @@ void run_perception(const RgbdFrame& frame) {
   if (!camera) camera = perception::camera_from_frame(frame);
   if (!camera) return;
   const perception::PerceptionConfig config;
-  auto rod = perception::estimate_rod(frame, camera->T_world_camera, T_world_marker.translation(), config.rod);
+  auto rod = perception::estimate_rod(
+      frame, camera->T_world_camera, T_world_marker.translation(), config.rod);
   if (!rod) return;
   auto rope = perception::estimate_rope(frame, rod.value(), config.rope);
   if (!rope) return;
@@ -57,7 +61,9 @@ void run_perception(const RgbdFrame& frame) {
   (void)perception::check_wrap(frame, rod.value(), rope.value(), config.wrap);
 }
 
-std::vector<std::uint8_t> encode(const std::string& yaml, const std::vector<uchar>& color, const std::vector<uchar>& depth) {
+std::vector<std::uint8_t> encode(const std::string& yaml,
+                                 const std::vector<uchar>& color,
+                                 const std::vector<uchar>& depth) {
   std::vector<std::uint8_t> out;
   out.push_back(static_cast<std::uint8_t>(yaml.size() >> 8));
   out.push_back(static_cast<std::uint8_t>(yaml.size() & 0xff));

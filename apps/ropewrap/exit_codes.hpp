@@ -10,10 +10,10 @@ namespace ropewrap::app {
 
 inline int report_failure(const Error& e) {
   std::cerr << "ropewrap: " << e.brief() << "\n";
-  const bool bad_input = e.code == ErrorCode::kInvalidArgument || e.code == ErrorCode::kParseError ||
-                         e.code == ErrorCode::kUnknownKey || e.code == ErrorCode::kMissingKey ||
-                         e.code == ErrorCode::kFileNotFound || e.code == ErrorCode::kUnreachable ||
-                         e.code == ErrorCode::kNotVisible;
+  const bool bad_input = e.code == ErrorCode::kInvalidArgument ||
+                         e.code == ErrorCode::kParseError || e.code == ErrorCode::kUnknownKey ||
+                         e.code == ErrorCode::kMissingKey || e.code == ErrorCode::kFileNotFound ||
+                         e.code == ErrorCode::kUnreachable || e.code == ErrorCode::kNotVisible;
   return bad_input ? 2 : 1;
 }
 

@@ -2,7 +2,6 @@
 // files beside this one; `ropewrap --help` lists them.
 
 #include <CLI/CLI.hpp>
-
 #include <filesystem>
 
 #include "perceive.hpp"

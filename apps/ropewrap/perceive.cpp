@@ -1,7 +1,5 @@
 #include "perceive.hpp"
 
-#include "exit_codes.hpp"
-
 #include <chrono>
 #include <iostream>
 #include <memory>
@@ -12,6 +10,7 @@
 #include "core/fiducial_marker.hpp"
 #include "core/rgbd_frame.hpp"
 #include "core/units.hpp"
+#include "exit_codes.hpp"
 #include "perception/camera_localisation.hpp"
 #include "perception/grasp_selection.hpp"
 #include "perception/rod_estimation.hpp"
@@ -68,10 +67,12 @@ int run_perceive(const PerceiveArgs& a) {
     reference = std::move(r).value();
   }
   const RgbdFrame& base = reference ? *reference : frame.value();
-  auto camera = a.use_camera_yaml ? perception::camera_from_frame(base)
-                                  : perception::localise_camera(base, marker.value(), T_world_marker);
+  auto camera = a.use_camera_yaml
+                    ? perception::camera_from_frame(base)
+                    : perception::localise_camera(base, marker.value(), T_world_marker);
   std::string camera_note;
-  if (!camera && !a.use_camera_yaml && camera.error().code == ErrorCode::kNotVisible && base.T_world_camera) {
+  if (!camera && !a.use_camera_yaml && camera.error().code == ErrorCode::kNotVisible &&
+      base.T_world_camera) {
     camera_note = camera.error().brief() + "; using camera.yaml's T_world_camera";
     std::cerr << "ropewrap: " << camera_note << "\n";
     camera = perception::camera_from_frame(base);
@@ -80,8 +81,8 @@ int run_perceive(const PerceiveArgs& a) {
   out["camera"] = camera.value();
   if (!camera_note.empty()) out["camera"]["note"] = camera_note;
   Stopwatch clock;
-  auto rod = perception::estimate_rod(base, camera->T_world_camera, T_world_marker.translation(), config.rod,
-                                      debug.get());
+  auto rod = perception::estimate_rod(
+      base, camera->T_world_camera, T_world_marker.translation(), config.rod, debug.get());
   if (!rod) return fail(rod.error());
   out["timing_ms"]["rod_estimation"] = clock.lap_ms();
   out["rod_estimate"] = rod.value();
@@ -94,17 +95,20 @@ int run_perceive(const PerceiveArgs& a) {
       const perception::HueSegmenter segmenter(rope->hue, config.rope.gate);
       perception::GraspRequest request;
       // default: the paper's first wrap, L = 2 pi R0 + L' with R0 = 1.5 r_rod and L' = 60 mm
-      request.l_gp_active_m = a.l_gp_mm > 0 ? mm_to_m(a.l_gp_mm) : 2 * kPi * 1.5 * rod->radius_m + 0.06;
-      auto grasp = perception::select_grasp(frame.value(), rod.value(), rope.value(), request, config.grasp,
-                                            segmenter, debug.get());
+      request.l_gp_active_m =
+          a.l_gp_mm > 0 ? mm_to_m(a.l_gp_mm) : 2 * kPi * 1.5 * rod->radius_m + 0.06;
+      auto grasp = perception::select_grasp(
+          frame.value(), rod.value(), rope.value(), request, config.grasp, segmenter, debug.get());
       if (!grasp) return fail(grasp.error());
       out["timing_ms"]["grasp_selection"] = clock.lap_ms();
       out["grasp"] = grasp.value();
     }
     if (a.stage == "wrap" || a.stage == "all") {
-      auto wrap = perception::check_wrap(frame.value(), rod.value(), rope.value(), config.wrap, debug.get());
+      auto wrap = perception::check_wrap(
+          frame.value(), rod.value(), rope.value(), config.wrap, debug.get());
       if (!wrap && a.stage == "all" && wrap.error().code == ErrorCode::kRopeLost) {
-        // every stage that applies: an unwrapped scene has no wrap to check, which is said, not fatal
+        // every stage that applies: an unwrapped scene has no wrap to check, which is said,
+        // not fatal
         out["wrap_quality_error"] = wrap.error().brief();
       } else {
         if (!wrap) return fail(wrap.error());
@@ -121,17 +125,27 @@ int run_perceive(const PerceiveArgs& a) {
 
 void add_perceive_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<PerceiveArgs>();
-  CLI::App* cmd = app.add_subcommand("perceive", "Perception stages on one frame folder; JSON estimates on stdout");
-  cmd->add_option("--frame", args->frame_dir, "frame folder (color.png, depth.png, camera.yaml)")->required();
-  cmd->add_option("--reference", args->reference_dir,
-                  "frame of the unwrapped scene to estimate rod and rope from (default: --frame itself)");
-  cmd->add_option("--stage", args->stage,
+  CLI::App* cmd = app.add_subcommand(
+      "perceive", "Perception stages on one frame folder; JSON estimates on stdout");
+  cmd->add_option("--frame", args->frame_dir, "frame folder (color.png, depth.png, camera.yaml)")
+      ->required();
+  cmd->add_option(
+      "--reference",
+      args->reference_dir,
+      "frame of the unwrapped scene to estimate rod and rope from (default: --frame itself)");
+  cmd->add_option("--stage",
+                  args->stage,
                   "rod; rope (+rod); grasp (+rod, rope); wrap (+rod, rope: h, q_a, crossing); all")
       ->check(CLI::IsMember({"rod", "rope", "grasp", "wrap", "all"}))
       ->capture_default_str();
   cmd->add_option("--debug", args->debug_dir, "write overlays and masks as PNGs into this folder");
-  cmd->add_option("--l-gp-mm", args->l_gp_mm, "active-section grasp length below the rod [mm] (default: the paper's first L = 3 pi r_rod + 60)");
-  cmd->add_flag("--camera-yaml", args->use_camera_yaml, "take the camera pose from camera.yaml, not the marker");
+  cmd->add_option("--l-gp-mm",
+                  args->l_gp_mm,
+                  "active-section grasp length below the rod [mm] (default: the paper's first L = "
+                  "3 pi r_rod + 60)");
+  cmd->add_flag("--camera-yaml",
+                args->use_camera_yaml,
+                "take the camera pose from camera.yaml, not the marker");
   cmd->callback([args, &exit_code] { exit_code = run_perceive(*args); });
 }
 

@@ -42,7 +42,9 @@ struct SimArgs {
 };
 
 // the simulator's state after `wraps` completed wraps, beside that wrap's frame
-fs::path state_file(const fs::path& dir, int wraps) { return dir / control::wrap_frame_name(wraps) / "sim_state.bin"; }
+fs::path state_file(const fs::path& dir, int wraps) {
+  return dir / control::wrap_frame_name(wraps) / "sim_state.bin";
+}
 
 Result<std::string> read_text(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -56,16 +58,21 @@ report::ScenarioTruth scenario_truth(const Scenario& sc) {
 
 // The output folder's files after a checkpoint: result.json and report.html from the record.
 Status write_outputs(const fs::path& dir, const control::SessionRecord& r, const Scenario& sc) {
-  if (Status s = write_file_atomically(dir / "result.json", report::result_json(r, scenario_truth(sc)) + "\n"); !s) {
+  if (Status s = write_file_atomically(dir / "result.json",
+                                       report::result_json(r, scenario_truth(sc)) + "\n");
+      !s) {
     return s;
   }
-  return write_file_atomically(dir / "report.html", report::session_report_html(r, scenario_truth(sc)));
+  return write_file_atomically(dir / "report.html",
+                               report::session_report_html(r, scenario_truth(sc)));
 }
 
 int run_sim(const SimArgs& a) {
   const bool resume = !a.resume.empty();
   const fs::path dir = resume ? fs::path(a.resume) : fs::path(a.out);
-  if (dir.empty()) return report_failure(make_error(ErrorCode::kInvalidArgument, "give --out DIR (or --resume DIR)"));
+  if (dir.empty())
+    return report_failure(
+        make_error(ErrorCode::kInvalidArgument, "give --out DIR (or --resume DIR)"));
   // the scenario travels with the session folder, so --resume needs nothing else
   const fs::path scenario_path = resume ? dir / "scenario.yaml" : fs::path(a.scenario);
   auto sc = load_scenario(scenario_path);
@@ -77,11 +84,13 @@ int run_sim(const SimArgs& a) {
     try {
       sc->seed = std::stoull(seed_text.value());
     } catch (const std::exception&) {
-      return report_failure(make_error(ErrorCode::kParseError, (dir / "seed.txt").string() + ": '" + seed_text.value() +
-                                                                   "' is not a seed (expected a non-negative integer)"));
+      return report_failure(make_error(ErrorCode::kParseError,
+                                       (dir / "seed.txt").string() + ": '" + seed_text.value() +
+                                           "' is not a seed (expected a non-negative integer)"));
     }
   }
-  auto controller = control::load_controller_config(data_path("config/default.yaml"), sc->controller);
+  auto controller =
+      control::load_controller_config(data_path("config/default.yaml"), sc->controller);
   if (!controller) return report_failure(controller.error());
   if (a.max_wraps > 0) controller->max_wraps = a.max_wraps;
 
@@ -111,7 +120,8 @@ int run_sim(const SimArgs& a) {
     if (ec) return report_failure(make_error(ErrorCode::kIoError, "cannot create " + dir.string()));
     auto text = read_text(scenario_path);
     if (!text) return report_failure(text.error());
-    if (Status s = write_file_atomically(dir / "scenario.yaml", text.value()); !s) return report_failure(s.error());
+    if (Status s = write_file_atomically(dir / "scenario.yaml", text.value()); !s)
+      return report_failure(s.error());
     if (Status s = write_file_atomically(dir / "seed.txt", std::to_string(sc->seed) + "\n"); !s) {
       return report_failure(s.error());
     }
@@ -144,7 +154,9 @@ int run_sim(const SimArgs& a) {
       if (t + 1e-9 < next) return;
       next = t + a.film_every_s;
       auto f = sim.world().capture(0);
-      if (f) cv::imwrite((dir / "film" / (std::to_string(100000 + k++).substr(1) + ".png")).string(), f->color);
+      if (f)
+        cv::imwrite((dir / "film" / (std::to_string(100000 + k++).substr(1) + ".png")).string(),
+                    f->color);
     });
   }
   std::ofstream log(dir / "session.log", std::ios::app);
@@ -164,30 +176,37 @@ int run_sim(const SimArgs& a) {
   setup.on_frame = [&](const std::string& name, const RgbdFrame& f) {
     std::error_code dir_ec;
     fs::create_directories(dir / name, dir_ec);
-    if (Status s = write_frame_files(f, dir / name); !s) std::cerr << "ropewrap: " << s.error().brief() << "\n";
+    if (Status s = write_frame_files(f, dir / name); !s)
+      std::cerr << "ropewrap: " << s.error().brief() << "\n";
     std::ofstream(dir / name / "truth.json") << sim.world().truth_json() << "\n";
   };
   setup.debug_dir = [&](int n) { return dir / control::wrap_frame_name(n) / "debug"; };
   setup.checkpoint = [&](const control::SessionRecord& r) -> Status {
     if (Status s = sim.save_state(state_file(dir, static_cast<int>(r.wraps.size()))); !s) return s;
-    if (Status s = write_file_atomically(dir / "session.json", control::session_to_json(r) + "\n"); !s) return s;
+    if (Status s = write_file_atomically(dir / "session.json", control::session_to_json(r) + "\n");
+        !s)
+      return s;
     Status out = write_outputs(dir, r, sc.value());
     if (a.kill_after_wraps > 0 && static_cast<int>(r.wraps.size()) == a.kill_after_wraps) {
-      std::cerr << "\nropewrap: --kill-after-wraps " << a.kill_after_wraps << ": exiting as a crash would\n";
+      std::cerr << "\nropewrap: --kill-after-wraps " << a.kill_after_wraps
+                << ": exiting as a crash would\n";
       std::_Exit(137);
     }
     return out;
   };
   setup.progress = [&](int wrap, const std::string& phase) {
     if (a.quiet) return;
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
     const int done = std::max(0, wrap - 1 - wraps_at_start);
     std::ostringstream eta;
     if (done > 0) {
-      eta << ", ETA <= " << static_cast<int>(elapsed / done * (setup.controller.max_wraps - wrap + 1)) << " s";
+      eta << ", ETA <= "
+          << static_cast<int>(elapsed / done * (setup.controller.max_wraps - wrap + 1)) << " s";
     }
-    std::cerr << "\r\033[K" << sc->name << ": wrap " << wrap << "/" << setup.controller.max_wraps << " " << phase
-              << " (" << static_cast<int>(elapsed) << " s" << eta.str() << ")" << std::flush;
+    std::cerr << "\r\033[K" << sc->name << ": wrap " << wrap << "/" << setup.controller.max_wraps
+              << " " << phase << " (" << static_cast<int>(elapsed) << " s" << eta.str() << ")"
+              << std::flush;
   };
   setup.log = [&](const std::string& line) {
     log << line << "\n" << std::flush;
@@ -198,12 +217,14 @@ int run_sim(const SimArgs& a) {
   const control::SessionRecord final = control::run_session(setup, record, initial, current);
   if (!a.quiet) std::cerr << "\r\033[K";
   // the final record (a stop without a completed wrap included) is written too
-  if (Status s = write_file_atomically(dir / "session.json", control::session_to_json(final) + "\n"); !s) {
+  if (Status s =
+          write_file_atomically(dir / "session.json", control::session_to_json(final) + "\n");
+      !s) {
     return report_failure(s.error());
   }
   if (Status s = write_outputs(dir, final, sc.value()); !s) return report_failure(s.error());
-  std::cout << "sim: " << sc->name << ": " << final.stop_reason << " after " << final.wraps.size() << " wraps; report "
-            << (dir / "report.html").string() << "\n";
+  std::cout << "sim: " << sc->name << ": " << final.stop_reason << " after " << final.wraps.size()
+            << " wraps; report " << (dir / "report.html").string() << "\n";
   return final.converged ? 0 : 1;
 }
 
@@ -218,14 +239,17 @@ struct ExperimentArgs {
 };
 
 int run_experiment(const ExperimentArgs& a, const std::string& self) {
-  std::vector<std::string> names{"rod1_rope1", "rod1_rope2", "rod1_rope3", "rod2_rope1", "rod2_rope2", "rod2_rope3"};
+  std::vector<std::string> names{
+      "rod1_rope1", "rod1_rope2", "rod1_rope3", "rod2_rope1", "rod2_rope2", "rod2_rope3"};
   std::vector<fs::path> scenarios;
   for (const auto& n : names) scenarios.push_back(data_path("scenarios/paper/" + n + ".yaml"));
   std::error_code ec;
   const fs::path variants_dir = fs::path(a.out) / "variants";
   const fs::path first_dir = a.variants > 0 ? variants_dir : fs::path(a.out);
   fs::create_directories(first_dir, ec);
-  if (ec) return report_failure(make_error(ErrorCode::kIoError, "cannot create " + first_dir.string() + ": " + ec.message()));
+  if (ec)
+    return report_failure(make_error(ErrorCode::kIoError,
+                                     "cannot create " + first_dir.string() + ": " + ec.message()));
   for (int i = 0; i < a.variants; ++i) {
     const std::string yaml = variant_scenario_yaml(a.variant_seed, i);
     auto sc = parse_scenario(yaml, "variant " + std::to_string(i));
@@ -242,7 +266,8 @@ int run_experiment(const ExperimentArgs& a, const std::string& self) {
       const fs::path& sc = scenarios[i];
       const fs::path out = fs::path(a.out) / names[i];
       std::ostringstream cmd;
-      cmd << "'" << self << "' sim --quiet --scenario '" << sc.string() << "' --out '" << out.string() << "'";
+      cmd << "'" << self << "' sim --quiet --scenario '" << sc.string() << "' --out '"
+          << out.string() << "'";
       if (a.max_wraps > 0) cmd << " --max-wraps " << a.max_wraps;
       cmd << " > '" << (fs::path(a.out) / (names[i] + ".out")).string() << "' 2>&1";
       const int rc = std::system(cmd.str().c_str());
@@ -259,13 +284,17 @@ int run_experiment(const ExperimentArgs& a, const std::string& self) {
   std::ostringstream md;
   md.precision(3);
   md << "# ropewrap experiment: the paper's six scenarios"
-     << (a.variants > 0 ? " and " + std::to_string(a.variants) + " generated variants (OUT/variants/)" : std::string())
+     << (a.variants > 0
+             ? " and " + std::to_string(a.variants) + " generated variants (OUT/variants/)"
+             : std::string())
      << "\n\n## Table III equivalent: advance a per wrap [mm]\n\n"
-     << "| scenario | converged | wraps | a per wrap [mm] | final true gap, turn average [mm] | at the front [mm] | "
+     << "| scenario | converged | wraps | a per wrap [mm] | final true gap, turn average [mm] | at "
+        "the front [mm] | "
         "final true sag [mm] |\n|---|---|---|---|---|---|---|\n";
   std::ostringstream t2;
   t2.precision(3);
-  t2 << "\n## Table II equivalent: selected R and L' per wrap [mm]\n\n| scenario | R per wrap | L' per wrap |\n|---|---|---|\n";
+  t2 << "\n## Table II equivalent: selected R and L' per wrap [mm]\n\n| scenario | R per wrap | L' "
+        "per wrap |\n|---|---|---|\n";
   bool all = true;
   std::vector<report::ExperimentSession> sessions;
   for (const std::string& n : names) {
@@ -287,13 +316,16 @@ int run_experiment(const ExperimentArgs& a, const std::string& self) {
     if (record) {
       session.record = std::move(record).value();
     } else {
-      std::cerr << "experiment: " << n << " counts as not converged in the acceptance measures: "
-                << record.error().brief() << "\n";
+      std::cerr << "experiment: " << n
+                << " counts as not converged in the acceptance measures: " << record.error().brief()
+                << "\n";
     }
     sessions.push_back(std::move(session));
     std::ostringstream adv, R, L;
     adv.precision(3), R.precision(3), L.precision(3);
-    nlohmann::json row{{"scenario", n}, {"converged", j["converged"]}, {"wraps_to_converge", j["wraps_to_converge"]},
+    nlohmann::json row{{"scenario", n},
+                       {"converged", j["converged"]},
+                       {"wraps_to_converge", j["wraps_to_converge"]},
                        {"stop_reason", j["stop_reason"]}};
     for (const auto& w : j["wraps"]) {
       adv << w["advance_mm"].get<double>() << " ";
@@ -310,8 +342,9 @@ int run_experiment(const ExperimentArgs& a, const std::string& self) {
       if (v.is_number()) s << v.get<double>();
       return s.str();
     };
-    md << "| " << n << " | " << (j["converged"].get<bool>() ? "yes" : "no") << " | " << j["wraps"].size() << " | "
-       << adv.str() << "| " << (last.is_null() ? "" : num(last["truth"]["gap_mm"])) << " | "
+    md << "| " << n << " | " << (j["converged"].get<bool>() ? "yes" : "no") << " | "
+       << j["wraps"].size() << " | " << adv.str() << "| "
+       << (last.is_null() ? "" : num(last["truth"]["gap_mm"])) << " | "
        << (last.is_null() ? "" : num(last["truth"]["gap_at_front_mm"])) << " | "
        << (last.is_null() ? "" : num(last["truth"]["sag_mm"])) << " |\n";
     t2 << "| " << n << " | " << R.str() << "| " << L.str() << "|\n";
@@ -319,11 +352,14 @@ int run_experiment(const ExperimentArgs& a, const std::string& self) {
     tables.push_back(row);
   }
   md << t2.str() << report::experiment_summary_markdown(report::summarise_experiment(sessions));
-  if (Status s = write_file_atomically(fs::path(a.out) / "tables.md", md.str()); !s) return report_failure(s.error());
-  if (Status s = write_file_atomically(fs::path(a.out) / "tables.json", tables.dump(1) + "\n"); !s) {
+  if (Status s = write_file_atomically(fs::path(a.out) / "tables.md", md.str()); !s)
+    return report_failure(s.error());
+  if (Status s = write_file_atomically(fs::path(a.out) / "tables.json", tables.dump(1) + "\n");
+      !s) {
     return report_failure(s.error());
   }
-  std::cout << md.str() << "\nexperiment: tables in " << (fs::path(a.out) / "tables.md").string() << "\n";
+  std::cout << md.str() << "\nexperiment: tables in " << (fs::path(a.out) / "tables.md").string()
+            << "\n";
   return all ? 0 : 1;
 }
 
@@ -331,38 +367,48 @@ int run_experiment(const ExperimentArgs& a, const std::string& self) {
 
 void add_session_commands(CLI::App& app, int& exit_code, const std::string& self_path) {
   auto s = std::make_shared<SimArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "sim", "One autonomous wrapping session in the simulator until both stop rules hold; result.json + report.html");
+  CLI::App* cmd = app.add_subcommand("sim",
+                                     "One autonomous wrapping session in the simulator until both "
+                                     "stop rules hold; result.json + report.html");
   cmd->add_option("--scenario", s->scenario, "scenario YAML");
   cmd->add_option("--out", s->out, "output folder");
-  cmd->add_option("--resume", s->resume, "continue the killed session in this folder from its last completed wrap");
-  cmd->add_option("--seed", s->seed, "seed (default: the scenario's)")->each([s](const std::string&) {
-    s->seed_given = true;
-  });
+  cmd->add_option("--resume",
+                  s->resume,
+                  "continue the killed session in this folder from its last completed wrap");
+  cmd->add_option("--seed", s->seed, "seed (default: the scenario's)")
+      ->each([s](const std::string&) { s->seed_given = true; });
   cmd->add_option("--max-wraps", s->max_wraps, "wrap limit (default: config/default.yaml's)");
   cmd->add_flag("--quiet", s->quiet, "no progress line or log on stderr");
-  cmd->add_option("--film-every-s", s->film_every_s, "also film the robot's motion into DIR/film/ every S simulated seconds");
-  cmd->add_option("--kill-after-wraps", s->kill_after_wraps,
-                  "testing aid: exit abruptly (as a crash would) right after the Nth wrap's checkpoint");
+  cmd->add_option("--film-every-s",
+                  s->film_every_s,
+                  "also film the robot's motion into DIR/film/ every S simulated seconds");
+  cmd->add_option(
+      "--kill-after-wraps",
+      s->kill_after_wraps,
+      "testing aid: exit abruptly (as a crash would) right after the Nth wrap's checkpoint");
   cmd->callback([s, &exit_code] {
     if (s->resume.empty() && (s->scenario.empty() || s->out.empty())) {
-      exit_code = report_failure(make_error(ErrorCode::kInvalidArgument, "sim needs --scenario and --out, or --resume DIR"));
+      exit_code = report_failure(make_error(ErrorCode::kInvalidArgument,
+                                            "sim needs --scenario and --out, or --resume DIR"));
       return;
     }
     exit_code = run_sim(*s);
   });
 
   auto e = std::make_shared<ExperimentArgs>();
-  CLI::App* ex = app.add_subcommand(
-      "experiment",
-      "The paper's six rod x rope scenarios (and --variants generated ones), each a session into OUT/<name>/, and "
-      "Tables II/III");
+  CLI::App* ex = app.add_subcommand("experiment",
+                                    "The paper's six rod x rope scenarios (and --variants "
+                                    "generated ones), each a session into OUT/<name>/, and "
+                                    "Tables II/III");
   ex->add_option("--out", e->out, "output folder")->required();
   ex->add_option("--jobs", e->jobs, "sessions at a time")->capture_default_str();
   ex->add_option("--max-wraps", e->max_wraps, "wrap limit per session");
-  ex->add_option("--variants", e->variants, "also run this many generated variants (other rods, colours, camera poses)")
+  ex->add_option("--variants",
+                 e->variants,
+                 "also run this many generated variants (other rods, colours, camera poses)")
       ->check(CLI::Range(0, 100));
-  ex->add_option("--variant-seed", e->variant_seed, "seed of the variant generator")->capture_default_str();
+  ex->add_option("--variant-seed", e->variant_seed, "seed of the variant generator")
+      ->capture_default_str();
   ex->callback([e, &exit_code, self_path] { exit_code = run_experiment(*e, self_path); });
 }
 

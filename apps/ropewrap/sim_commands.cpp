@@ -9,15 +9,15 @@
 #include <sstream>
 
 #include "core/atomic_file.hpp"
+#include "core/data_paths.hpp"
 #include "core/scenario.hpp"
 #include "core/units.hpp"
-#include "report/image_page.hpp"
-#include "core/data_paths.hpp"
+#include "exit_codes.hpp"
 #include "planning/wrap_planner.hpp"
+#include "report/image_page.hpp"
 #include "sim/arm_wrap.hpp"
 #include "sim/scripted_wrap.hpp"
 #include "sim/sim_world.hpp"
-#include "exit_codes.hpp"
 #include "sweep.hpp"
 
 namespace ropewrap::app {
@@ -58,7 +58,8 @@ int run_sim_frame(const FrameArgs& a) {
     return write_text(tmp / "truth.json", truth);
   });
   if (!s) return fail(s.error());
-  std::cout << "sim-frame: " << sc.value().name << " seed " << sc.value().seed << " -> " << a.out << "\n";
+  std::cout << "sim-frame: " << sc.value().name << " seed " << sc.value().seed << " -> " << a.out
+            << "\n";
   return 0;
 }
 
@@ -78,8 +79,10 @@ struct WrapArgs {
 //! The left arm's plan for the scripted wrap on the scenario's true rod: the L′/R search from
 //! (R, L′) as asked, the grasp point on the hanging rope, the spiral starting at the drape's
 //! departure point.
-Result<planning::WrapMotion> plan_scripted_arm_wrap(const planning::WrapPlanner& planner, const Scenario& sc,
-                                                    planning::SpiralParams spiral, double axial_origin_m) {
+Result<planning::WrapMotion> plan_scripted_arm_wrap(const planning::WrapPlanner& planner,
+                                                    const Scenario& sc,
+                                                    planning::SpiralParams spiral,
+                                                    double axial_origin_m) {
   spiral.axial_origin_m = axial_origin_m;
   const double d = sc.rope.properties.diameter_m;
   return planner.plan(spiral, [&](const planning::SpiralParams& s) {
@@ -99,8 +102,9 @@ int run_sim_wrap(const WrapArgs& a) {
   if (a.radius_mm < 0 || spiral.radius_m > 3 * scenario.rod.radius_m || spiral.lprime_m < 0.01 ||
       spiral.lprime_m > 0.15 || std::abs(spiral.advance_m) > 0.1) {
     std::ostringstream m;
-    m << "--radius-mm " << a.radius_mm << ", --lprime-mm " << a.lprime_mm << ", --advance-mm " << a.advance_mm
-      << ": expected 0 < R <= 3 r_rod (" << 3 * m_to_mm(scenario.rod.radius_m) << " mm), 10 <= L' <= 150 mm, |a| <= 100 mm";
+    m << "--radius-mm " << a.radius_mm << ", --lprime-mm " << a.lprime_mm << ", --advance-mm "
+      << a.advance_mm << ": expected 0 < R <= 3 r_rod (" << 3 * m_to_mm(scenario.rod.radius_m)
+      << " mm), 10 <= L' <= 150 mm, |a| <= 100 mm";
     return fail(make_error(ErrorCode::kInvalidArgument, m.str()));
   }
   // floating gripper: it starts holding the rope at the spiral's θ = 0 point; arm: the rope
@@ -123,16 +127,18 @@ int run_sim_wrap(const WrapArgs& a) {
       if (t + 1e-9 < next_frame) return;
       next_frame = t + a.frames_every_s;
       auto f = w.capture(0);
-      if (f) cv::imwrite((film / (std::to_string(10000 + frame_index++).substr(1) + ".png")).string(), f->color);
+      if (f)
+        cv::imwrite((film / (std::to_string(10000 + frame_index++).substr(1) + ".png")).string(),
+                    f->color);
     };
   }
   Result<sim::WrapOutcome> outcome = make_error(ErrorCode::kInvalidArgument, "no wrap ran");
   std::string mode = "floating gripper";
   if (a.arm) {
-    const planning::RodModel rod{scenario.rod.center_m, scenario.rod.axis(), scenario.rod.radius_m,
-                                 scenario.rod.length_m};
-    auto planner = planning::WrapPlanner::create(data_path("robots/yumi/yumi.urdf"),
-                                                 data_path("robots/yumi/home.yaml"), rod);
+    const planning::RodModel rod{
+        scenario.rod.center_m, scenario.rod.axis(), scenario.rod.radius_m, scenario.rod.length_m};
+    auto planner = planning::WrapPlanner::create(
+        data_path("robots/yumi/yumi.urdf"), data_path("robots/yumi/home.yaml"), rod);
     if (!planner) return fail(planner.error());
     auto motion = plan_scripted_arm_wrap(planner.value(), scenario, spiral, w.axial_departure_m());
     if (!motion) return fail(motion.error());
@@ -162,16 +168,21 @@ int run_sim_wrap(const WrapArgs& a) {
   auto mm = [](const std::optional<double>& v) {
     std::ostringstream s;
     s.precision(3);
-    if (v) s << m_to_mm(*v) << " mm"; else s << "n/a";
+    if (v)
+      s << m_to_mm(*v) << " mm";
+    else
+      s << "n/a";
     return s.str();
   };
   std::ostringstream line;
   line.precision(3);
-  line << "sim-wrap: " << scenario.name << " a " << a.advance_mm << " R " << m_to_mm(spiral.radius_m) << " L' "
-       << m_to_mm(spiral.lprime_m) << " mm (" << mode << "): gap " << mm(m.gap_m) << ", sag " << mm(m.sag_m) << ", pitch " << mm(m.pitch_m)
-       << ", winding " << rad_to_deg(m.winding_rad) << " deg, crossed " << (m.crossed ? "yes" : "no")
-       << ", fixed shift " << m_to_mm(m.fixed_shift_m) << " mm, sim " << o.sim_time_s << " s in " << o.wall_time_s
-       << " s wall (RTF " << o.sim_time_s / o.wall_time_s << ")";
+  line << "sim-wrap: " << scenario.name << " a " << a.advance_mm << " R "
+       << m_to_mm(spiral.radius_m) << " L' " << m_to_mm(spiral.lprime_m) << " mm (" << mode
+       << "): gap " << mm(m.gap_m) << ", sag " << mm(m.sag_m) << ", pitch " << mm(m.pitch_m)
+       << ", winding " << rad_to_deg(m.winding_rad) << " deg, crossed "
+       << (m.crossed ? "yes" : "no") << ", fixed shift " << m_to_mm(m.fixed_shift_m) << " mm, sim "
+       << o.sim_time_s << " s in " << o.wall_time_s << " s wall (RTF "
+       << o.sim_time_s / o.wall_time_s << ")";
 
   report::ImagePage page;
   page.title = "ropewrap sim-wrap: " + scenario.name;
@@ -196,8 +207,10 @@ int run_sim_wrap(const WrapArgs& a) {
                       {"Lprime_mm", m_to_mm(spiral.lprime_m)},
                       {"gripper", a.arm ? "arm" : "floating"}};
   truth["wrap_at_spiral_end"] = nlohmann::json::parse(o.at_spiral_end.to_json());
-  truth["timing"] = {{"sim_time_s", o.sim_time_s}, {"wall_time_s", o.wall_time_s},
-                     {"real_time_factor", o.sim_time_s / o.wall_time_s}, {"max_contacts", o.max_contacts}};
+  truth["timing"] = {{"sim_time_s", o.sim_time_s},
+                     {"wall_time_s", o.wall_time_s},
+                     {"real_time_factor", o.sim_time_s / o.wall_time_s},
+                     {"max_contacts", o.max_contacts}};
   Status s = write_folder_atomically(a.out, [&](const fs::path& tmp) -> Status {
     for (const char* sub : {"before", "after"}) fs::create_directories(tmp / sub);
     if (Status x = write_frame_files(before.value(), tmp / "before"); !x) return x;
@@ -217,31 +230,37 @@ int run_sim_wrap(const WrapArgs& a) {
 
 void add_sim_commands(CLI::App& app, int& exit_code) {
   auto frame = std::make_shared<FrameArgs>();
-  CLI::App* f = app.add_subcommand("sim-frame", "Render the initial scene (rope over the rod, unwrapped) as a frame folder");
+  CLI::App* f = app.add_subcommand(
+      "sim-frame", "Render the initial scene (rope over the rod, unwrapped) as a frame folder");
   f->add_option("--scenario", frame->scenario, "scenario YAML")->required();
   f->add_option("--out", frame->out, "output frame folder")->required();
-  f->add_option("--seed", frame->seed, "noise seed (default: the scenario's)")->each([frame](const std::string&) {
-    frame->seed_given = true;
-  });
+  f->add_option("--seed", frame->seed, "noise seed (default: the scenario's)")
+      ->each([frame](const std::string&) { frame->seed_given = true; });
   f->callback([frame, &exit_code] { exit_code = run_sim_frame(*frame); });
 
   auto wrap = std::make_shared<WrapArgs>();
-  CLI::App* w = app.add_subcommand(
-      "sim-wrap", "One scripted wrap with the floating gripper (or --arm: the planned YuMi left arm); frames before/after + truth");
+  CLI::App* w = app.add_subcommand("sim-wrap",
+                                   "One scripted wrap with the floating gripper (or --arm: the "
+                                   "planned YuMi left arm); frames before/after + truth");
   w->add_option("--scenario", wrap->scenario, "scenario YAML")->required();
   w->add_option("--out", wrap->out, "output folder")->required();
   w->add_option("--advance-mm", wrap->advance_mm, "advance a per wrap [mm]")->capture_default_str();
   w->add_option("--radius-mm", wrap->radius_mm, "spiral radius R [mm] (default: the rod radius)");
   w->add_option("--lprime-mm", wrap->lprime_mm, "safe distance L' [mm]")->capture_default_str();
-  w->add_option("--seed", wrap->seed, "noise seed (default: the scenario's)")->each([wrap](const std::string&) {
-    wrap->seed_given = true;
-  });
-  w->add_option("--timestep-s", wrap->options.timestep_s, "physics step [s]")->capture_default_str();
-  w->add_option("--segment-m", wrap->options.segment_length_m, "rope segment length [m]")->capture_default_str();
-  w->add_flag("--arm", wrap->arm,
-              "the YuMi left arm executes the planned motion (L'/R search from --radius-mm/--lprime-mm, pick, spiral, "
+  w->add_option("--seed", wrap->seed, "noise seed (default: the scenario's)")
+      ->each([wrap](const std::string&) { wrap->seed_given = true; });
+  w->add_option("--timestep-s", wrap->options.timestep_s, "physics step [s]")
+      ->capture_default_str();
+  w->add_option("--segment-m", wrap->options.segment_length_m, "rope segment length [m]")
+      ->capture_default_str();
+  w->add_flag("--arm",
+              wrap->arm,
+              "the YuMi left arm executes the planned motion (L'/R search from "
+              "--radius-mm/--lprime-mm, pick, spiral, "
               "release, align) instead of the floating gripper");
-  w->add_option("--frames-every-s", wrap->frames_every_s, "also film the run into <out>.frames/ every S seconds");
+  w->add_option("--frames-every-s",
+                wrap->frames_every_s,
+                "also film the run into <out>.frames/ every S seconds");
   w->callback([wrap, &exit_code] { exit_code = run_sim_wrap(*wrap); });
 
   add_sweep_command(app, exit_code);

@@ -82,7 +82,8 @@ int run(const SweepArgs& a) {
     std::string body = text.str();
     const auto b = body.find(kBegin), e = body.find(kEnd);
     if (b == std::string::npos || e == std::string::npos || e < b) {
-      std::cerr << "ropewrap: " << doc << " has no " << kBegin << " ... " << kEnd << " block to replace\n";
+      std::cerr << "ropewrap: " << doc << " has no " << kBegin << " ... " << kEnd
+                << " block to replace\n";
       return 1;
     }
     body = body.substr(0, b + std::string(kBegin).size()) + "\n" + md + body.substr(e);
@@ -99,15 +100,22 @@ int run(const SweepArgs& a) {
 
 void add_sweep_command(CLI::App& app, int& exit_code) {
   auto a = std::make_shared<SweepArgs>();
-  CLI::App* c = app.add_subcommand("sim-sweep", "Gap and sag vs advance over presets x rods (physics acceptance sweep)");
-  c->add_option("--out", a->out, "output folder for sweep.json and sweep.md")->capture_default_str();
+  CLI::App* c = app.add_subcommand(
+      "sim-sweep", "Gap and sag vs advance over presets x rods (physics acceptance sweep)");
+  c->add_option("--out", a->out, "output folder for sweep.json and sweep.md")
+      ->capture_default_str();
   c->add_option("--presets", a->presets, "rope presets")->capture_default_str();
   c->add_option("--rods-mm", a->rods_mm, "rod radii [mm]")->capture_default_str();
-  c->add_option("--advances-mm", a->advances_mm, "advances a [mm] for every preset (default: -40 to 50 in 10 mm steps)");
-  c->add_option("--wide-advance-mm", a->wide_advance_mm, "a of the R = 1.5 r runs [mm]")->capture_default_str();
+  c->add_option("--advances-mm",
+                a->advances_mm,
+                "advances a [mm] for every preset (default: -40 to 50 in 10 mm steps)");
+  c->add_option("--wide-advance-mm", a->wide_advance_mm, "a of the R = 1.5 r runs [mm]")
+      ->capture_default_str();
   c->add_option("--jobs", a->jobs, "parallel simulations")->capture_default_str();
-  c->add_option("--tolerance-mm", a->tolerance_mm, "monotonicity tolerance [mm]")->capture_default_str();
-  c->add_option("--doc", a->doc, "Markdown file whose sim-sweep block is replaced")->capture_default_str();
+  c->add_option("--tolerance-mm", a->tolerance_mm, "monotonicity tolerance [mm]")
+      ->capture_default_str();
+  c->add_option("--doc", a->doc, "Markdown file whose sim-sweep block is replaced")
+      ->capture_default_str();
   c->add_flag("--no-doc", a->no_doc, "do not touch the Markdown file");
   c->callback([a, &exit_code] { exit_code = run(*a); });
 }

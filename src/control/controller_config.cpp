@@ -32,27 +32,34 @@ const std::vector<Key>& keys() {
       {"R_min_rod_radii", [](ControllerConfig& c, double v) { c.R_min_rod_radii = v; }},
       {"a_min_mm", [](ControllerConfig& c, double v) { c.a_min_m = 1e-3 * v; }},
       {"a_max_mm", [](ControllerConfig& c, double v) { c.a_max_m = 1e-3 * v; }},
-      {"a_unreachable_step_mm", [](ControllerConfig& c, double v) { c.a_unreachable_step_m = 1e-3 * v; }},
+      {"a_unreachable_step_mm",
+       [](ControllerConfig& c, double v) { c.a_unreachable_step_m = 1e-3 * v; }},
       {"Lprime_min_mm", [](ControllerConfig& c, double v) { c.lprime_min_m = 1e-3 * v; }},
       {"Lprime_max_mm", [](ControllerConfig& c, double v) { c.lprime_max_m = 1e-3 * v; }},
-      {"max_wraps", [](ControllerConfig& c, double v) { c.max_wraps = static_cast<int>(std::lround(v)); }},
+      {"max_wraps",
+       [](ControllerConfig& c, double v) { c.max_wraps = static_cast<int>(std::lround(v)); }},
       {"hold_below_rod_mm", [](ControllerConfig& c, double v) { c.hold_below_rod_m = 1e-3 * v; }},
       {"hold_along_rod_mm", [](ControllerConfig& c, double v) { c.hold_along_rod_m = 1e-3 * v; }},
   };
   return k;
 }
 
-Status set_key(ControllerConfig& c, const std::string& source, const std::string& name, const std::string& text) {
+Status set_key(ControllerConfig& c,
+               const std::string& source,
+               const std::string& name,
+               const std::string& text) {
   for (const Key& k : keys()) {
     if (name != k.name) continue;
     double v = 0;
     try {
       v = YAML::Load(text).as<double>();
     } catch (const YAML::Exception&) {
-      return make_error(ErrorCode::kInvalidArgument, source + ": " + name + " = '" + text + "', expected a number");
+      return make_error(ErrorCode::kInvalidArgument,
+                        source + ": " + name + " = '" + text + "', expected a number");
     }
     if (!std::isfinite(v)) {
-      return make_error(ErrorCode::kInvalidArgument, source + ": " + name + " = '" + text + "', expected a finite number");
+      return make_error(ErrorCode::kInvalidArgument,
+                        source + ": " + name + " = '" + text + "', expected a finite number");
     }
     k.set(c, v);
     return {};
@@ -62,14 +69,19 @@ Status set_key(ControllerConfig& c, const std::string& source, const std::string
 
 Status validate(const ControllerConfig& c, const std::string& source) {
   std::ostringstream bad;
-  if (!(c.K_PR_m_per_mm > 0) || !(c.K_Pa_m > 0)) bad << "gains K_PR_m_per_mm and K_Pa_m must be > 0; ";
+  if (!(c.K_PR_m_per_mm > 0) || !(c.K_Pa_m > 0))
+    bad << "gains K_PR_m_per_mm and K_Pa_m must be > 0; ";
   if (!(c.t_R_rope_diameters > 0)) bad << "t_R_rope_diameters must be > 0; ";
   if (!(c.t_a > 0 && c.t_a < 1)) bad << "t_a must lie in (0, 1); ";
   if (!(c.q_a_zero >= 0 && c.q_a_zero < 1)) bad << "q_a_zero must lie in [0, 1); ";
-  if (!(c.crossed_max_q_a > 0 && c.crossed_max_q_a <= 1)) bad << "crossed_max_q_a must lie in (0, 1]; ";
-  if (!(c.steady_max_q_a > c.q_a_zero && c.steady_max_q_a <= 1)) bad << "steady_max_q_a must lie in (q_a_zero, 1]; ";
-  if (!(c.sprung_gap_excess_rope_diameters > 0)) bad << "sprung_gap_excess_rope_diameters must be > 0; ";
-  if (!(c.R_sprung_step_m >= 0 && c.R_sprung_step_m <= 0.02)) bad << "R_sprung_step_mm must lie in [0, 20]; ";
+  if (!(c.crossed_max_q_a > 0 && c.crossed_max_q_a <= 1))
+    bad << "crossed_max_q_a must lie in (0, 1]; ";
+  if (!(c.steady_max_q_a > c.q_a_zero && c.steady_max_q_a <= 1))
+    bad << "steady_max_q_a must lie in (q_a_zero, 1]; ";
+  if (!(c.sprung_gap_excess_rope_diameters > 0))
+    bad << "sprung_gap_excess_rope_diameters must be > 0; ";
+  if (!(c.R_sprung_step_m >= 0 && c.R_sprung_step_m <= 0.02))
+    bad << "R_sprung_step_mm must lie in [0, 20]; ";
   if (!(c.R_min_rod_radii >= 1 && c.R_min_rod_radii <= c.R0_rod_radii && c.R0_rod_radii <= 3)) {
     bad << "expected 1 <= R_min_rod_radii <= R0_rod_radii <= 3; ";
   }
@@ -80,9 +92,12 @@ Status validate(const ControllerConfig& c, const std::string& source) {
     bad << "expected 0 < Lprime_min_mm <= Lprime_max_mm <= 150; ";
   }
   if (c.max_wraps < 1 || c.max_wraps > 50) bad << "max_wraps must lie in [1, 50]; ";
-  if (!(c.a_unreachable_step_m >= 0 && c.a_unreachable_step_m <= 0.02)) bad << "a_unreachable_step_mm must lie in [0, 20]; ";
-  if (!(c.hold_below_rod_m >= 0.01 && c.hold_below_rod_m <= 0.2)) bad << "hold_below_rod_mm must lie in [10, 200]; ";
-  if (!(c.hold_along_rod_m >= 0 && c.hold_along_rod_m <= 0.1)) bad << "hold_along_rod_mm must lie in [0, 100]; ";
+  if (!(c.a_unreachable_step_m >= 0 && c.a_unreachable_step_m <= 0.02))
+    bad << "a_unreachable_step_mm must lie in [0, 20]; ";
+  if (!(c.hold_below_rod_m >= 0.01 && c.hold_below_rod_m <= 0.2))
+    bad << "hold_below_rod_mm must lie in [10, 200]; ";
+  if (!(c.hold_along_rod_m >= 0 && c.hold_along_rod_m <= 0.1))
+    bad << "hold_along_rod_mm must lie in [0, 100]; ";
   if (bad.str().empty()) return {};
   std::string m = bad.str();
   m.resize(m.size() - 2);
@@ -91,11 +106,12 @@ Status validate(const ControllerConfig& c, const std::string& source) {
 
 }  // namespace
 
-Result<ControllerConfig> load_controller_config(const std::filesystem::path& path,
-                                                const std::map<std::string, std::string>& overrides) {
+Result<ControllerConfig> load_controller_config(
+    const std::filesystem::path& path, const std::map<std::string, std::string>& overrides) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) {
-    return make_error(ErrorCode::kFileNotFound, "controller config " + path.string() + " does not exist");
+    return make_error(ErrorCode::kFileNotFound,
+                      "controller config " + path.string() + " does not exist");
   }
   YAML::Node root;
   try {
@@ -103,26 +119,33 @@ Result<ControllerConfig> load_controller_config(const std::filesystem::path& pat
   } catch (const YAML::Exception& e) {
     return make_error(ErrorCode::kParseError, path.string() + ": " + e.what());
   }
-  if (!root.IsMap()) return make_error(ErrorCode::kParseError, path.string() + ": expected a map of controller keys");
+  if (!root.IsMap())
+    return make_error(ErrorCode::kParseError,
+                      path.string() + ": expected a map of controller keys");
   ControllerConfig c;
   std::set<std::string> seen;
   for (const auto& kv : root) {
     const std::string name = kv.first.as<std::string>();
     if (!kv.second.IsScalar()) {
-      return make_error(ErrorCode::kInvalidArgument, path.string() + ": " + name + " must be a number");
+      return make_error(ErrorCode::kInvalidArgument,
+                        path.string() + ": " + name + " must be a number");
     }
     if (Status s = set_key(c, path.string(), name, kv.second.Scalar()); !s) return s.error();
     seen.insert(name);
   }
   for (const Key& k : keys()) {
     if (!seen.count(k.name)) {
-      return make_error(ErrorCode::kMissingKey, path.string() + ": controller key '" + std::string(k.name) + "' is missing");
+      return make_error(
+          ErrorCode::kMissingKey,
+          path.string() + ": controller key '" + std::string(k.name) + "' is missing");
     }
   }
   for (const auto& [name, text] : overrides) {
     if (Status s = set_key(c, "scenario controller", name, text); !s) return s.error();
   }
-  if (Status s = validate(c, path.string() + (overrides.empty() ? "" : " + scenario overrides")); !s) return s.error();
+  if (Status s = validate(c, path.string() + (overrides.empty() ? "" : " + scenario overrides"));
+      !s)
+    return s.error();
   return c;
 }
 

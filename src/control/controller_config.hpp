@@ -17,7 +17,7 @@ struct ControllerConfig {
   double K_Pa_m{0.04};          //!< a step per unit q_a [m]
   double t_R_rope_diameters{1.5};
   double t_a{0.05};
-  double q_a_zero{0.09};        //!< q_a at or below this counts as 0 (a gap under ~0.1 d)
+  double q_a_zero{0.09};         //!< q_a at or below this counts as 0 (a gap under ~0.1 d)
   double crossed_max_q_a{0.25};  //!< a crossing flag with q_a at or above this is read as a gap
   double steady_max_q_a{0.333};  //!< a steady q_a above this (a gap wider than d/2) is not learnt
   //! A gap wider than max(a, 0) + this many rope diameters is a turn that sprang off its helix
@@ -49,10 +49,10 @@ struct ControllerConfig {
 //! Errors: kFileNotFound, kParseError, kUnknownKey / kMissingKey naming the key,
 //! kInvalidArgument (a value of the wrong type or out of range: gains > 0, 0 < t_a < 1,
 //! R_min <= R0, a_min < a0 < a_max, 0 < L'min <= L'max, 1 <= max_wraps <= 50, a sprung-gap
-//! excess > 0, 0 <= R_sprung_step_mm <= 20,
-//! 0 <= a_unreachable_step_mm <= 20, 10 <= hold_below_rod_mm <= 200, 0 <= hold_along_rod_mm <= 100).
-Result<ControllerConfig> load_controller_config(const std::filesystem::path& path,
-                                                const std::map<std::string, std::string>& overrides = {});
+//! excess > 0, 0 <= R_sprung_step_mm <= 20, 0 <= a_unreachable_step_mm <= 20,
+//! 10 <= hold_below_rod_mm <= 200, 0 <= hold_along_rod_mm <= 100).
+Result<ControllerConfig> load_controller_config(
+    const std::filesystem::path& path, const std::map<std::string, std::string>& overrides = {});
 
 //! The right arm's hold where `config` places it (hold_below_rod_m, hold_along_rod_m), the
 //! planner's other hold options at their defaults: what the session and `ropewrap plan` plan.

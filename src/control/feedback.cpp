@@ -23,11 +23,16 @@ double advance_toward_reach(double asked, const std::optional<double>& reach, do
 }
 
 double radius_one_step_smaller(const ControllerConfig& c, double rod_radius_m, double radius_m) {
-  return std::clamp(radius_m - c.R_sprung_step_m, c.R_min_rod_radii * rod_radius_m, c.R0_rod_radii * rod_radius_m);
+  return std::clamp(radius_m - c.R_sprung_step_m,
+                    c.R_min_rod_radii * rod_radius_m,
+                    c.R0_rod_radii * rod_radius_m);
 }
 
-FeedbackStep feedback_step(const ControllerConfig& c, double rod_radius_m, double rope_diameter_m,
-                           const FeedbackState& s, const WrapFeedback& w) {
+FeedbackStep feedback_step(const ControllerConfig& c,
+                           double rod_radius_m,
+                           double rope_diameter_m,
+                           const FeedbackState& s,
+                           const WrapFeedback& w) {
   FeedbackStep out;
   out.next = s;
   std::ostringstream note;
@@ -36,59 +41,68 @@ FeedbackStep feedback_step(const ControllerConfig& c, double rod_radius_m, doubl
   const double R_min = c.R_min_rod_radii * rod_radius_m, R_max = c.R0_rod_radii * rod_radius_m;
   out.radial_stop = w.height_m <= t_R;
   if (out.radial_stop) {
-    note << "h " << 1e3 * w.height_m << " mm <= t_R " << 1e3 * t_R << " mm: R stays " << 1e3 * s.radius_m << " mm";
+    note << "h " << 1e3 * w.height_m << " mm <= t_R " << 1e3 * t_R << " mm: R stays "
+         << 1e3 * s.radius_m << " mm";
   } else {
     const double q_r_mm = 1e3 * (w.height_m - t_R);
     out.next.radius_m = std::clamp(s.radius_m - c.K_PR_m_per_mm * q_r_mm, R_min, R_max);
-    note << "h " << 1e3 * w.height_m << " mm > t_R " << 1e3 * t_R << " mm: R " << 1e3 * s.radius_m << " -> "
-         << 1e3 * out.next.radius_m << " mm";
+    note << "h " << 1e3 * w.height_m << " mm > t_R " << 1e3 * t_R << " mm: R " << 1e3 * s.radius_m
+         << " -> " << 1e3 * out.next.radius_m << " mm";
   }
   // a turn laid farther from the previous one than the spiral's advance can put it sprang off a
   // helix too loose to hold it (paracord at R = 1.26 r: 47 mm at a = 20 mm, 2.6 mm at R = r)
-  const bool sprung = !w.crossed && !w.went_back &&
-                      w.gap_m > std::max(s.advance_m, 0.0) + c.sprung_gap_excess_rope_diameters * rope_diameter_m;
+  const bool sprung =
+      !w.crossed && !w.went_back &&
+      w.gap_m > std::max(s.advance_m, 0.0) + c.sprung_gap_excess_rope_diameters * rope_diameter_m;
   out.sprung = sprung;
   if (sprung) {
     // both lie in [R_min, R_max] already
-    out.next.radius_m = std::min(out.next.radius_m, radius_one_step_smaller(c, rod_radius_m, s.radius_m));
-    note << "; the turn sprang (gap " << 1e3 * w.gap_m << " mm at a " << 1e3 * s.advance_m << " mm): R -> "
-         << 1e3 * out.next.radius_m << " mm";
+    out.next.radius_m =
+        std::min(out.next.radius_m, radius_one_step_smaller(c, rod_radius_m, s.radius_m));
+    note << "; the turn sprang (gap " << 1e3 * w.gap_m << " mm at a " << 1e3 * s.advance_m
+         << " mm): R -> " << 1e3 * out.next.radius_m << " mm";
   }
   // a crossing flag beside an open gap is a stiff rope's diagonal strand, not turns riding on
   // each other (measured: paracord, true gap 20 mm, flagged crossed): the gap rules
   const bool read_as_gap = w.crossed && !w.went_back && w.q_a >= c.crossed_max_q_a;
-  if (read_as_gap) note << "; crossing flag with q_a " << w.q_a << " >= " << c.crossed_max_q_a << ": read as a gap";
+  if (read_as_gap)
+    note << "; crossing flag with q_a " << w.q_a << " >= " << c.crossed_max_q_a
+         << ": read as a gap";
   const bool too_small = w.went_back || (w.crossed && !read_as_gap);
   // the arm's reach stops a the way it was cut from the ask (a reach of 0 as one below it)
   const bool at_reach = s.advance_reach_m && std::abs(s.advance_m - *s.advance_reach_m) < 1e-9;
-  const bool reach_above = at_reach && *s.advance_reach_m > 0, reach_below = at_reach && !reach_above;
+  const bool reach_above = at_reach && *s.advance_reach_m > 0,
+             reach_below = at_reach && !reach_above;
   const bool at_lower = s.advance_m <= c.a_min_m + 1e-9, at_upper = s.advance_m >= c.a_max_m - 1e-9;
   const auto at_what = [](bool reach) { return reach ? "the arm's reach " : "its bound "; };
   const auto within = [](bool reach) { return reach ? "the arm's reach" : "a's bounds"; };
   bool moved = false;  // a changed by a rule this wrap (the bracket may overrule the step)
   if (too_small) {
     out.next.advance_back_m = s.advance_m;
-    if (out.next.advance_open_m && *out.next.advance_open_m <= s.advance_m) out.next.advance_open_m.reset();
+    if (out.next.advance_open_m && *out.next.advance_open_m <= s.advance_m)
+      out.next.advance_open_m.reset();
     out.next.advance_stopped = false;
     out.next.q_a_prev.reset();
     if (at_upper || reach_above) {
       out.saturated = true;
       out.at_reach = !at_upper;
-      note << "; the last turn " << (w.went_back ? "went back" : "crossed") << " with a at " << at_what(!at_upper)
-           << 1e3 * s.advance_m << " mm: the turns do not separate within " << within(!at_upper);
+      note << "; the last turn " << (w.went_back ? "went back" : "crossed") << " with a at "
+           << at_what(!at_upper) << 1e3 * s.advance_m << " mm: the turns do not separate within "
+           << within(!at_upper);
     } else if (w.went_back) {
       // the turn lies -gap_m behind where a turn laid beside the previous one would: move the
       // next one forward by that, at least a diameter
       const double step = std::max(rope_diameter_m, -w.gap_m);
       out.next.advance_m = std::clamp(s.advance_m + step, c.a_min_m, c.a_max_m);
       moved = true;
-      note << "; the last turn went back over earlier ones (gap " << 1e3 * w.gap_m << " mm): a " << 1e3 * s.advance_m << " -> "
-           << 1e3 * out.next.advance_m << " mm";
+      note << "; the last turn went back over earlier ones (gap " << 1e3 * w.gap_m << " mm): a "
+           << 1e3 * s.advance_m << " -> " << 1e3 * out.next.advance_m << " mm";
     } else {
       // the turns cross: the advance was too small; q_a is not defined on crossed turns
       out.next.advance_m = std::clamp(s.advance_m + rope_diameter_m, c.a_min_m, c.a_max_m);
       moved = true;
-      note << "; turns cross: a " << 1e3 * s.advance_m << " -> " << 1e3 * out.next.advance_m << " mm (+ d)";
+      note << "; turns cross: a " << 1e3 * s.advance_m << " -> " << 1e3 * out.next.advance_m
+           << " mm (+ d)";
     }
   } else if (!s.advance_stopped) {
     const bool zero = w.q_a <= c.q_a_zero;
@@ -101,7 +115,8 @@ FeedbackStep feedback_step(const ControllerConfig& c, double rod_radius_m, doubl
     const bool at_bound = at_lower || at_upper;
     if (!zero) {
       out.next.advance_open_m = s.advance_m;
-      if (out.next.advance_back_m && *out.next.advance_back_m >= s.advance_m) out.next.advance_back_m.reset();
+      if (out.next.advance_back_m && *out.next.advance_back_m >= s.advance_m)
+        out.next.advance_back_m.reset();
     }
     if (!zero && unchanged && (at_bound || reach_below)) {
       out.saturated = true;
@@ -110,11 +125,13 @@ FeedbackStep feedback_step(const ControllerConfig& c, double rod_radius_m, doubl
            << " mm: the gap does not close within " << within(!at_bound);
     } else if (zero || steady) {
       out.next.advance_stopped = true;
-      note << "; q_a " << w.q_a << (zero ? " = 0" : " steady") << ": a learnt at " << 1e3 * s.advance_m << " mm";
+      note << "; q_a " << w.q_a << (zero ? " = 0" : " steady") << ": a learnt at "
+           << 1e3 * s.advance_m << " mm";
     } else {
       out.next.advance_m = std::clamp(s.advance_m - c.K_Pa_m * w.q_a, c.a_min_m, c.a_max_m);
       moved = true;
-      note << "; q_a " << w.q_a << ": a " << 1e3 * s.advance_m << " -> " << 1e3 * out.next.advance_m << " mm";
+      note << "; q_a " << w.q_a << ": a " << 1e3 * s.advance_m << " -> " << 1e3 * out.next.advance_m
+           << " mm";
     }
     out.next.q_a_prev = w.q_a;
   } else {

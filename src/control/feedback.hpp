@@ -10,9 +10,9 @@
 // strand beside an open gap, and the gap rule applies. A last turn that went back over earlier
 // ones (it lies on the fixed section's side: the measured gap is negative) raises a by how far
 // it went back, −gap, at least one diameter. A wrap flagged crossed never converges.
-// A steady q_a above zero (of any size) while a sits at one of its bounds is not learnt: the bound, not the
-// rope, stopped a (`saturated`), and the session ends without convergence; so is a turn that
-// went back or crossed with a already at its upper bound. A turn laid farther from the
+// A steady q_a above zero (of any size) while a sits at one of its bounds is not learnt: the bound,
+// not the rope, stopped a (`saturated`), and the session ends without convergence; so is a turn
+// that went back or crossed with a already at its upper bound. A turn laid farther from the
 // previous one than the spiral could put it (gap > max(a, 0) + sprung_gap_excess · d) sprang
 // off a helix too loose to hold it: R steps down by R_sprung_step (the paper's 5 mm), the
 // wrap does not converge, and `sprung` tells the session to unwrap it.
@@ -41,18 +41,20 @@ struct WrapFeedback {
   double height_m{0};  //!< h: the last wrap's valley below the rod's lower edge
   double q_a{0};       //!< S_g / (S_g + S_r)
   bool crossed{false};
-  bool went_back{false};  //!< crossed with the last turn on the fixed section's side of earlier ones
-  double gap_m{0};        //!< the measured gap between the last two turns (negative: went back)
+  //! crossed with the last turn on the fixed section's side of earlier ones
+  bool went_back{false};
+  double gap_m{0};  //!< the measured gap between the last two turns (negative: went back)
 };
 
 //! The controller's memory between wraps.
 struct FeedbackState {
-  double radius_m{0};            //!< R for the next wrap
-  double advance_m{0};           //!< a for the next wrap
+  double radius_m{0};   //!< R for the next wrap
+  double advance_m{0};  //!< a for the next wrap
   std::optional<double> q_a_prev;
-  bool advance_stopped{false};   //!< a is learnt (latched)
+  bool advance_stopped{false};           //!< a is learnt (latched)
   std::optional<double> advance_open_m;  //!< the last a whose turn left an open gap (a too large)
-  std::optional<double> advance_back_m;  //!< the last a whose turn crossed or went back (a too small)
+  //! the last a whose turn crossed or went back (a too small)
+  std::optional<double> advance_back_m;
   //! The a the arm laid when it could not lay the a asked: the farthest it reached that way from 0
   //! (set by the session; the side of 0 it lies on is the way it was cut)
   std::optional<double> advance_reach_m;
@@ -60,12 +62,12 @@ struct FeedbackState {
 
 struct FeedbackStep {
   FeedbackState next;
-  bool radial_stop{false};   //!< h ≤ t_R on this wrap
-  bool converged{false};     //!< both stop rules hold and the turns do not cross
-  bool saturated{false};     //!< a at a bound and the rope asks to go past it: the gap does not close
-  bool at_reach{false};      //!< saturated at the arm's reach (advance_reach_m), not at a's bound
-  bool sprung{false};        //!< the turn sprang off a helix too loose to hold it (R stepped down)
-  std::string note;          //!< what changed and why, for the log
+  bool radial_stop{false};  //!< h ≤ t_R on this wrap
+  bool converged{false};    //!< both stop rules hold and the turns do not cross
+  bool saturated{false};  //!< a at a bound and the rope asks to go past it: the gap does not close
+  bool at_reach{false};   //!< saturated at the arm's reach (advance_reach_m), not at a's bound
+  bool sprung{false};     //!< the turn sprang off a helix too loose to hold it (R stepped down)
+  std::string note;       //!< what changed and why, for the log
 };
 
 //! The controller's first state: R₀ = R0_rod_radii · r, a₀.
@@ -74,7 +76,9 @@ FeedbackState initial_feedback_state(const ControllerConfig& config, double rod_
 //! R one R_sprung_step_m (the paper's 5 mm) smaller than `radius_m`, within R's bounds
 //! [R_min_rod_radii, R0_rod_radii] · r: after a turn that sprang, and before a spiral on the
 //! initial drape that lost the rope runs again.
-double radius_one_step_smaller(const ControllerConfig& config, double rod_radius_m, double radius_m);
+double radius_one_step_smaller(const ControllerConfig& config,
+                               double rod_radius_m,
+                               double radius_m);
 
 //! Whether `reach_m` lies strictly between `advance_m` and 0: the arm's reach falls short of it.
 bool reach_short_of(double advance_m, const std::optional<double>& reach_m);
@@ -85,7 +89,10 @@ bool reach_short_of(double advance_m, const std::optional<double>& reach_m);
 double advance_toward_reach(double asked_m, const std::optional<double>& reach_m, double step_m);
 
 //! One update from the wrap just done with `state`'s R and a. `rope_diameter_m` sets t_R.
-FeedbackStep feedback_step(const ControllerConfig& config, double rod_radius_m, double rope_diameter_m,
-                           const FeedbackState& state, const WrapFeedback& measured);
+FeedbackStep feedback_step(const ControllerConfig& config,
+                           double rod_radius_m,
+                           double rope_diameter_m,
+                           const FeedbackState& state,
+                           const WrapFeedback& measured);
 
 }  // namespace ropewrap::control

@@ -45,7 +45,8 @@ class Runner {
  public:
   Runner(const SessionSetup& setup, SessionRecord record) : s_(setup), r_(std::move(record)) {}
 
-  SessionRecord run(const std::optional<RgbdFrame>& initial, const std::optional<RgbdFrame>& current) {
+  SessionRecord run(const std::optional<RgbdFrame>& initial,
+                    const std::optional<RgbdFrame>& current) {
     const bool fresh = r_.wraps.empty();
     progress(0, "rod estimation");
     std::optional<RgbdFrame> first = initial;
@@ -57,8 +58,10 @@ class Runner {
     if (Status st = estimate(*first, fresh); !st) return stop(st.error());
     frame_ = current ? *current : *first;
     auto planner = planning::WrapPlanner::create(
-        s_.urdf, s_.home_yaml,
-        {est_.rod.center_world, est_.rod.axis_world, est_.rod.radius_m, est_.rod.length_m}, planner_options());
+        s_.urdf,
+        s_.home_yaml,
+        {est_.rod.center_world, est_.rod.axis_world, est_.rod.radius_m, est_.rod.length_m},
+        planner_options());
     if (!planner) return stop(planner.error());
     planner_.emplace(std::move(planner).value());
     if (fresh) r_.feedback = initial_feedback_state(s_.controller, est_.rod.radius_m);
@@ -70,7 +73,8 @@ class Runner {
       const int n = static_cast<int>(r_.wraps.size()) + 1;
       if (n > s_.controller.max_wraps) {
         r_.finished = true;
-        r_.stop_reason = "max_wraps: " + std::to_string(s_.controller.max_wraps) + " wraps without convergence";
+        r_.stop_reason =
+            "max_wraps: " + std::to_string(s_.controller.max_wraps) + " wraps without convergence";
         break;
       }
       auto wrap = one_wrap(n);
@@ -118,13 +122,15 @@ class Runner {
     auto cam = perception::localise_camera(f, s_.marker, s_.T_world_marker);
     if (!cam) return cam.error();
     auto t0 = std::chrono::steady_clock::now();
-    auto rod = perception::estimate_rod(f, cam->T_world_camera, s_.T_world_marker.translation(), s_.perception.rod);
+    auto rod = perception::estimate_rod(
+        f, cam->T_world_camera, s_.T_world_marker.translation(), s_.perception.rod);
     if (!rod) return rod.error();
     const double rod_ms = ms_since(t0);
     t0 = std::chrono::steady_clock::now();
     perception::RopeEstimationConfig rope_config = s_.perception.rope;
     // the fixed section the right arm will hold hangs this far below the rod, beside the active one
-    if (s_.hold_fixed_section) rope_config.width_below_held_section_m = s_.controller.hold_below_rod_m;
+    if (s_.hold_fixed_section)
+      rope_config.width_below_held_section_m = s_.controller.hold_below_rod_m;
     auto rope = perception::estimate_rope(f, rod.value(), rope_config);
     if (!rope) return rope.error();
     est_ = {rod.value(), rope.value()};
@@ -141,17 +147,20 @@ class Runner {
       r_.hue_hi = rope->hue.hi;
       std::ostringstream m;
       m.precision(4);
-      m << "rod: r " << m_to_mm(rod->radius_m) << " mm, length " << m_to_mm(rod->length_m) << " mm; rope: d "
-        << m_to_mm(rope->diameter_m) << " mm, hue " << rope->hue.lo << "-" << rope->hue.hi;
+      m << "rod: r " << m_to_mm(rod->radius_m) << " mm, length " << m_to_mm(rod->length_m)
+        << " mm; rope: d " << m_to_mm(rope->diameter_m) << " mm, hue " << rope->hue.lo << "-"
+        << rope->hue.hi;
       log(m.str());
     }
     return {};
   }
 
   // perception's grasp point for a spiral on the frame's active section (found once per plan)
-  Result<Eigen::Vector3d> grasp_point(const perception::RopeSections& sections, const planning::SpiralParams& spiral) {
+  Result<Eigen::Vector3d> grasp_point(const perception::RopeSections& sections,
+                                      const planning::SpiralParams& spiral) {
     const double l_gp = planning::grasp_length_below_rod_m(spiral, est_.rod.radius_m);
-    auto g = perception::point_on_section(frame_, est_.rod, est_.rope, sections.active_px, l_gp, s_.perception.grasp);
+    auto g = perception::point_on_section(
+        frame_, est_.rod, est_.rope, sections.active_px, l_gp, s_.perception.grasp);
     if (!g) return g.error();
     // a line extrapolated past a rope end the camera sees (not past the image's edge) means the
     // active section is shorter than l_gp
@@ -160,8 +169,8 @@ class Runner {
     if (g->extrapolated && !line.empty() && line.back().y < last_row) {
       std::ostringstream m;
       m.precision(3);
-      m << "the active section ends " << m_to_mm(g->line_length_m) << " mm below the rod, short of the "
-        << m_to_mm(l_gp) << " mm the grasp needs";
+      m << "the active section ends " << m_to_mm(g->line_length_m)
+        << " mm below the rod, short of the " << m_to_mm(l_gp) << " mm the grasp needs";
       return make_error(ErrorCode::kNotVisible, m.str());
     }
     return g->point_world;
@@ -169,10 +178,11 @@ class Runner {
 
   // rod-frame y of B, where the active section leaves the rod, read just below the rod: at the
   // grasp point, ~0.2 m lower, a slanted section put every spiral off by its slant
-  Result<double> departure_axial_m(const RgbdFrame& f, const perception::RopeSections& sections) const {
+  Result<double> departure_axial_m(const RgbdFrame& f,
+                                   const perception::RopeSections& sections) const {
     const double below_edge_m = std::max(0.02, 2 * est_.rope.diameter_m);
-    auto leave = perception::point_on_section(f, est_.rod, est_.rope, sections.active_px, below_edge_m,
-                                              s_.perception.grasp);
+    auto leave = perception::point_on_section(
+        f, est_.rod, est_.rope, sections.active_px, below_edge_m, s_.perception.grasp);
     if (!leave) return leave.error();
     return (planner_->T_world_rod().inverse() * leave->point_world).y();
   }
@@ -181,7 +191,8 @@ class Runner {
   Status hold_fixed_section(const RgbdFrame& first, bool run) {
     progress(0, "right arm: hold the fixed section");
     const perception::HueSegmenter segmenter(est_.rope.hue, s_.perception.rope.gate);
-    auto sections = perception::find_rope_sections(first, est_.rod, est_.rope, s_.perception.grasp, segmenter);
+    auto sections =
+        perception::find_rope_sections(first, est_.rod, est_.rope, s_.perception.grasp, segmenter);
     if (!sections) return sections.error();
     auto b = departure_axial_m(first, sections.value());
     if (!b) return b.error();
@@ -196,8 +207,8 @@ class Runner {
     m.precision(3);
     m << "right arm: holds the fixed section at rod-frame y " << m_to_mm(axial_m) << " mm, "
       << m_to_mm(s_.controller.hold_below_rod_m) << " mm below the rod and "
-      << m_to_mm(s_.controller.hold_along_rod_m) << " mm along it (approach yaw " << rad_to_deg(hold->yaw_rad)
-      << " deg, " << hold->rejected.size() << " directions rejected)";
+      << m_to_mm(s_.controller.hold_along_rod_m) << " mm along it (approach yaw "
+      << rad_to_deg(hold->yaw_rad) << " deg, " << hold->rejected.size() << " directions rejected)";
     if (!run) {
       log(m.str() + ", held since the start of the session");
       return {};
@@ -211,7 +222,8 @@ class Runner {
     if (!held.value()) {
       std::ostringstream why;
       why.precision(3);
-      why << "the right gripper closed on nothing at the fixed section (rod-frame y " << m_to_mm(axial_m)
+      why << "the right gripper closed on nothing at the fixed section (rod-frame y "
+          << m_to_mm(axial_m)
           << " mm): it does not hang where the drape and the first frame put it";
       return make_error(ErrorCode::kRopeLost, why.str());
     }
@@ -221,14 +233,16 @@ class Runner {
 
   // grasp point, then the plan (R climbing no higher than `radius_ceiling_m` when given: the
   // planner's options' ceiling else); errors say which
-  Result<planning::WrapMotion> plan(WrapRecord& w, std::optional<double> radius_ceiling_m = std::nullopt) {
+  Result<planning::WrapMotion> plan(WrapRecord& w,
+                                    std::optional<double> radius_ceiling_m = std::nullopt) {
     planning::SpiralParams start;
     start.radius_m = r_.feedback.radius_m;
     start.lprime_m = s_.controller.lprime_max_m;
     start.advance_m = w.advance_m;
     auto t0 = std::chrono::steady_clock::now();
     const perception::HueSegmenter segmenter(est_.rope.hue, s_.perception.rope.gate);
-    auto sections = perception::find_rope_sections(frame_, est_.rod, est_.rope, s_.perception.grasp, segmenter);
+    auto sections =
+        perception::find_rope_sections(frame_, est_.rod, est_.rope, s_.perception.grasp, segmenter);
     if (!sections) return sections.error();
     auto g0 = grasp_point(sections.value(), start);
     w.grasp_ms = ms_since(t0);
@@ -239,16 +253,21 @@ class Runner {
     start.axial_origin_m = b.value();
     w.axial_origin_m = start.axial_origin_m;
     t0 = std::chrono::steady_clock::now();
-    auto motion = planner_->plan(start, [&](const planning::SpiralParams& sp) {
-      auto g = grasp_point(sections.value(), sp);
-      return g ? g.value() : Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
-    }, radius_ceiling_m);
+    auto motion = planner_->plan(
+        start,
+        [&](const planning::SpiralParams& sp) {
+          auto g = grasp_point(sections.value(), sp);
+          return g ? g.value()
+                   : Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+        },
+        radius_ceiling_m);
     w.motion_ms = ms_since(t0);
     return motion;
   }
 
   // plan() once more within wrap w, whose computation then counts every plan
-  Result<planning::WrapMotion> plan_again(WrapRecord& w, std::optional<double> radius_ceiling_m = std::nullopt) {
+  Result<planning::WrapMotion> plan_again(WrapRecord& w,
+                                          std::optional<double> radius_ceiling_m = std::nullopt) {
     const double grasp_ms = w.grasp_ms, motion_ms = w.motion_ms;
     auto motion = plan(w, radius_ceiling_m);
     w.grasp_ms += grasp_ms;
@@ -274,9 +293,11 @@ class Runner {
     for (std::size_t i = 0; i < motion.segments.size(); ++i) {
       const planning::MotionSegment& seg = motion.segments[i];
       progress(n, seg.name);
-      if (seg.name == "spiral" && !motion.spiral_stops_s.empty()) {  // planning::plan_wrap_motion's name for it
+      if (seg.name == "spiral" &&
+          !motion.spiral_stops_s.empty()) {  // planning::plan_wrap_motion's name for it
         const std::vector<double>& stops = motion.spiral_stops_s;
-        auto stopped = s_.robot->execute_watching(seg.trajectory, robot::Arm::kLeft, stops, motion.stop_braking_s);
+        auto stopped = s_.robot->execute_watching(
+            seg.trajectory, robot::Arm::kLeft, stops, motion.stop_braking_s);
         if (!stopped) return stopped.error();
         if (stopped.value()) {
           const double at_s = stops[*stopped.value()];
@@ -286,9 +307,10 @@ class Runner {
           if (!exit) return exit.error();
           std::ostringstream m;
           m.precision(3);
-          m << "wrap " << n << ": the rope left the gripper in the spiral: the arm stopped at " << at_s << " s of "
-            << seg.trajectory.duration_s() << " s and went home"
-            << (exit->size() > 1 ? " (back along the spiral first: the straight way home meets the rod or the robot)"
+          m << "wrap " << n << ": the rope left the gripper in the spiral: the arm stopped at "
+            << at_s << " s of " << seg.trajectory.duration_s() << " s and went home"
+            << (exit->size() > 1 ? " (back along the spiral first: the straight way home meets the "
+                                   "rod or the robot)"
                                  : "");
           log(m.str());
           progress(n, "home");
@@ -306,7 +328,8 @@ class Runner {
         if (!held) return held.error();
         lost = !held.value();
       }
-      if (lost && seg.name == "withdraw" && motion.home_after_withdraw) {  // withdraw: no gripper command
+      if (lost && seg.name == "withdraw" &&
+          motion.home_after_withdraw) {  // withdraw: no gripper command
         progress(n, "home");
         if (Status st = s_.robot->execute(*motion.home_after_withdraw); !st) return st.error();
         return Ran::kLostInSpiral;
@@ -321,7 +344,8 @@ class Runner {
       progress(n, "back out");
       if (Status st = s_.robot->set_gripper(robot::Arm::kLeft, false); !st) return st.error();
       for (std::size_t k = i + 1; k-- > 0;) {
-        if (Status st = s_.robot->execute(planning::reversed(motion.segments[k].trajectory)); !st) return st.error();
+        if (Status st = s_.robot->execute(planning::reversed(motion.segments[k].trajectory)); !st)
+          return st.error();
       }
       return Ran::kMissedPick;
     }
@@ -330,14 +354,19 @@ class Runner {
 
   // Runs `motion`; after a pick that closed on nothing, looks again, plans again and runs that,
   // once (appended to `retry`). kWrapped or kLostInSpiral.
-  Result<Ran> run_motion(Result<planning::WrapMotion>& motion, WrapRecord& w, int n, std::string& retry) {
+  Result<Ran> run_motion(Result<planning::WrapMotion>& motion,
+                         WrapRecord& w,
+                         int n,
+                         std::string& retry) {
     for (int look = 1;; ++look) {
       auto ran = execute(motion.value(), w);
       if (!ran) return ran.error();
       if (ran.value() != Ran::kMissedPick) return ran.value();
       if (look == 2) {
-        return make_error(ErrorCode::kRopeLost, "the left gripper closed on nothing at the pick twice, on two looks "
-                                                "at the rope (wrap " + std::to_string(n) + ")");
+        return make_error(ErrorCode::kRopeLost,
+                          "the left gripper closed on nothing at the pick twice, on two looks "
+                          "at the rope (wrap " +
+                              std::to_string(n) + ")");
       }
       // the approaching arm can move a hanging section (a paracord pushed 16 mm toward the
       // camera after a frame that placed the grasp within 2 mm): look again and plan again, once
@@ -386,9 +415,12 @@ class Runner {
     // (paracord, a from 1 to 18 mm over five wraps), so it is undone first. So is one that
     // sprang: the next turn would start from its loose coil and spring again (paracord at R
     // 19.9 mm, a -30 mm, four wraps), and the section hanging from it was missed at the pick.
-    if (r_.wraps_since_unwrap > 0 && !r_.wraps.empty() && (r_.wraps.back().went_back || r_.wraps.back().sprung)) {
+    if (r_.wraps_since_unwrap > 0 && !r_.wraps.empty() &&
+        (r_.wraps.back().went_back || r_.wraps.back().sprung)) {
       const bool back = r_.wraps.back().went_back;
-      if (Status st = unwrap(w, back ? "the last turn went back over earlier ones" : "the last turn sprang off its helix");
+      if (Status st = unwrap(w,
+                             back ? "the last turn went back over earlier ones"
+                                  : "the last turn sprang off its helix");
           !st) {
         return st.error();
       }
@@ -396,7 +428,8 @@ class Runner {
     progress(n, "grasp point + plan");
     auto motion = plan(w);
     if (!motion && r_.wraps_since_unwrap > 0 &&
-        (motion.error().code == ErrorCode::kUnreachable || motion.error().code == ErrorCode::kNotVisible)) {
+        (motion.error().code == ErrorCode::kUnreachable ||
+         motion.error().code == ErrorCode::kNotVisible)) {
       // the active section ran short, or the wrap zone left the reachable part of the rod
       if (Status st = unwrap(w, motion.error().brief()); !st) return st.error();
       motion = plan_again(w);
@@ -425,7 +458,8 @@ class Runner {
     auto ran = run_motion(motion, w, n, retry);
     if (!ran) return ran.error();
     if (ran.value() == Ran::kLostInSpiral) {
-      const std::string why = "the rope left the left gripper during the spiral (wrap " + std::to_string(n) + ")";
+      const std::string why =
+          "the rope left the left gripper during the spiral (wrap " + std::to_string(n) + ")";
       // the section's end passed through the gripper during the spiral: it ran short. After
       // earlier wraps the unwrap gives it back; on the initial drape, where no unwrap can, the
       // spiral takes less of it: R one step (the paper's 5 mm) smaller, L = 2πR + L′ shorter.
@@ -435,8 +469,9 @@ class Runner {
       const double R_less = radius_one_step_smaller(s_.controller, est_.rod.radius_m, R_laid);
       const bool on_drape = r_.wraps_since_unwrap == 0;
       if (on_drape && !(R_less < R_laid - 1e-9)) {
-        return make_error(ErrorCode::kRopeLost, why + ", on the initial drape at R " + mm_text(R_laid) +
-                                                    " mm, the smallest R: the active section is too short");
+        return make_error(ErrorCode::kRopeLost,
+                          why + ", on the initial drape at R " + mm_text(R_laid) +
+                              " mm, the smallest R: the active section is too short");
       }
       if (Status st = unwrap(w, why); !st) return st.error();
       if (on_drape) {
@@ -444,14 +479,16 @@ class Runner {
         const double ceiling = R_laid - planner_options().feasibility.radius_up_step_m;
         motion = plan_again(w, ceiling);
         if (!motion) {
-          return make_error(motion.error().code, why + "; on the initial drape no spiral with R from " +
-                                                     mm_text(R_less) + " mm down, or up to " + mm_text(ceiling) +
-                                                     " mm, plans: " + motion.error().message);
+          return make_error(motion.error().code,
+                            why + "; on the initial drape no spiral with R from " +
+                                mm_text(R_less) + " mm down, or up to " + mm_text(ceiling) +
+                                " mm, plans: " + motion.error().message);
         }
         const double R_now = motion->spiral.spiral.radius_m;
-        log("wrap " + std::to_string(n) + ": on the initial drape: R " + mm_text(R_laid) + " -> " + mm_text(R_now) +
-            " mm, a shorter spiral" +
-            (R_now > R_less + 1e-9 ? " (nothing at " + mm_text(R_less) + " mm or below plans)" : ""));
+        log("wrap " + std::to_string(n) + ": on the initial drape: R " + mm_text(R_laid) + " -> " +
+            mm_text(R_now) + " mm, a shorter spiral" +
+            (R_now > R_less + 1e-9 ? " (nothing at " + mm_text(R_less) + " mm or below plans)"
+                                   : ""));
       } else {
         motion = plan_again(w);
       }
@@ -461,9 +498,11 @@ class Runner {
       if (ran.value() == Ran::kLostInSpiral) {
         return make_error(ErrorCode::kRopeLost, why + ", again after unwrapping the rope");
       }
-      append_note(retry, on_drape ? "the rope left the gripper during the spiral on the initial drape: reset, R "
-                                    "one step smaller, planned again"
-                                  : "the rope left the gripper during the spiral: unwrapped, planned again");
+      append_note(
+          retry,
+          on_drape ? "the rope left the gripper during the spiral on the initial drape: reset, R "
+                     "one step smaller, planned again"
+                   : "the rope left the gripper during the spiral: unwrapped, planned again");
     }
     w.radius_m = motion->spiral.spiral.radius_m;
     w.lprime_m = motion->spiral.spiral.lprime_m;
@@ -478,10 +517,12 @@ class Runner {
     frame_ = std::move(f).value();
     if (s_.truth) w.truth = s_.truth();
     const auto t0 = std::chrono::steady_clock::now();
-    auto q = perception::check_wrap(frame_, est_.rod, est_.rope, s_.perception.wrap, nullptr, held());
+    auto q =
+        perception::check_wrap(frame_, est_.rod, est_.rope, s_.perception.wrap, nullptr, held());
     if (!q) {
       write_wrap_overlays(n);
-      return make_error(ErrorCode::kRopeLost, "wrap " + std::to_string(n) + " failed (" + q.error().brief() + ")");
+      return make_error(ErrorCode::kRopeLost,
+                        "wrap " + std::to_string(n) + " failed (" + q.error().brief() + ")");
     }
     w.height_px = q->height_px;
     w.height_m = q->height_m;
@@ -498,8 +539,12 @@ class Runner {
     } else if (reach_short_of(w.advance_m, reach)) {
       used.advance_reach_m.reset();  // laid past it: the arm reaches farther from here
     }
-    const FeedbackStep step = feedback_step(s_.controller, est_.rod.radius_m, est_.rope.diameter_m, used,
-                                            {q->height_m, q->q_a, q->crossed, q->went_back, q->gap_m});
+    const FeedbackStep step =
+        feedback_step(s_.controller,
+                      est_.rod.radius_m,
+                      est_.rope.diameter_m,
+                      used,
+                      {q->height_m, q->q_a, q->crossed, q->went_back, q->gap_m});
     w.feedback_ms = ms_since(t0);
     w.sprung = step.sprung;
     write_wrap_overlays(n);
@@ -509,9 +554,9 @@ class Runner {
     r_.wraps.push_back(w);
     std::ostringstream m;
     m.precision(3);
-    m << "wrap " << n << ": R " << m_to_mm(w.radius_m) << " mm, L' " << m_to_mm(w.lprime_m) << " mm, a "
-      << m_to_mm(w.advance_m) << " mm -> h " << m_to_mm(w.height_m) << " mm, q_a " << w.q_a
-      << (w.crossed ? ", crossed" : "") << "; " << step.note;
+    m << "wrap " << n << ": R " << m_to_mm(w.radius_m) << " mm, L' " << m_to_mm(w.lprime_m)
+      << " mm, a " << m_to_mm(w.advance_m) << " mm -> h " << m_to_mm(w.height_m) << " mm, q_a "
+      << w.q_a << (w.crossed ? ", crossed" : "") << "; " << step.note;
     log(m.str());
     if (step.converged) {
       r_.finished = true;
@@ -522,9 +567,10 @@ class Runner {
       std::ostringstream why;
       why.precision(3);
       why << "advance_saturated: a = " << m_to_mm(w.advance_m) << " mm is "
-          << (step.at_reach ? "the farthest a the arm could lay" : "a bound of a") << " and wrap " << n
-          << " asks to move a past it (q_a " << w.q_a << (w.crossed ? ", crossed" : "")
-          << "): the turns do not come tight within " << (step.at_reach ? "the arm's reach" : "a's bounds");
+          << (step.at_reach ? "the farthest a the arm could lay" : "a bound of a") << " and wrap "
+          << n << " asks to move a past it (q_a " << w.q_a << (w.crossed ? ", crossed" : "")
+          << "): the turns do not come tight within "
+          << (step.at_reach ? "the arm's reach" : "a's bounds");
       r_.finished = true;
       r_.stop_reason = why.str();
       log("session stopped: " + r_.stop_reason);
@@ -544,7 +590,9 @@ class Runner {
 
 }  // namespace
 
-SessionRecord run_session(const SessionSetup& setup, SessionRecord start, const std::optional<RgbdFrame>& initial,
+SessionRecord run_session(const SessionSetup& setup,
+                          SessionRecord start,
+                          const std::optional<RgbdFrame>& initial,
                           const std::optional<RgbdFrame>& current) {
   if (!setup.camera || !setup.robot) {
     start.finished = true;

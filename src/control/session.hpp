@@ -40,8 +40,9 @@ struct SessionSetup {
   Pose T_world_marker{Pose::Identity()};
   ControllerConfig controller;
   perception::PerceptionConfig perception;
-  std::filesystem::path urdf;       //!< robot model (the left arm plans)
-  std::filesystem::path home_yaml;  //!< home joints: where every wrap starts (and the right arm's start)
+  std::filesystem::path urdf;  //!< robot model (the left arm plans)
+  //! home joints: where every wrap starts (and the right arm's start)
+  std::filesystem::path home_yaml;
   //! The right arm grasps the fixed section before the first wrap (the scenario's `hold:
   //! right_arm`), where the operator's drape lays it: `prewraps` + ½ turns before the point
   //! where the active section leaves the rod in the first frame (planning::fixed_section_axial_m).
@@ -66,7 +67,8 @@ struct SessionSetup {
 //! camera's first frame; a resumed one re-estimates them from `initial` (its first frame) and
 //! continues from `current` (the last wrap's frame). Returns the final record; its stop_reason
 //! says why it ended.
-SessionRecord run_session(const SessionSetup& setup, SessionRecord start,
+SessionRecord run_session(const SessionSetup& setup,
+                          SessionRecord start,
                           const std::optional<RgbdFrame>& initial = std::nullopt,
                           const std::optional<RgbdFrame>& current = std::nullopt);
 

@@ -13,11 +13,17 @@ std::optional<double> opt_in(const json& j) {
   return j.get<double>();
 }
 json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-Eigen::Vector3d vec_in(const json& j) { return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()}; }
+Eigen::Vector3d vec_in(const json& j) {
+  return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()};
+}
 
 json truth_json(const TruthSample& t) {
-  return {{"gap_m", opt(t.gap_m)},     {"gap_at_front_m", opt(t.gap_at_front_m)}, {"sag_m", opt(t.sag_m)},
-          {"pitch_m", opt(t.pitch_m)}, {"winding_rad", t.winding_rad},           {"crossed", t.crossed}};
+  return {{"gap_m", opt(t.gap_m)},
+          {"gap_at_front_m", opt(t.gap_at_front_m)},
+          {"sag_m", opt(t.sag_m)},
+          {"pitch_m", opt(t.pitch_m)},
+          {"winding_rad", t.winding_rad},
+          {"crossed", t.crossed}};
 }
 
 TruthSample truth_in(const json& j) {
@@ -33,7 +39,9 @@ TruthSample truth_in(const json& j) {
 
 }  // namespace
 
-std::string wrap_frame_name(int n) { return std::string(n < 10 ? "wrap_0" : "wrap_") + std::to_string(n); }
+std::string wrap_frame_name(int n) {
+  return std::string(n < 10 ? "wrap_0" : "wrap_") + std::to_string(n);
+}
 
 std::string session_to_json(const SessionRecord& r) {
   json j;
@@ -43,10 +51,15 @@ std::string session_to_json(const SessionRecord& r) {
   j["converged"] = r.converged;
   j["wraps_to_converge"] = r.wraps_to_converge ? json(*r.wraps_to_converge) : json(nullptr);
   j["stop_reason"] = r.stop_reason;
-  j["rod"] = {{"radius_m", r.rod_radius_m}, {"length_m", r.rod_length_m}, {"center_m", vec(r.rod_center_m)},
-              {"axis", vec(r.rod_axis)}, {"ms", r.rod_ms}};
-  j["rope"] = {{"diameter_m", r.rope_diameter_m}, {"diameter_px", r.rope_diameter_px},
-               {"hue_range", {r.hue_lo, r.hue_hi}}, {"ms", r.rope_ms}};
+  j["rod"] = {{"radius_m", r.rod_radius_m},
+              {"length_m", r.rod_length_m},
+              {"center_m", vec(r.rod_center_m)},
+              {"axis", vec(r.rod_axis)},
+              {"ms", r.rod_ms}};
+  j["rope"] = {{"diameter_m", r.rope_diameter_m},
+               {"diameter_px", r.rope_diameter_px},
+               {"hue_range", {r.hue_lo, r.hue_hi}},
+               {"ms", r.rope_ms}};
   j["feedback"] = {{"radius_m", r.feedback.radius_m},
                    {"advance_m", r.feedback.advance_m},
                    {"q_a_prev", opt(r.feedback.q_a_prev)},
@@ -59,14 +72,25 @@ std::string session_to_json(const SessionRecord& r) {
   j["captures"] = r.captures;
   j["wraps"] = json::array();
   for (const WrapRecord& w : r.wraps) {
-    json jw = {{"index", w.index},         {"advance_m", w.advance_m},     {"radius_m", w.radius_m},
-               {"lprime_m", w.lprime_m},   {"axial_origin_m", w.axial_origin_m},
-               {"height_px", w.height_px}, {"height_m", w.height_m},       {"q_a", w.q_a},
-               {"gap_m", w.gap_m},         {"crossed", w.crossed},         {"went_back", w.went_back},
+    json jw = {{"index", w.index},
+               {"advance_m", w.advance_m},
+               {"radius_m", w.radius_m},
+               {"lprime_m", w.lprime_m},
+               {"axial_origin_m", w.axial_origin_m},
+               {"height_px", w.height_px},
+               {"height_m", w.height_m},
+               {"q_a", w.q_a},
+               {"gap_m", w.gap_m},
+               {"crossed", w.crossed},
+               {"went_back", w.went_back},
                {"sprung", w.sprung},
-               {"grasp_ms", w.grasp_ms},   {"motion_ms", w.motion_ms},     {"feedback_ms", w.feedback_ms},
-               {"sim_wall_s", w.sim_wall_s},       {"execution_s", opt(w.execution_s)},
-               {"unwrapped_before", w.unwrapped_before}, {"pairs_rejected", w.pairs_rejected},
+               {"grasp_ms", w.grasp_ms},
+               {"motion_ms", w.motion_ms},
+               {"feedback_ms", w.feedback_ms},
+               {"sim_wall_s", w.sim_wall_s},
+               {"execution_s", opt(w.execution_s)},
+               {"unwrapped_before", w.unwrapped_before},
+               {"pairs_rejected", w.pairs_rejected},
                {"note", w.note}};
     jw["truth"] = w.truth ? truth_json(*w.truth) : json(nullptr);
     j["wraps"].push_back(jw);
@@ -82,7 +106,8 @@ Result<SessionRecord> session_from_json(const std::string& text) {
     r.seed = j.at("seed").get<std::uint64_t>();
     r.finished = j.at("finished").get<bool>();
     r.converged = j.at("converged").get<bool>();
-    if (!j.at("wraps_to_converge").is_null()) r.wraps_to_converge = j.at("wraps_to_converge").get<int>();
+    if (!j.at("wraps_to_converge").is_null())
+      r.wraps_to_converge = j.at("wraps_to_converge").get<int>();
     r.stop_reason = j.at("stop_reason").get<std::string>();
     const json& rod = j.at("rod");
     r.rod_radius_m = rod.at("radius_m").get<double>();
@@ -104,7 +129,8 @@ Result<SessionRecord> session_from_json(const std::string& text) {
     r.feedback.advance_open_m = opt_in(fb.at("advance_open_m"));
     r.feedback.advance_back_m = opt_in(fb.at("advance_back_m"));
     // absent in the session files of the version before it: no reach found
-    if (fb.contains("advance_reach_m")) r.feedback.advance_reach_m = opt_in(fb.at("advance_reach_m"));
+    if (fb.contains("advance_reach_m"))
+      r.feedback.advance_reach_m = opt_in(fb.at("advance_reach_m"));
     r.wraps_since_unwrap = j.at("wraps_since_unwrap").get<int>();
     r.unwraps = j.at("unwraps").get<int>();
     r.captures = j.at("captures").get<int>();
@@ -126,7 +152,8 @@ Result<SessionRecord> session_from_json(const std::string& text) {
       w.motion_ms = jw.at("motion_ms").get<double>();
       w.feedback_ms = jw.at("feedback_ms").get<double>();
       w.sim_wall_s = jw.at("sim_wall_s").get<double>();
-      if (jw.contains("execution_s")) w.execution_s = opt_in(jw.at("execution_s"));  // absent before it
+      if (jw.contains("execution_s"))
+        w.execution_s = opt_in(jw.at("execution_s"));  // absent before it
       w.unwrapped_before = jw.at("unwrapped_before").get<bool>();
       w.pairs_rejected = jw.at("pairs_rejected").get<int>();
       w.note = jw.at("note").get<std::string>();

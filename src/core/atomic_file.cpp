@@ -9,7 +9,9 @@ namespace fs = std::filesystem;
 Status write_file_atomically(const fs::path& path, const std::string& contents) {
   std::error_code ec;
   if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
-  if (ec) return make_error(ErrorCode::kIoError, "cannot create " + path.parent_path().string() + ": " + ec.message());
+  if (ec)
+    return make_error(ErrorCode::kIoError,
+                      "cannot create " + path.parent_path().string() + ": " + ec.message());
   const fs::path tmp = path.string() + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
@@ -20,19 +22,23 @@ Status write_file_atomically(const fs::path& path, const std::string& contents) 
   fs::rename(tmp, path, ec);
   if (ec) {
     fs::remove(tmp, ec);
-    return make_error(ErrorCode::kIoError, "cannot rename " + tmp.string() + " to " + path.string());
+    return make_error(ErrorCode::kIoError,
+                      "cannot rename " + tmp.string() + " to " + path.string());
   }
   return {};
 }
 
-Status write_folder_atomically(const fs::path& dir, const std::function<Status(const fs::path&)>& fill) {
+Status write_folder_atomically(const fs::path& dir,
+                               const std::function<Status(const fs::path&)>& fill) {
   std::error_code ec;
   const fs::path partial = dir.string() + ".partial";
   const fs::path old = dir.string() + ".old";
   fs::remove_all(partial, ec);
   fs::remove_all(old, ec);
   fs::create_directories(partial, ec);
-  if (ec) return make_error(ErrorCode::kIoError, "cannot create " + partial.string() + ": " + ec.message());
+  if (ec)
+    return make_error(ErrorCode::kIoError,
+                      "cannot create " + partial.string() + ": " + ec.message());
   if (Status s = fill(partial); !s) {
     fs::remove_all(partial, ec);
     return s;
@@ -50,7 +56,9 @@ Status write_folder_atomically(const fs::path& dir, const std::function<Status(c
     }
   }
   fs::rename(partial, dir, ec);
-  if (ec) return make_error(ErrorCode::kIoError, "cannot rename " + partial.string() + " to " + dir.string());
+  if (ec)
+    return make_error(ErrorCode::kIoError,
+                      "cannot rename " + partial.string() + " to " + dir.string());
   fs::remove_all(old, ec);
   return {};
 }

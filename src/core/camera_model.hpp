@@ -41,16 +41,18 @@ struct CameraIntrinsics {
 
 //! RealSense D415 stereo depth constants used by the synthetic camera and by tests.
 struct D415Depth {
-  double baseline_m{0.055};        //!< stereo baseline [m]
-  double subpixel{0.08};           //!< disparity RMS [px]; sigma_z = z² subpixel / (fx B)
-  double depth_unit_m{0.001};      //!< quantisation step of the z16 stream [m]
-  double min_z_m_at_1280{0.44};    //!< Min-Z at 1280 px width [m]; scales with width
-  double max_z_m{3.0};             //!< beyond this depth is reported invalid [m]
-  double dropout_fraction{0.01};   //!< random invalid pixels
-  double grazing_cos{0.2};         //!< surfaces seen at |cos(incidence)| below this drop out
+  double baseline_m{0.055};       //!< stereo baseline [m]
+  double subpixel{0.08};          //!< disparity RMS [px]; sigma_z = z² subpixel / (fx B)
+  double depth_unit_m{0.001};     //!< quantisation step of the z16 stream [m]
+  double min_z_m_at_1280{0.44};   //!< Min-Z at 1280 px width [m]; scales with width
+  double max_z_m{3.0};            //!< beyond this depth is reported invalid [m]
+  double dropout_fraction{0.01};  //!< random invalid pixels
+  double grazing_cos{0.2};        //!< surfaces seen at |cos(incidence)| below this drop out
 
   //! Depth RMS [m] at optical depth z for focal length fx [px].
-  double sigma_z(double z_m, double fx_px) const { return z_m * z_m * subpixel / (fx_px * baseline_m); }
+  double sigma_z(double z_m, double fx_px) const {
+    return z_m * z_m * subpixel / (fx_px * baseline_m);
+  }
 };
 
 }  // namespace ropewrap

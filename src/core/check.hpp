@@ -5,13 +5,15 @@
 #include <string>
 
 namespace ropewrap::detail {
-[[noreturn]] void check_failed(const char* file, int line, const char* condition,
+[[noreturn]] void check_failed(const char* file,
+                               int line,
+                               const char* condition,
                                const std::string& message);
 }  // namespace ropewrap::detail
 
-#define ROPEWRAP_CHECK(condition, message)                                      \
-  do {                                                                          \
-    if (!(condition)) {                                                         \
+#define ROPEWRAP_CHECK(condition, message)                                       \
+  do {                                                                           \
+    if (!(condition)) {                                                          \
       ::ropewrap::detail::check_failed(__FILE__, __LINE__, #condition, message); \
-    }                                                                           \
+    }                                                                            \
   } while (false)

@@ -9,6 +9,8 @@ std::filesystem::path data_root() {
   return ROPEWRAP_SOURCE_DIR;
 }
 
-std::filesystem::path data_path(const std::filesystem::path& relative) { return data_root() / relative; }
+std::filesystem::path data_path(const std::filesystem::path& relative) {
+  return data_root() / relative;
+}
 
 }  // namespace ropewrap

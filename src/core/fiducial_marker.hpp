@@ -15,11 +15,11 @@
 namespace ropewrap {
 
 struct FiducialMarker {
-  std::string dictionary{"DICT_4X4_50"};  //!< OpenCV ArUco dictionary name
-  int id{23};                             //!< marker id in the dictionary
-  double size_m{0.06};                    //!< edge of the black square [m]
-  std::string parent_link;                //!< robot link the marker is fixed to
-  Pose T_parent_marker{Pose::Identity()}; //!< marker pose in that link
+  std::string dictionary{"DICT_4X4_50"};   //!< OpenCV ArUco dictionary name
+  int id{23};                              //!< marker id in the dictionary
+  double size_m{0.06};                     //!< edge of the black square [m]
+  std::string parent_link;                 //!< robot link the marker is fixed to
+  Pose T_parent_marker{Pose::Identity()};  //!< marker pose in that link
 };
 
 //! Reads marker.yaml (keys dictionary, id, size_mm, parent_link, xyz_m, rpy_deg). Errors:
@@ -34,6 +34,7 @@ Result<Pose> fixed_link_pose(const std::filesystem::path& urdf_path, const std::
 
 //! The marker's pose in the world for a robot whose marker link is fixed to the URDF's root:
 //! fixed_link_pose(parent_link) * T_parent_marker. Errors: fixed_link_pose's.
-Result<Pose> marker_world_pose(const FiducialMarker& marker, const std::filesystem::path& urdf_path);
+Result<Pose> marker_world_pose(const FiducialMarker& marker,
+                               const std::filesystem::path& urdf_path);
 
 }  // namespace ropewrap

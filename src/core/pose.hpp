@@ -21,7 +21,8 @@ Pose pose_from_xyz_rpy(const Eigen::Vector3d& xyz_m, const Eigen::Vector3d& rpy_
 
 //! Optical-frame pose T_world_camera of a camera at `eye` looking at `target`, image "up"
 //! as close to `up` as possible. Precondition: eye != target and the view not parallel to up.
-Pose look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
+Pose look_at(const Eigen::Vector3d& eye,
+             const Eigen::Vector3d& target,
              const Eigen::Vector3d& up = Eigen::Vector3d::UnitZ());
 
 }  // namespace ropewrap

@@ -48,7 +48,7 @@ inline std::ostream& operator<<(std::ostream& os, const Error& e) { return os <<
 template <class T>
 class [[nodiscard]] Result {
  public:
-  Result(T value) : v_(std::move(value)) {}  // NOLINT: implicit by design
+  Result(T value) : v_(std::move(value)) {}      // NOLINT: implicit by design
   Result(Error error) : v_(std::move(error)) {}  // NOLINT: implicit by design
 
   bool ok() const { return v_.index() == 0; }
@@ -101,6 +101,8 @@ class [[nodiscard]] Result<void> {
 using Status = Result<void>;
 
 //! Shorthand for building an Error in a return statement.
-inline Error make_error(ErrorCode code, std::string message) { return Error{code, std::move(message)}; }
+inline Error make_error(ErrorCode code, std::string message) {
+  return Error{code, std::move(message)};
+}
 
 }  // namespace ropewrap

@@ -17,7 +17,8 @@ double RgbdFrame::depth_m(int u, int v) const { return depth.at<uint16_t>(v, u) 
 Status RgbdFrame::validate() const {
   auto bad = [](const std::string& what) { return make_error(ErrorCode::kInvalidArgument, what); };
   if (auto s = intrinsics.validate(); !s) return s;
-  const std::string want = std::to_string(intrinsics.width) + "x" + std::to_string(intrinsics.height);
+  const std::string want =
+      std::to_string(intrinsics.width) + "x" + std::to_string(intrinsics.height);
   if (color.empty() || color.type() != CV_8UC3) {
     return bad("colour image must be 8-bit 3-channel BGR, got " +
                (color.empty() ? std::string("an empty image")
@@ -25,8 +26,9 @@ Status RgbdFrame::validate() const {
                                     std::to_string(color.channels()) + " channels"));
   }
   if (depth.empty() || depth.type() != CV_16UC1) {
-    return bad("depth image must be 16-bit single-channel, got " +
-               (depth.empty() ? std::string("an empty image") : "type " + std::to_string(depth.type())));
+    return bad(
+        "depth image must be 16-bit single-channel, got " +
+        (depth.empty() ? std::string("an empty image") : "type " + std::to_string(depth.type())));
   }
   if (color.cols != intrinsics.width || color.rows != intrinsics.height) {
     return bad("colour image is " + std::to_string(color.cols) + "x" + std::to_string(color.rows) +
@@ -71,7 +73,8 @@ Result<double> read_number(const YAML::Node& root, const std::string& key, const
 
 Result<RgbdFrame> load_frame(const fs::path& dir) {
   if (!fs::is_directory(dir)) {
-    return make_error(ErrorCode::kFileNotFound, "frame folder '" + dir.string() + "' does not exist");
+    return make_error(ErrorCode::kFileNotFound,
+                      "frame folder '" + dir.string() + "' does not exist");
   }
   for (const char* name : {"color.png", "depth.png", "camera.yaml"}) {
     if (!fs::is_regular_file(dir / name)) {
@@ -91,8 +94,8 @@ Result<RgbdFrame> load_frame(const fs::path& dir) {
   if (!root.IsMap()) {
     return make_error(ErrorCode::kParseError, cam.string() + ": expected a mapping of camera keys");
   }
-  double* targets[] = {&f.intrinsics.fx, &f.intrinsics.fy, &f.intrinsics.cx, &f.intrinsics.cy,
-                       &f.depth_scale_m};
+  double* targets[] = {
+      &f.intrinsics.fx, &f.intrinsics.fy, &f.intrinsics.cx, &f.intrinsics.cy, &f.depth_scale_m};
   const char* keys[] = {"fx", "fy", "cx", "cy", "depth_scale_m"};
   for (int i = 0; i < 5; ++i) {
     auto v = read_number(root, keys[i], cam);
@@ -111,20 +114,23 @@ Result<RgbdFrame> load_frame(const fs::path& dir) {
   }
   if (const YAML::Node t = root["T_world_camera"]) {
     if (!t.IsSequence() || t.size() != 16) {
-      return make_error(ErrorCode::kParseError,
-                        cam.string() + ": T_world_camera must be a list of 16 numbers (4x4 row-major)");
+      return make_error(
+          ErrorCode::kParseError,
+          cam.string() + ": T_world_camera must be a list of 16 numbers (4x4 row-major)");
     }
     Eigen::Matrix4d M;
     for (int i = 0; i < 16; ++i) {
       try {
         M(i / 4, i % 4) = t[i].as<double>();
       } catch (const YAML::Exception&) {
-        return make_error(ErrorCode::kParseError,
-                          cam.string() + ": T_world_camera entry " + std::to_string(i) + " is not a number");
+        return make_error(
+            ErrorCode::kParseError,
+            cam.string() + ": T_world_camera entry " + std::to_string(i) + " is not a number");
       }
     }
     if (!M.allFinite()) {
-      return make_error(ErrorCode::kParseError, cam.string() + ": T_world_camera holds a NaN or inf");
+      return make_error(ErrorCode::kParseError,
+                        cam.string() + ": T_world_camera holds a NaN or inf");
     }
     Pose T;
     T.matrix() = M;
@@ -132,11 +138,13 @@ Result<RgbdFrame> load_frame(const fs::path& dir) {
   }
   f.color = cv::imread((dir / "color.png").string(), cv::IMREAD_COLOR);
   if (f.color.empty()) {
-    return make_error(ErrorCode::kParseError, (dir / "color.png").string() + " is not a readable PNG");
+    return make_error(ErrorCode::kParseError,
+                      (dir / "color.png").string() + " is not a readable PNG");
   }
   f.depth = cv::imread((dir / "depth.png").string(), cv::IMREAD_ANYDEPTH);
   if (f.depth.empty()) {
-    return make_error(ErrorCode::kParseError, (dir / "depth.png").string() + " is not a readable PNG");
+    return make_error(ErrorCode::kParseError,
+                      (dir / "depth.png").string() + " is not a readable PNG");
   }
   if (auto s = f.validate(); !s) return s.error();
   return f;
@@ -148,10 +156,12 @@ Status write_frame_files(const RgbdFrame& frame, const fs::path& dir) {
   yaml.precision(17);
   const CameraIntrinsics& k = frame.intrinsics;
   yaml << "width: " << k.width << "\nheight: " << k.height << "\nfx: " << k.fx << "\nfy: " << k.fy
-       << "\ncx: " << k.cx << "\ncy: " << k.cy << "\ndepth_scale_m: " << frame.depth_scale_m << "\n";
+       << "\ncx: " << k.cx << "\ncy: " << k.cy << "\ndepth_scale_m: " << frame.depth_scale_m
+       << "\n";
   if (frame.T_world_camera) {
     yaml << "T_world_camera: [";
-    for (int i = 0; i < 16; ++i) yaml << (i ? ", " : "") << frame.T_world_camera->matrix()(i / 4, i % 4);
+    for (int i = 0; i < 16; ++i)
+      yaml << (i ? ", " : "") << frame.T_world_camera->matrix()(i / 4, i % 4);
     yaml << "]\n";
   }
   if (!cv::imwrite((dir / "color.png").string(), frame.color) ||
@@ -160,13 +170,15 @@ Status write_frame_files(const RgbdFrame& frame, const fs::path& dir) {
   }
   std::ofstream out(dir / "camera.yaml");
   out << yaml.str();
-  if (!out) return make_error(ErrorCode::kIoError, "could not write " + (dir / "camera.yaml").string());
+  if (!out)
+    return make_error(ErrorCode::kIoError, "could not write " + (dir / "camera.yaml").string());
   return {};
 }
 
 Status save_frame(const RgbdFrame& frame, const fs::path& dir) {
   // write_frame_files validates; on failure the partial folder is removed and `dir` untouched
-  return write_folder_atomically(dir, [&](const fs::path& tmp) { return write_frame_files(frame, tmp); });
+  return write_folder_atomically(
+      dir, [&](const fs::path& tmp) { return write_frame_files(frame, tmp); });
 }
 
 }  // namespace ropewrap

@@ -8,8 +8,8 @@
 // the recorded-frames camera use, and it works on frames saved from a real D415.
 
 #include <filesystem>
-#include <optional>
 #include <opencv2/core/mat.hpp>
+#include <optional>
 
 #include "core/camera_model.hpp"
 #include "core/pose.hpp"
@@ -18,11 +18,11 @@
 namespace ropewrap {
 
 struct RgbdFrame {
-  cv::Mat color;                        //!< CV_8UC3, BGR, height x width
-  cv::Mat depth;                        //!< CV_16UC1, depth units, 0 = invalid, height x width
-  CameraIntrinsics intrinsics;          //!< shared by colour and depth
-  double depth_scale_m{0.001};          //!< metres per depth unit
-  std::optional<Pose> T_world_camera;   //!< extrinsics when known (optical frame in world)
+  cv::Mat color;                       //!< CV_8UC3, BGR, height x width
+  cv::Mat depth;                       //!< CV_16UC1, depth units, 0 = invalid, height x width
+  CameraIntrinsics intrinsics;         //!< shared by colour and depth
+  double depth_scale_m{0.001};         //!< metres per depth unit
+  std::optional<Pose> T_world_camera;  //!< extrinsics when known (optical frame in world)
 
   //! Depth at pixel (u, v) [m]; 0 where invalid. Precondition: inside the image.
   double depth_m(int u, int v) const;

@@ -12,12 +12,13 @@
 namespace ropewrap {
 
 struct RopeProperties {
-  double diameter_m{0.007};                //!< [m]
-  double linear_density_kg_per_m{0.001};   //!< [kg/m]
-  double bending_stiffness_Nm2{2e-7};      //!< EI [N m²]
-  double friction{0.6};                    //!< Coulomb μ rope–rod and rope–rope
-  double yield_curvature_per_m{40.0};      //!< κ_y: elastic bending limit of the frictional couple [1/m]
-  double length_m{0.7};                    //!< total length [m]
+  double diameter_m{0.007};               //!< [m]
+  double linear_density_kg_per_m{0.001};  //!< [kg/m]
+  double bending_stiffness_Nm2{2e-7};     //!< EI [N m²]
+  double friction{0.6};                   //!< Coulomb μ rope–rod and rope–rope
+  //! κ_y: elastic bending limit of the frictional couple [1/m]
+  double yield_curvature_per_m{40.0};
+  double length_m{0.7};                                  //!< total length [m]
   std::array<std::uint8_t, 3> color_rgb{{200, 30, 30}};  //!< albedo, sRGB 0–255
 };
 

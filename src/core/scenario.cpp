@@ -44,22 +44,28 @@ class Section {
   bool has(const std::string& key) const { return static_cast<bool>(node_[key]); }
 
   Status require(const std::string& key, const std::string& form) const {
-    if (!has(key)) return make_error(ErrorCode::kMissingKey, where(key) + ": missing, expected " + form);
+    if (!has(key))
+      return make_error(ErrorCode::kMissingKey, where(key) + ": missing, expected " + form);
     return {};
   }
 
   Result<Section> section(const std::string& key, bool required) const {
     const YAML::Node n = node_[key];
     if (!n) {
-      if (required) return make_error(ErrorCode::kMissingKey, where(key) + ": missing, expected a mapping");
+      if (required)
+        return make_error(ErrorCode::kMissingKey, where(key) + ": missing, expected a mapping");
       return Section(YAML::Node(YAML::NodeType::Map), join(key), source_);
     }
-    if (!n.IsMap()) return make_error(ErrorCode::kInvalidArgument, where(key) + ": expected a mapping of keys");
+    if (!n.IsMap())
+      return make_error(ErrorCode::kInvalidArgument, where(key) + ": expected a mapping of keys");
     return Section(n, join(key), source_);
   }
 
   // A number in [lo, hi]; `form` describes it for messages ("radius in mm, > 0").
-  Result<double> number(const std::string& key, double lo, double hi, const std::string& form,
+  Result<double> number(const std::string& key,
+                        double lo,
+                        double hi,
+                        const std::string& form,
                         std::optional<double> fallback = std::nullopt) const {
     const YAML::Node n = node_[key];
     if (!n) {
@@ -73,13 +79,16 @@ class Section {
     }
     if (v < lo || v > hi) {
       std::ostringstream m;
-      m << where(key) << ": " << v << " is out of range, expected " << form << " in [" << lo << ", " << hi << "]";
+      m << where(key) << ": " << v << " is out of range, expected " << form << " in [" << lo << ", "
+        << hi << "]";
       return make_error(ErrorCode::kInvalidArgument, m.str());
     }
     return v;
   }
 
-  Result<std::vector<double>> numbers(const std::string& key, std::size_t count, const std::string& form) const {
+  Result<std::vector<double>> numbers(const std::string& key,
+                                      std::size_t count,
+                                      const std::string& form) const {
     const YAML::Node n = node_[key];
     if (!n) return make_error(ErrorCode::kMissingKey, where(key) + ": missing, expected " + form);
     if (!n.IsSequence() || n.size() != count) {
@@ -89,16 +98,18 @@ class Section {
     }
     std::vector<double> out(count);
     for (std::size_t i = 0; i < count; ++i) {
-      if (!n[i].IsScalar() || !YAML::convert<double>::decode(n[i], out[i]) || !std::isfinite(out[i])) {
+      if (!n[i].IsScalar() || !YAML::convert<double>::decode(n[i], out[i]) ||
+          !std::isfinite(out[i])) {
         return make_error(ErrorCode::kInvalidArgument,
-                          where(key) + "[" + std::to_string(i) + "]: expected a finite number, got '" +
-                              text(n[i]) + "'");
+                          where(key) + "[" + std::to_string(i) +
+                              "]: expected a finite number, got '" + text(n[i]) + "'");
       }
     }
     return out;
   }
 
-  Result<std::string> word(const std::string& key, const std::vector<std::string>& allowed,
+  Result<std::string> word(const std::string& key,
+                           const std::vector<std::string>& allowed,
                            std::optional<std::string> fallback = std::nullopt) const {
     const YAML::Node n = node_[key];
     std::string list;
@@ -111,10 +122,12 @@ class Section {
     for (const auto& a : allowed) {
       if (v == a) return v;
     }
-    return make_error(ErrorCode::kInvalidArgument, where(key) + ": unknown value '" + v + "', expected " + list);
+    return make_error(ErrorCode::kInvalidArgument,
+                      where(key) + ": unknown value '" + v + "', expected " + list);
   }
 
-  Result<std::array<std::uint8_t, 3>> rgb(const std::string& key, std::array<std::uint8_t, 3> fallback) const {
+  Result<std::array<std::uint8_t, 3>> rgb(const std::string& key,
+                                          std::array<std::uint8_t, 3> fallback) const {
     if (!has(key)) return fallback;
     auto v = numbers(key, 3, "an [r, g, b] colour with 0–255 channels");
     if (!v) return v.error();
@@ -146,15 +159,14 @@ class Section {
   std::string source_;
 };
 
-#define RW_TRY(var, expr)              \
-  auto var##_r = (expr);               \
+#define RW_TRY(var, expr)               \
+  auto var##_r = (expr);                \
   if (!var##_r) return var##_r.error(); \
   auto var = std::move(var##_r).value()
 
-#define RW_TRY_STATUS(expr)      \
-  do {                           \
-    if (Status s_ = (expr); !s_) \
-      return s_.error();         \
+#define RW_TRY_STATUS(expr)                         \
+  do {                                              \
+    if (Status s_ = (expr); !s_) return s_.error(); \
   } while (false)
 
 Eigen::Vector3d vec3(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
@@ -172,9 +184,10 @@ Status parse_rod(const Section& s, RodSpec& rod) {
   }
   for (int i = 0; i < 3; ++i) {
     if (std::abs(rpy[i]) > 30) {
-      return make_error(ErrorCode::kInvalidArgument,
-                        s.where("rpy_deg") + "[" + std::to_string(i) + "]: " + std::to_string(rpy[i]) +
-                            " deg is out of range, expected |angle| <= 30 deg (rod roughly along world y)");
+      return make_error(
+          ErrorCode::kInvalidArgument,
+          s.where("rpy_deg") + "[" + std::to_string(i) + "]: " + std::to_string(rpy[i]) +
+              " deg is out of range, expected |angle| <= 30 deg (rod roughly along world y)");
     }
   }
   rod.radius_m = mm_to_m(radius_mm);
@@ -186,27 +199,50 @@ Status parse_rod(const Section& s, RodSpec& rod) {
 }
 
 Status parse_rope(const Section& s, RopeSpec& rope) {
-  RW_TRY_STATUS(s.only_keys({"preset", "prewraps", "hold", "diameter_mm", "linear_density_g_per_m",
-                             "bending_stiffness_Nm2", "friction", "yield_curvature_per_m", "color_rgb",
+  RW_TRY_STATUS(s.only_keys({"preset",
+                             "prewraps",
+                             "hold",
+                             "diameter_mm",
+                             "linear_density_g_per_m",
+                             "bending_stiffness_Nm2",
+                             "friction",
+                             "yield_curvature_per_m",
+                             "color_rgb",
                              "length_m"}));
   RW_TRY(preset, s.word("preset", rope_preset_names()));
   rope.preset = preset;
   RopeProperties p = *rope_preset(preset);
   RW_TRY(prewraps, s.number("prewraps", 0, 2, "a whole number of turns", 0.0));
   if (prewraps != std::floor(prewraps)) {
-    return make_error(ErrorCode::kInvalidArgument, s.where("prewraps") + ": expected a whole number of turns");
+    return make_error(ErrorCode::kInvalidArgument,
+                      s.where("prewraps") + ": expected a whole number of turns");
   }
   rope.prewraps = static_cast<int>(prewraps);
-  RW_TRY(hold, s.word("hold", {"right_gripper", "fixture", "right_arm"}, std::string("right_gripper")));
-  rope.hold = hold == "fixture" ? FixedHold::kFixture : hold == "right_arm" ? FixedHold::kRightArm : FixedHold::kRightGripper;
+  RW_TRY(hold,
+         s.word("hold", {"right_gripper", "fixture", "right_arm"}, std::string("right_gripper")));
+  rope.hold = hold == "fixture"     ? FixedHold::kFixture
+              : hold == "right_arm" ? FixedHold::kRightArm
+                                    : FixedHold::kRightGripper;
   RW_TRY(d_mm, s.number("diameter_mm", 1, 20, "rope diameter in mm", m_to_mm(p.diameter_m)));
-  RW_TRY(rho, s.number("linear_density_g_per_m", 0.2, 50, "linear density in g/m",
-                       p.linear_density_kg_per_m * 1e3));
-  RW_TRY(ei, s.number("bending_stiffness_Nm2", 1e-9, 1e-3, "bending stiffness EI in N m^2",
-                      p.bending_stiffness_Nm2));
+  RW_TRY(rho,
+         s.number("linear_density_g_per_m",
+                  0.2,
+                  50,
+                  "linear density in g/m",
+                  p.linear_density_kg_per_m * 1e3));
+  RW_TRY(ei,
+         s.number("bending_stiffness_Nm2",
+                  1e-9,
+                  1e-3,
+                  "bending stiffness EI in N m^2",
+                  p.bending_stiffness_Nm2));
   RW_TRY(mu, s.number("friction", 0.05, 2.0, "a Coulomb friction coefficient", p.friction));
-  RW_TRY(ky, s.number("yield_curvature_per_m", 0, 1000, "a yield curvature in 1/m (0 = elastic)",
-                      p.yield_curvature_per_m));
+  RW_TRY(ky,
+         s.number("yield_curvature_per_m",
+                  0,
+                  1000,
+                  "a yield curvature in 1/m (0 = elastic)",
+                  p.yield_curvature_per_m));
   RW_TRY(len, s.number("length_m", 0.4, 2.0, "rope length in metres", p.length_m));
   RW_TRY(color, s.rgb("color_rgb", p.color_rgb));
   p.diameter_m = mm_to_m(d_mm);
@@ -243,12 +279,14 @@ Status parse_camera(const Section& s, CameraSpec& cam) {
   if (view.norm() < 0.05) {
     return make_error(ErrorCode::kInvalidArgument,
                       s.where("look_at_m") + ": the look-at point is " +
-                          std::to_string(m_to_mm(view.norm())) + " mm from the camera, expected >= 50 mm");
+                          std::to_string(m_to_mm(view.norm())) +
+                          " mm from the camera, expected >= 50 mm");
   }
   if (std::abs(view.normalized().z()) > 0.98) {
     return make_error(ErrorCode::kInvalidArgument,
-                      s.where("look_at_m") + ": the camera looks straight up or down; expected a view "
-                                             "within 78 deg of horizontal");
+                      s.where("look_at_m") +
+                          ": the camera looks straight up or down; expected a view "
+                          "within 78 deg of horizontal");
   }
   return {};
 }
@@ -295,8 +333,8 @@ Status check_visible(const Scenario& sc, const std::string& source) {
     }
     const Eigen::Vector2d uv = k.project(p_c);
     if (uv.x() < 0 || uv.y() < 0 || uv.x() > k.width - 1 || uv.y() > k.height - 1) {
-      m << source << ": camera: the rod's " << which << " projects to pixel (" << uv.x() << ", " << uv.y()
-        << "), outside the " << k.width << "x" << k.height << " image";
+      m << source << ": camera: the rod's " << which << " projects to pixel (" << uv.x() << ", "
+        << uv.y() << "), outside the " << k.width << "x" << k.height << " image";
       return make_error(ErrorCode::kNotVisible, m.str());
     }
   }
@@ -313,19 +351,22 @@ Result<Scenario> parse_scenario(const std::string& yaml_text, const std::string&
     return make_error(ErrorCode::kParseError, source + ": not valid YAML: " + e.what());
   }
   if (!root.IsMap()) {
-    return make_error(ErrorCode::kParseError, source + ": expected a mapping with keys name, seed, rod, rope, camera");
+    return make_error(ErrorCode::kParseError,
+                      source + ": expected a mapping with keys name, seed, rod, rope, camera");
   }
   const Section top(root, "", source);
   RW_TRY_STATUS(top.only_keys({"name", "seed", "rod", "rope", "camera", "controller"}));
   Scenario sc;
   RW_TRY_STATUS(top.require("name", "a scenario name"));
   if (!root["name"].IsScalar() || root["name"].Scalar().empty()) {
-    return make_error(ErrorCode::kInvalidArgument, top.where("name") + ": expected a non-empty name");
+    return make_error(ErrorCode::kInvalidArgument,
+                      top.where("name") + ": expected a non-empty name");
   }
   sc.name = root["name"].Scalar();
   RW_TRY(seed, top.number("seed", 0, 4294967295.0, "a non-negative integer seed", 1.0));
   if (seed != std::floor(seed)) {
-    return make_error(ErrorCode::kInvalidArgument, top.where("seed") + ": expected a non-negative integer seed");
+    return make_error(ErrorCode::kInvalidArgument,
+                      top.where("seed") + ": expected a non-negative integer seed");
   }
   sc.seed = static_cast<std::uint64_t>(seed);
   RW_TRY(rod, top.section("rod", true));
@@ -337,8 +378,9 @@ Result<Scenario> parse_scenario(const std::string& yaml_text, const std::string&
   RW_TRY(controller, top.section("controller", false));
   for (const auto& kv : controller.node()) {
     if (!kv.second.IsScalar()) {
-      return make_error(ErrorCode::kInvalidArgument,
-                        controller.where(kv.first.as<std::string>()) + ": expected a scalar override");
+      return make_error(
+          ErrorCode::kInvalidArgument,
+          controller.where(kv.first.as<std::string>()) + ": expected a scalar override");
     }
     sc.controller[kv.first.as<std::string>()] = kv.second.Scalar();
   }
@@ -349,7 +391,9 @@ Result<Scenario> parse_scenario(const std::string& yaml_text, const std::string&
 
 Result<Scenario> load_scenario(const std::filesystem::path& path) {
   std::ifstream in(path);
-  if (!in) return make_error(ErrorCode::kFileNotFound, "scenario file '" + path.string() + "' cannot be opened");
+  if (!in)
+    return make_error(ErrorCode::kFileNotFound,
+                      "scenario file '" + path.string() + "' cannot be opened");
   std::stringstream text;
   text << in.rdbuf();
   return parse_scenario(text.str(), path.string());

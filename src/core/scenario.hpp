@@ -22,8 +22,8 @@
 namespace ropewrap {
 
 struct RodSpec {
-  double radius_m{0.021};                   //!< [m]
-  double length_m{0.28};                    //!< [m]
+  double radius_m{0.021};  //!< [m]
+  double length_m{0.28};   //!< [m]
   std::array<std::uint8_t, 3> color_rgb{{40, 70, 200}};
   Eigen::Vector3d center_m{0.45, 0.02, 0.40};  //!< rod centre in world [m]
   Eigen::Vector3d rpy_rad{0, 0, 0};            //!< rpy 0 → axis along world y
@@ -71,7 +71,8 @@ struct Scenario {
 //! Errors: kParseError (not YAML), kUnknownKey, kMissingKey, kInvalidArgument (type or range),
 //! kUnreachable (rod outside the left arm's region), kNotVisible (rod not in the camera image
 //! or nearer than the D415's Min-Z).
-Result<Scenario> parse_scenario(const std::string& yaml_text, const std::string& source = "<string>");
+Result<Scenario> parse_scenario(const std::string& yaml_text,
+                                const std::string& source = "<string>");
 
 //! Reads and parses a scenario file. Errors: kFileNotFound, then as parse_scenario.
 Result<Scenario> load_scenario(const std::filesystem::path& path);

@@ -47,7 +47,9 @@ double hue_separation_deg(const Rgb& a, const Rgb& b) {
 class Draw {
  public:
   explicit Draw(std::uint64_t seed) : gen_(seed) {}
-  double uniform(double lo, double hi) { return lo + (hi - lo) * static_cast<double>(gen_() >> 11) * 0x1.0p-53; }
+  double uniform(double lo, double hi) {
+    return lo + (hi - lo) * static_cast<double>(gen_() >> 11) * 0x1.0p-53;
+  }
   std::size_t index(std::size_t n) { return static_cast<std::size_t>(gen_() % n); }
 
  private:
@@ -62,7 +64,8 @@ std::string list(const std::array<double, 3>& v) {
 }
 
 std::string list(const Rgb& v) {
-  return "[" + std::to_string(v[0]) + ", " + std::to_string(v[1]) + ", " + std::to_string(v[2]) + "]";
+  return "[" + std::to_string(v[0]) + ", " + std::to_string(v[1]) + ", " + std::to_string(v[2]) +
+         "]";
 }
 
 }  // namespace
@@ -70,7 +73,8 @@ std::string list(const Rgb& v) {
 std::string variant_scenario_yaml(std::uint64_t seed, int index, const VariantRanges& r) {
   const std::uint64_t scenario_seed = seed * 1000 + static_cast<std::uint64_t>(index);
   Draw draw(scenario_seed);
-  const double radius_mm = std::round(10 * draw.uniform(r.rod_radius_mm_min, r.rod_radius_mm_max)) / 10;
+  const double radius_mm =
+      std::round(10 * draw.uniform(r.rod_radius_mm_min, r.rod_radius_mm_max)) / 10;
   const double yaw_deg = std::round(10 * draw.uniform(-r.rod_yaw_deg_max, r.rod_yaw_deg_max)) / 10;
   const Colour rod = kRodColours[draw.index(kRodColours.size())];
   std::vector<Colour> ropes;
@@ -87,23 +91,26 @@ std::string variant_scenario_yaml(std::uint64_t seed, int index, const VariantRa
     camera[i] = std::round(1000 * (camera_base[i] + draw.uniform(lo, r.camera_shift_m_max))) / 1000;
   }
   for (int i = 0; i < 3; ++i) {
-    aim[i] = std::round(1000 * (aim_base[i] + draw.uniform(-r.aim_shift_m_max, r.aim_shift_m_max))) / 1000;
+    aim[i] =
+        std::round(1000 * (aim_base[i] + draw.uniform(-r.aim_shift_m_max, r.aim_shift_m_max))) /
+        1000;
   }
   const char* preset = kPresets[static_cast<std::size_t>(index) % kPresets.size()];
 
   std::ostringstream y;
   y.precision(6);
-  y << "# Generated variant " << index << " of seed " << seed << " (core/scenario_variants): " << preset << ", "
-    << rope.name << " rope on a " << rod.name << " rod of r = " << radius_mm << " mm, yawed " << yaw_deg
-    << " deg; camera " << list(camera) << " aimed at " << list(aim) << ".\n"
+  y << "# Generated variant " << index << " of seed " << seed
+    << " (core/scenario_variants): " << preset << ", " << rope.name << " rope on a " << rod.name
+    << " rod of r = " << radius_mm << " mm, yawed " << yaw_deg << " deg; camera " << list(camera)
+    << " aimed at " << list(aim) << ".\n"
     << "name: variant_" << seed << "_" << index << "\n"
     << "seed: " << scenario_seed << "\n"
     << "rod: {radius_mm: " << radius_mm << ", length_mm: 120, color_rgb: " << list(rod.rgb)
     << ", center_m: [0.45, -0.04, 0.40], rpy_deg: [0, 0, " << yaw_deg << "]}\n"
     << "rope: {preset: " << preset << ", prewraps: " << (std::string(preset) == "paracord" ? 1 : 0)
     << ", color_rgb: " << list(rope.rgb) << "}\n"
-    << "camera: {model: d415, width: 1280, height: 720, position_m: " << list(camera) << ", look_at_m: " << list(aim)
-    << ", noise: d415}\n"
+    << "camera: {model: d415, width: 1280, height: 720, position_m: " << list(camera)
+    << ", look_at_m: " << list(aim) << ", noise: d415}\n"
     << "controller: {}\n";
   return y.str();
 }

@@ -2,10 +2,10 @@
 // Reading a URDF file with urdfdom, once for the project (the marker's link pose, the arm
 // chains, the robot tree all start here).
 
-#include <filesystem>
-
-#include <memory>
 #include <urdf_model/model.h>
+
+#include <filesystem>
+#include <memory>
 
 #include "core/result.hpp"
 

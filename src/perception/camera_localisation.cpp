@@ -1,13 +1,12 @@
 #include "perception/camera_localisation.hpp"
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <opencv2/aruco.hpp>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 #include <optional>
 #include <sstream>
-
-#include <Eigen/Eigenvalues>
-#include <Eigen/Geometry>
 
 namespace ropewrap::perception {
 namespace {
@@ -46,7 +45,8 @@ std::optional<Plane> depth_plane(const RgbdFrame& frame, const std::vector<cv::P
 
 }  // namespace
 
-Result<CameraLocalisation> localise_camera(const RgbdFrame& frame, const FiducialMarker& marker,
+Result<CameraLocalisation> localise_camera(const RgbdFrame& frame,
+                                           const FiducialMarker& marker,
                                            const Pose& T_world_marker) {
   if (auto s = frame.validate(); !s) return s.error();
   cv::Mat grey;
@@ -64,23 +64,37 @@ Result<CameraLocalisation> localise_camera(const RgbdFrame& frame, const Fiducia
   if (found < 0) {
     std::ostringstream seen;
     for (int id : ids) seen << " " << id;
-    return make_error(ErrorCode::kNotVisible, "marker " + marker.dictionary + " id " + std::to_string(marker.id) +
-                                                  " not found in the colour image (ids seen:" +
-                                                  (ids.empty() ? std::string(" none") : seen.str()) + ")");
+    return make_error(ErrorCode::kNotVisible,
+                      "marker " + marker.dictionary + " id " + std::to_string(marker.id) +
+                          " not found in the colour image (ids seen:" +
+                          (ids.empty() ? std::string(" none") : seen.str()) + ")");
   }
   const double h = 0.5 * marker.size_m;
-  const std::vector<cv::Point3f> object{{float(-h), float(h), 0.f}, {float(h), float(h), 0.f},
-                                        {float(h), float(-h), 0.f}, {float(-h), float(-h), 0.f}};
+  const std::vector<cv::Point3f> object{{float(-h), float(h), 0.f},
+                                        {float(h), float(h), 0.f},
+                                        {float(h), float(-h), 0.f},
+                                        {float(-h), float(-h), 0.f}};
   const auto& K = frame.intrinsics;
   const cv::Matx33d camera_matrix(K.fx, 0, K.cx, 0, K.fy, K.cy, 0, 0, 1);
   // IPPE returns the two poses of the planar ambiguity; a small, nearly fronto-parallel marker
   // makes their reprojection errors almost equal, so the depth of the marker's face decides.
   std::vector<cv::Mat> rvecs, tvecs;
   std::vector<double> errors;
-  const int n = cv::solvePnPGeneric(object, corners[found], camera_matrix, cv::noArray(), rvecs, tvecs, false,
-                                    cv::SOLVEPNP_IPPE_SQUARE, cv::noArray(), cv::noArray(), errors);
+  const int n = cv::solvePnPGeneric(object,
+                                    corners[found],
+                                    camera_matrix,
+                                    cv::noArray(),
+                                    rvecs,
+                                    tvecs,
+                                    false,
+                                    cv::SOLVEPNP_IPPE_SQUARE,
+                                    cv::noArray(),
+                                    cv::noArray(),
+                                    errors);
   if (n < 1) {
-    return make_error(ErrorCode::kNotVisible, "marker id " + std::to_string(marker.id) + " seen but its pose did not solve");
+    return make_error(
+        ErrorCode::kNotVisible,
+        "marker id " + std::to_string(marker.id) + " seen but its pose did not solve");
   }
   const auto face = depth_plane(frame, corners[found]);
   int best = 0;
@@ -108,7 +122,8 @@ Result<CameraLocalisation> localise_camera(const RgbdFrame& frame, const Fiducia
     // the corners where their rays meet the plane and register the square to them.
     Eigen::Matrix3Xd src(3, 4), dst(3, 4);
     for (int i = 0; i < 4; ++i) {
-      const Eigen::Vector3d ray = frame.intrinsics.unproject(corners[found][i].x, corners[found][i].y, 1.0);
+      const Eigen::Vector3d ray =
+          frame.intrinsics.unproject(corners[found][i].x, corners[found][i].y, 1.0);
       dst.col(i) = ray * (face->normal.dot(face->point) / face->normal.dot(ray));
       src.col(i) = Eigen::Vector3d(object[i].x, object[i].y, 0);
     }
@@ -124,8 +139,9 @@ Result<CameraLocalisation> localise_camera(const RgbdFrame& frame, const Fiducia
 
 Result<CameraLocalisation> camera_from_frame(const RgbdFrame& frame) {
   if (!frame.T_world_camera) {
-    return make_error(ErrorCode::kMissingKey,
-                      "camera.yaml has no T_world_camera and no marker was used to localise the camera");
+    return make_error(
+        ErrorCode::kMissingKey,
+        "camera.yaml has no T_world_camera and no marker was used to localise the camera");
   }
   CameraLocalisation out;
   out.T_world_camera = *frame.T_world_camera;

@@ -7,15 +7,16 @@
 // on the robot: T_world_camera = T_world_marker * inverse(T_camera_marker).
 
 #include "core/fiducial_marker.hpp"
-#include "core/rgbd_frame.hpp"
 #include "core/result.hpp"
+#include "core/rgbd_frame.hpp"
 #include "perception/estimates.hpp"
 
 namespace ropewrap::perception {
 
 //! Errors: kNotVisible (the marker id is not in the image: says which ids were seen),
 //! kInvalidArgument (frame.validate() fails, or a non-finite pose).
-Result<CameraLocalisation> localise_camera(const RgbdFrame& frame, const FiducialMarker& marker,
+Result<CameraLocalisation> localise_camera(const RgbdFrame& frame,
+                                           const FiducialMarker& marker,
                                            const Pose& T_world_marker);
 
 //! The extrinsics written in camera.yaml. Errors: kMissingKey when the frame has none.

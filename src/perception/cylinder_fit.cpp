@@ -1,10 +1,9 @@
 #include "perception/cylinder_fit.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <sstream>
-
-#include <Eigen/Geometry>
 #include <unsupported/Eigen/NonLinearOptimization>
 #include <unsupported/Eigen/NumericalDiff>
 
@@ -20,11 +19,15 @@ using Tree = detail::KdTree<Eigen::Vector3d>;
 
 //! Two unit vectors completing `u` to a right-handed orthonormal basis.
 void basis(const Eigen::Vector3d& u, Eigen::Vector3d& e1, Eigen::Vector3d& e2) {
-  e1 = (std::abs(u.z()) < 0.9 ? u.cross(Eigen::Vector3d::UnitZ()) : u.cross(Eigen::Vector3d::UnitX())).normalized();
+  e1 = (std::abs(u.z()) < 0.9 ? u.cross(Eigen::Vector3d::UnitZ())
+                              : u.cross(Eigen::Vector3d::UnitX()))
+           .normalized();
   e2 = u.cross(e1);
 }
 
-double radial_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& c, const Eigen::Vector3d& u) {
+double radial_distance(const Eigen::Vector3d& p,
+                       const Eigen::Vector3d& c,
+                       const Eigen::Vector3d& u) {
   const Eigen::Vector3d d = p - c;
   return (d - d.dot(u) * u).norm();
 }
@@ -38,7 +41,8 @@ double range_residual(const Eigen::Vector3d& p, const Cylinder& c, const Eigen::
   const Eigen::Vector3d d = (p - o) / t_meas;
   const Eigen::Vector3d w = o - c.point;
   const Eigen::Vector3d wp = w - w.dot(u) * u, dp = d - d.dot(u) * u;
-  const double a = dp.squaredNorm(), b = 2 * wp.dot(dp), cc = wp.squaredNorm() - c.radius_m * c.radius_m;
+  const double a = dp.squaredNorm(), b = 2 * wp.dot(dp),
+               cc = wp.squaredNorm() - c.radius_m * c.radius_m;
   const double disc = b * b - 4 * a * cc;
   if (disc < 0 || a < 1e-12) {
     // closest approach of the ray to the axis, minus r (> 0 here)
@@ -73,18 +77,23 @@ struct CylinderResidual : detail::DynamicResidual {
     return 0;
   }
   double residual(const Eigen::Vector3d& p, const Cylinder& c) const {
-    return viewer ? range_residual(p, c, *viewer) : radial_distance(p, c.point, c.axis) - c.radius_m;
+    return viewer ? range_residual(p, c, *viewer)
+                  : radial_distance(p, c.point, c.axis) - c.radius_m;
   }
 };
 
 }  // namespace
 
-Result<CylinderFit> icp_half_cylinder(const std::vector<Eigen::Vector3d>& target, const Cylinder& initial,
-                                      double length_m, const Eigen::Vector3d& p_viewer, int iterations,
+Result<CylinderFit> icp_half_cylinder(const std::vector<Eigen::Vector3d>& target,
+                                      const Cylinder& initial,
+                                      double length_m,
+                                      const Eigen::Vector3d& p_viewer,
+                                      int iterations,
                                       double max_correspondence_m) {
   if (target.size() < 30) {
-    return make_error(ErrorCode::kInvalidArgument,
-                      "ICP target has " + std::to_string(target.size()) + " points, expected at least 30");
+    return make_error(
+        ErrorCode::kInvalidArgument,
+        "ICP target has " + std::to_string(target.size()) + " points, expected at least 30");
   }
   // template in the initial cylinder's frame, the half facing the viewer
   const Eigen::Vector3d u = initial.axis.normalized();
@@ -99,7 +108,8 @@ Result<CylinderFit> icp_half_cylinder(const std::vector<Eigen::Vector3d>& target
     for (int j = 0; j < n_angle; ++j) {
       const double phi = -0.5 * kPi + kPi * (j + 0.5) / n_angle;
       tmpl.col(i * n_angle + j) =
-          initial.point + s * u + initial.radius_m * (std::cos(phi) * toward + std::sin(phi) * side);
+          initial.point + s * u +
+          initial.radius_m * (std::cos(phi) * toward + std::sin(phi) * side);
     }
   }
   PointsAdaptor cloud{target};
@@ -126,15 +136,17 @@ Result<CylinderFit> icp_half_cylinder(const std::vector<Eigen::Vector3d>& target
     if (n < 30) {
       return make_error(ErrorCode::kInvalidArgument,
                         "ICP lost the rod: " + std::to_string(n) + " template points within " +
-                            std::to_string(m_to_mm(max_correspondence_m)) + " mm of P' at iteration " +
-                            std::to_string(it));
+                            std::to_string(m_to_mm(max_correspondence_m)) +
+                            " mm of P' at iteration " + std::to_string(it));
     }
     const Eigen::Matrix4d D = Eigen::umeyama(src.leftCols(n), dst.leftCols(n), false);
     T = Eigen::Isometry3d(D) * T;
     out.rms_m = std::sqrt(sq / n);
     out.points = n;
     out.iterations = it + 1;
-    if ((D.block<3, 1>(0, 3)).norm() < 1e-6 && (D.block<3, 3>(0, 0) - Eigen::Matrix3d::Identity()).norm() < 1e-6) break;
+    if ((D.block<3, 1>(0, 3)).norm() < 1e-6 &&
+        (D.block<3, 3>(0, 0) - Eigen::Matrix3d::Identity()).norm() < 1e-6)
+      break;
   }
   out.cylinder.point = T * initial.point;
   out.cylinder.axis = (T.linear() * u).normalized();
@@ -142,11 +154,15 @@ Result<CylinderFit> icp_half_cylinder(const std::vector<Eigen::Vector3d>& target
   return out;
 }
 
-Result<CylinderFit> fit_cylinder(const std::vector<Eigen::Vector3d>& points, const Cylinder& initial,
-                                 double huber_m, int max_points, const Eigen::Vector3d* p_viewer) {
+Result<CylinderFit> fit_cylinder(const std::vector<Eigen::Vector3d>& points,
+                                 const Cylinder& initial,
+                                 double huber_m,
+                                 int max_points,
+                                 const Eigen::Vector3d* p_viewer) {
   if (points.size() < 30) {
-    return make_error(ErrorCode::kInvalidArgument,
-                      "cylinder fit has " + std::to_string(points.size()) + " points, expected at least 30");
+    return make_error(
+        ErrorCode::kInvalidArgument,
+        "cylinder fit has " + std::to_string(points.size()) + " points, expected at least 30");
   }
   std::vector<Eigen::Vector3d> pts;
   const std::size_t stride = std::max<std::size_t>(1, points.size() / std::max(1, max_points));

@@ -4,12 +4,11 @@
 // robust least-squares cylinder fit that refines pose and radius (ICP only recovers a pose).
 //
 // Point-to-point ICP with a nanoflann k-d tree and Eigen's umeyama; the cylinder fit is Eigen's
-// Levenberg-Marquardt on the range residual along each viewing ray (or the geometric one) with Huber weights
-// (iteratively reweighted), 5 unknowns: axis offset (2), axis tilt (2), radius.
-
-#include <vector>
+// Levenberg-Marquardt on the range residual along each viewing ray (or the geometric one) with
+// Huber weights (iteratively reweighted), 5 unknowns: axis offset (2), axis tilt (2), radius.
 
 #include <Eigen/Core>
+#include <vector>
 
 #include "core/result.hpp"
 
@@ -23,16 +22,19 @@ struct Cylinder {
 
 struct CylinderFit {
   Cylinder cylinder;
-  double rms_m{0};      //!< RMS residual of the points used
-  int points{0};        //!< points used (inliers)
+  double rms_m{0};  //!< RMS residual of the points used
+  int points{0};    //!< points used (inliers)
   int iterations{0};
 };
 
 //! Registers a half-cylinder surface of `initial.radius_m` and `length_m`, its open side facing
 //! away from `p_viewer` (what a camera sees of a rod), to `target` (P', thinned). Only the pose
 //! changes. Errors: kInvalidArgument when `target` has fewer than 30 points or ICP diverges.
-Result<CylinderFit> icp_half_cylinder(const std::vector<Eigen::Vector3d>& target, const Cylinder& initial,
-                                      double length_m, const Eigen::Vector3d& p_viewer, int iterations,
+Result<CylinderFit> icp_half_cylinder(const std::vector<Eigen::Vector3d>& target,
+                                      const Cylinder& initial,
+                                      double length_m,
+                                      const Eigen::Vector3d& p_viewer,
+                                      int iterations,
                                       double max_correspondence_m);
 
 //! Robust cylinder fit started at `initial`; uses at most `max_points` points (evenly strided).
@@ -40,7 +42,10 @@ Result<CylinderFit> icp_half_cylinder(const std::vector<Eigen::Vector3d>& target
 //! viewing ray, the way a depth camera errs (unbiased under depth quantisation); without it,
 //! the geometric distance to the surface. Errors: kInvalidArgument (fewer than 30 points, or
 //! the fit leaves [r/4, 4r]).
-Result<CylinderFit> fit_cylinder(const std::vector<Eigen::Vector3d>& points, const Cylinder& initial,
-                                 double huber_m, int max_points, const Eigen::Vector3d* p_viewer = nullptr);
+Result<CylinderFit> fit_cylinder(const std::vector<Eigen::Vector3d>& points,
+                                 const Cylinder& initial,
+                                 double huber_m,
+                                 int max_points,
+                                 const Eigen::Vector3d* p_viewer = nullptr);
 
 }  // namespace ropewrap::perception

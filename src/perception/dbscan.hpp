@@ -3,9 +3,8 @@
 // Debian-packaged library has it with real min-points semantics (PCL's Euclidean clustering is
 // single-linkage; Open3D precomputes every neighbourhood, 4x slower here).
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 namespace ropewrap::perception {
 

@@ -14,7 +14,8 @@ DebugWriter::DebugWriter(std::filesystem::path dir) : dir_(std::move(dir)) {
 void DebugWriter::write(const std::string& name, const cv::Mat& image) const {
   const auto path = dir_ / (name + ".png");
   try {
-    if (!cv::imwrite(path.string(), image)) std::cerr << "debug images: cannot write " << path << "\n";
+    if (!cv::imwrite(path.string(), image))
+      std::cerr << "debug images: cannot write " << path << "\n";
   } catch (const cv::Exception& e) {
     std::cerr << "debug images: cannot write " << path << ": " << e.what() << "\n";
   }

@@ -3,9 +3,8 @@
 // working directory. They are how a user sees why perception decided something.
 
 #include <filesystem>
-#include <string>
-
 #include <opencv2/core/mat.hpp>
+#include <string>
 
 namespace ropewrap::perception {
 

@@ -34,12 +34,16 @@ nlohmann::json section(const SectionPoint& s) {
 
 }  // namespace
 
-bool HueRange::contains(double h) const { return lo <= hi ? (h >= lo && h <= hi) : (h >= lo || h <= hi); }
+bool HueRange::contains(double h) const {
+  return lo <= hi ? (h >= lo && h <= hi) : (h >= lo || h <= hi);
+}
 
 double HueRange::width() const { return lo <= hi ? hi - lo : hi + 180.0 - lo; }
 
 void to_json(nlohmann::json& j, const CameraLocalisation& c) {
-  j = {{"source", c.source}, {"reprojection_error_px", c.reprojection_error_px}, {"T_world_camera", matrix(c.T_world_camera)}};
+  j = {{"source", c.source},
+       {"reprojection_error_px", c.reprojection_error_px},
+       {"T_world_camera", matrix(c.T_world_camera)}};
   if (c.source != "camera.yaml") j["marker_corners_px"] = pxs(c.marker_corners_px);
 }
 

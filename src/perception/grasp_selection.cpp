@@ -1,11 +1,10 @@
 #include "perception/grasp_selection.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
-#include <vector>
 #include <opencv2/imgproc.hpp>
-
-#include <Eigen/Eigenvalues>
+#include <vector>
 
 #include "core/units.hpp"
 #include "perception/rope_estimation.hpp"
@@ -23,9 +22,9 @@ float lower_edge_v(const RodEstimate& rod, float u) {
 
 //! Rope plane and the geometry to place line pixels in 3-D.
 struct RopePlane {
-  Eigen::Vector3d normal;     //!< horizontal, perpendicular to the rod axis, toward the camera
-  Eigen::Vector3d point;      //!< on the plane
-  Eigen::Vector3d down;       //!< world -z made perpendicular to the rod axis
+  Eigen::Vector3d normal;  //!< horizontal, perpendicular to the rod axis, toward the camera
+  Eigen::Vector3d point;   //!< on the plane
+  Eigen::Vector3d down;    //!< world -z made perpendicular to the rod axis
 };
 
 RopePlane rope_plane(const RodEstimate& rod, const RopeEstimate& rope) {
@@ -47,8 +46,12 @@ struct Placed {
 //! shifted by the line's depth offset from it (a running median over +-15 pixels of the valid
 //! depths, which keeps per-pixel depth noise out of the arc length); on the plane where no
 //! depth is.
-std::vector<Placed> place_line(const RgbdFrame& frame, const Pose& T_world_camera, const RopePlane& plane,
-                               const RopeEstimate& rope, const std::vector<cv::Point>& line, double tolerance) {
+std::vector<Placed> place_line(const RgbdFrame& frame,
+                               const Pose& T_world_camera,
+                               const RopePlane& plane,
+                               const RopeEstimate& rope,
+                               const std::vector<cv::Point>& line,
+                               double tolerance) {
   const Eigen::Vector3d o = T_world_camera.translation();
   const std::size_t n = line.size();
   std::vector<Eigen::Vector3d> rays(n);
@@ -57,13 +60,16 @@ std::vector<Placed> place_line(const RgbdFrame& frame, const Pose& T_world_camer
   for (std::size_t i = 0; i < n; ++i) {
     cv::Point2d mean(0, 0);
     int count = 0;
-    for (std::size_t k = i > kSmooth ? i - kSmooth : 0; k < std::min(n, i + kSmooth + 1); ++k) mean += cv::Point2d(line[k]), ++count;
+    for (std::size_t k = i > kSmooth ? i - kSmooth : 0; k < std::min(n, i + kSmooth + 1); ++k)
+      mean += cv::Point2d(line[k]), ++count;
     mean /= count;
-    rays[i] = (T_world_camera.linear() * frame.intrinsics.unproject(mean.x, mean.y, 1.0)).normalized();
+    rays[i] =
+        (T_world_camera.linear() * frame.intrinsics.unproject(mean.x, mean.y, 1.0)).normalized();
     const double z = frame.depth_m(line[i].x, line[i].y);
     if (z <= 0) continue;
     const Eigen::Vector3d centre =
-        T_world_camera * frame.intrinsics.unproject(line[i].x, line[i].y, z) + 0.5 * rope.diameter_m * rays[i];
+        T_world_camera * frame.intrinsics.unproject(line[i].x, line[i].y, z) +
+        0.5 * rope.diameter_m * rays[i];
     const double d = plane.normal.dot(centre - plane.point);
     if (std::abs(d) < tolerance) offset[i] = d;
   }
@@ -72,7 +78,9 @@ std::vector<Placed> place_line(const RgbdFrame& frame, const Pose& T_world_camer
   std::vector<double> window;
   for (std::size_t i = 0; i < n; ++i) {
     window.clear();
-    for (std::size_t k = i > kHalfWindow ? i - kHalfWindow : 0; k < std::min(n, i + kHalfWindow + 1); ++k) {
+    for (std::size_t k = i > kHalfWindow ? i - kHalfWindow : 0;
+         k < std::min(n, i + kHalfWindow + 1);
+         ++k) {
       if (!std::isnan(offset[k])) window.push_back(offset[k]);
     }
     double d = 0;
@@ -88,14 +96,22 @@ std::vector<Placed> place_line(const RgbdFrame& frame, const Pose& T_world_camer
 }
 
 //! Walks `line` (pixels from the rod downward) to arc length l below the rod's lower edge.
-SectionPoint point_along(const RgbdFrame& frame, const RodEstimate& rod, const RopeEstimate& rope,
-                         const std::vector<cv::Point>& line, double l, const GraspSelectionConfig& cfg) {
+SectionPoint point_along(const RgbdFrame& frame,
+                         const RodEstimate& rod,
+                         const RopeEstimate& rope,
+                         const std::vector<cv::Point>& line,
+                         double l,
+                         const GraspSelectionConfig& cfg) {
   const RopePlane plane = rope_plane(rod, rope);
-  const std::vector<Placed> pts = place_line(frame, rod.T_world_camera, plane, rope, line, cfg.depth_tolerance_m);
+  const std::vector<Placed> pts =
+      place_line(frame, rod.T_world_camera, plane, rope, line, cfg.depth_tolerance_m);
   SectionPoint out;
   out.line_px = line;
-  const auto height = [&](const Eigen::Vector3d& p) { return (p - rod.center_world).dot(plane.down); };
-  // first point at or below the lower edge; the stretch above it (hidden by the rod) counts as straight
+  const auto height = [&](const Eigen::Vector3d& p) {
+    return (p - rod.center_world).dot(plane.down);
+  };
+  // first point at or below the lower edge; the stretch above it (hidden by the rod) counts as
+  // straight
   std::size_t i0 = 0;
   while (i0 < pts.size() && height(pts[i0].p) < rod.radius_m) ++i0;
   double s = i0 < pts.size() ? std::max(0.0, height(pts[i0].p) - rod.radius_m) : 0.0;
@@ -104,7 +120,8 @@ SectionPoint point_along(const RgbdFrame& frame, const RodEstimate& rod, const R
     if (s + step >= l) {
       const double f = (l - s) / step;
       out.point_world = pts[i - 1].p + f * (pts[i].p - pts[i - 1].p);
-      out.point_px = cv::Point2f(line[i - 1]) + static_cast<float>(f) * cv::Point2f(line[i] - line[i - 1]);
+      out.point_px =
+          cv::Point2f(line[i - 1]) + static_cast<float>(f) * cv::Point2f(line[i] - line[i - 1]);
       out.from_depth = pts[i].from_depth;
       double total = std::max(0.0, height(pts[i0].p) - rod.radius_m);
       for (std::size_t k = i0 + 1; k < pts.size(); ++k) total += (pts[k].p - pts[k - 1].p).norm();
@@ -118,7 +135,8 @@ SectionPoint point_along(const RgbdFrame& frame, const RodEstimate& rod, const R
   // the last 8 pixels, where thinning bends the line into the image border, left out)
   const std::size_t n_all = pts.size();
   const std::size_t n = n_all > 16 ? n_all - 8 : n_all;
-  const std::size_t k0 = n > static_cast<std::size_t>(cfg.extrapolate_fit_px) ? n - cfg.extrapolate_fit_px : 0;
+  const std::size_t k0 =
+      n > static_cast<std::size_t>(cfg.extrapolate_fit_px) ? n - cfg.extrapolate_fit_px : 0;
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (std::size_t k = k0; k < n; ++k) mean += pts[k].p / static_cast<double>(n - k0);
   Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
@@ -132,7 +150,8 @@ SectionPoint point_along(const RgbdFrame& frame, const RodEstimate& rod, const R
   double s_from = s;
   for (std::size_t k = n; k < n_all; ++k) s_from -= (pts[k].p - pts[k - 1].p).norm();
   out.point_world = from + (l - s_from) * dir;
-  const Eigen::Vector2d q = frame.intrinsics.project(rod.T_world_camera.inverse() * out.point_world);
+  const Eigen::Vector2d q =
+      frame.intrinsics.project(rod.T_world_camera.inverse() * out.point_world);
   out.point_px = cv::Point2f(static_cast<float>(q.x()), static_cast<float>(q.y()));
   out.from_depth = false;
   out.extrapolated = true;
@@ -142,7 +161,8 @@ SectionPoint point_along(const RgbdFrame& frame, const RodEstimate& rod, const R
 //! l_gp must lie in (0, 2] m.
 Status check_l_gp(double l_gp_m) {
   if (l_gp_m > 0 && l_gp_m <= 2.0) return {};
-  return make_error(ErrorCode::kInvalidArgument, "l_gp " + std::to_string(m_to_mm(l_gp_m)) + " mm, expected in (0, 2000]");
+  return make_error(ErrorCode::kInvalidArgument,
+                    "l_gp " + std::to_string(m_to_mm(l_gp_m)) + " mm, expected in (0, 2000]");
 }
 
 //! The sections' lines (active blue, fixed green) and the rod's lower edge (red) on `overlay`.
@@ -157,17 +177,23 @@ void draw_sections(cv::Mat& overlay, const RodEstimate& rod, const RopeSections&
 
 }  // namespace
 
-Result<RopeSections> find_rope_sections(const RgbdFrame& frame, const RodEstimate& rod, const RopeEstimate& rope,
-                                        const GraspSelectionConfig& cfg, const RopeSegmenter& segmenter,
+Result<RopeSections> find_rope_sections(const RgbdFrame& frame,
+                                        const RodEstimate& rod,
+                                        const RopeEstimate& rope,
+                                        const GraspSelectionConfig& cfg,
+                                        const RopeSegmenter& segmenter,
                                         const DebugWriter* debug) {
   if (auto s = frame.validate(); !s) return s.error();
   // sub-image: rod box widened, down to the image bottom
   float u_lo = 1e9f, u_hi = -1e9f, v_top = 1e9f;
-  for (const auto& p : rod.outline_px) u_lo = std::min(u_lo, p.x), u_hi = std::max(u_hi, p.x), v_top = std::min(v_top, p.y);
+  for (const auto& p : rod.outline_px)
+    u_lo = std::min(u_lo, p.x), u_hi = std::max(u_hi, p.x), v_top = std::min(v_top, p.y);
   const cv::Rect image(0, 0, frame.color.cols, frame.color.rows);
   const cv::Rect roi = cv::Rect(cv::Point(cvFloor(u_lo) - cfg.side_margin_px, cvFloor(v_top) - 10),
-                                cv::Point(cvCeil(u_hi) + cfg.side_margin_px, frame.color.rows)) & image;
-  if (roi.area() == 0) return make_error(ErrorCode::kNotVisible, "the rod's box lies outside the image");
+                                cv::Point(cvCeil(u_hi) + cfg.side_margin_px, frame.color.rows)) &
+                       image;
+  if (roi.area() == 0)
+    return make_error(ErrorCode::kNotVisible, "the rod's box lies outside the image");
   const cv::Mat sub = frame.color(roi);
   auto m1r = segmenter.segment(sub);
   if (!m1r) return m1r.error();
@@ -182,7 +208,8 @@ Result<RopeSections> find_rope_sections(const RgbdFrame& frame, const RodEstimat
   // M2 only bridges gaps along a hanging section: of a loose-hue run much wider than the rope
   // (the table's beige under a red cord) only what lies within a rope diameter of M1 in the same
   // row is kept, or the run would carry the line off the cord
-  const int widest = std::max(3, static_cast<int>(std::lround(cfg.loose_max_width_diameters * rope.diameter_px)));
+  const int widest =
+      std::max(3, static_cast<int>(std::lround(cfg.loose_max_width_diameters * rope.diameter_px)));
   const int near = std::max(1, static_cast<int>(std::lround(rope.diameter_px)));
   std::vector<int> left(static_cast<std::size_t>(m2.cols));  // per column of a wide run
   for (int v = 0; v < m2.rows; ++v) {
@@ -216,7 +243,8 @@ Result<RopeSections> find_rope_sections(const RgbdFrame& frame, const RodEstimat
       }
       int e = v;
       bool touches = false;
-      while (e < m2.rows && m2.at<std::uint8_t>(e, u)) touches |= m1.at<std::uint8_t>(e, u) != 0, ++e;
+      while (e < m2.rows && m2.at<std::uint8_t>(e, u))
+        touches |= m1.at<std::uint8_t>(e, u) != 0, ++e;
       if (touches) fused(cv::Range(v, e), cv::Range(u, u + 1)).setTo(255);
       v = e;
     }
@@ -224,7 +252,8 @@ Result<RopeSections> find_rope_sections(const RgbdFrame& frame, const RodEstimat
   // keep what lies below the rod's lower edge, then thin
   cv::Mat below = fused.clone();
   for (int u = 0; u < below.cols; ++u) {
-    const int edge = static_cast<int>(std::ceil(lower_edge_v(rod, static_cast<float>(u + roi.x)))) - roi.y + 1;
+    const int edge =
+        static_cast<int>(std::ceil(lower_edge_v(rod, static_cast<float>(u + roi.x)))) - roi.y + 1;
     if (edge > 0) below(cv::Range(0, std::min(edge, below.rows)), cv::Range(u, u + 1)).setTo(0);
   }
   const cv::Mat skeleton = skeletonize(below);
@@ -232,9 +261,10 @@ Result<RopeSections> find_rope_sections(const RgbdFrame& frame, const RodEstimat
   for (const auto& piece : skeleton_pieces(skeleton)) {
     if (static_cast<int>(piece.size()) < cfg.min_line_px) continue;
     // start at the piece's pixel nearest the rod's edge, trace to its farthest point
-    const auto top = std::min_element(piece.begin(), piece.end(), [&](const cv::Point& a, const cv::Point& b) {
-      return a.y - lower_edge_v(rod, a.x + roi.x) < b.y - lower_edge_v(rod, b.x + roi.x);
-    });
+    const auto top =
+        std::min_element(piece.begin(), piece.end(), [&](const cv::Point& a, const cv::Point& b) {
+          return a.y - lower_edge_v(rod, a.x + roi.x) < b.y - lower_edge_v(rod, b.x + roi.x);
+        });
     auto path = farthest_path(skeleton, *top);
     if (static_cast<int>(path.size()) < cfg.min_line_px) continue;
     std::vector<cv::Point> line;
@@ -242,11 +272,13 @@ Result<RopeSections> find_rope_sections(const RgbdFrame& frame, const RodEstimat
     lines.push_back(std::move(line));
   }
   if (lines.empty()) {
-    return make_error(ErrorCode::kNotVisible, "no rope line of at least " + std::to_string(cfg.min_line_px) +
-                                                  " px below the rod (segmenter '" + segmenter.name() +
-                                                  "'); expected the rope's hanging sections");
+    return make_error(ErrorCode::kNotVisible,
+                      "no rope line of at least " + std::to_string(cfg.min_line_px) +
+                          " px below the rod (segmenter '" + segmenter.name() +
+                          "'); expected the rope's hanging sections");
   }
-  std::sort(lines.begin(), lines.end(), [](const auto& a, const auto& b) { return a.size() > b.size(); });
+  std::sort(
+      lines.begin(), lines.end(), [](const auto& a, const auto& b) { return a.size() > b.size(); });
   if (lines.size() > 2) lines.resize(2);
   RopeSections out;
   std::size_t active = 0;
@@ -254,13 +286,17 @@ Result<RopeSections> find_rope_sections(const RgbdFrame& frame, const RodEstimat
     // the robot's right arm is toward world -y: the line whose top lies farther that way is fixed
     const Pose T_camera_world = rod.T_world_camera.inverse();
     const Eigen::Vector2d a = frame.intrinsics.project(T_camera_world * rod.center_world);
-    const Eigen::Vector2d b = frame.intrinsics.project(T_camera_world * (rod.center_world - 0.1 * Eigen::Vector3d::UnitY()));
+    const Eigen::Vector2d b = frame.intrinsics.project(
+        T_camera_world * (rod.center_world - 0.1 * Eigen::Vector3d::UnitY()));
     const Eigen::Vector2d right = (b - a).normalized();
-    const auto along = [&](const std::vector<cv::Point>& l) { return Eigen::Vector2d(l[0].x, l[0].y).dot(right); };
+    const auto along = [&](const std::vector<cv::Point>& l) {
+      return Eigen::Vector2d(l[0].x, l[0].y).dot(right);
+    };
     active = along(lines[0]) > along(lines[1]) ? 1 : 0;
     out.fixed_px = lines[1 - active];
   } else {
-    out.fixed_note = "one rope line below the rod: the fixed section is not visible (held behind the rod)";
+    out.fixed_note =
+        "one rope line below the rod: the fixed section is not visible (held behind the rod)";
   }
   out.active_px = lines[active];
   if (debug) {
@@ -276,20 +312,28 @@ Result<RopeSections> find_rope_sections(const RgbdFrame& frame, const RodEstimat
   return out;
 }
 
-Result<SectionPoint> point_on_section(const RgbdFrame& frame, const RodEstimate& rod, const RopeEstimate& rope,
-                                      const std::vector<cv::Point>& line_px, double l_gp_m,
+Result<SectionPoint> point_on_section(const RgbdFrame& frame,
+                                      const RodEstimate& rod,
+                                      const RopeEstimate& rope,
+                                      const std::vector<cv::Point>& line_px,
+                                      double l_gp_m,
                                       const GraspSelectionConfig& cfg) {
   if (Status st = check_l_gp(l_gp_m); !st) return st.error();
   if (line_px.size() < 2) {
-    return make_error(ErrorCode::kInvalidArgument,
-                      "a section line of " + std::to_string(line_px.size()) + " px, expected at least 2");
+    return make_error(
+        ErrorCode::kInvalidArgument,
+        "a section line of " + std::to_string(line_px.size()) + " px, expected at least 2");
   }
   return point_along(frame, rod, rope, line_px, l_gp_m, cfg);
 }
 
-Result<GraspSelection> select_grasp(const RgbdFrame& frame, const RodEstimate& rod, const RopeEstimate& rope,
-                                    const GraspRequest& request, const GraspSelectionConfig& cfg,
-                                    const RopeSegmenter& segmenter, const DebugWriter* debug) {
+Result<GraspSelection> select_grasp(const RgbdFrame& frame,
+                                    const RodEstimate& rod,
+                                    const RopeEstimate& rope,
+                                    const GraspRequest& request,
+                                    const GraspSelectionConfig& cfg,
+                                    const RopeSegmenter& segmenter,
+                                    const DebugWriter* debug) {
   for (double l : {request.l_gp_active_m, request.l_gp_fixed_m}) {
     if (Status st = check_l_gp(l); !st) return st.error();
   }
@@ -298,7 +342,8 @@ Result<GraspSelection> select_grasp(const RgbdFrame& frame, const RodEstimate& r
   GraspSelection out;
   out.l_gp_m = request.l_gp_active_m;
   out.fixed_note = sections->fixed_note;
-  if (sections->fixed_px) out.fixed = point_along(frame, rod, rope, *sections->fixed_px, request.l_gp_fixed_m, cfg);
+  if (sections->fixed_px)
+    out.fixed = point_along(frame, rod, rope, *sections->fixed_px, request.l_gp_fixed_m, cfg);
   out.active = point_along(frame, rod, rope, sections->active_px, request.l_gp_active_m, cfg);
   if (debug) {
     cv::Mat overlay = frame.color.clone();

@@ -16,8 +16,8 @@
 // passes the rod's lower edge height; a line that ends before l_gp is extended straight along
 // its last part.
 
-#include "core/rgbd_frame.hpp"
 #include "core/result.hpp"
+#include "core/rgbd_frame.hpp"
 #include "perception/debug_images.hpp"
 #include "perception/estimates.hpp"
 #include "perception/perception_config.hpp"
@@ -34,22 +34,32 @@ struct GraspRequest {
 //! (~20 ms at 1280x720), done once per frame; points along them are then cheap.
 //! Errors: kInvalidArgument (frame), kNotVisible (no rope line below the rod of at least
 //! min_line_px), and the segmenter's errors.
-Result<RopeSections> find_rope_sections(const RgbdFrame& frame, const RodEstimate& rod, const RopeEstimate& rope,
-                                        const GraspSelectionConfig& config, const RopeSegmenter& segmenter,
+Result<RopeSections> find_rope_sections(const RgbdFrame& frame,
+                                        const RodEstimate& rod,
+                                        const RopeEstimate& rope,
+                                        const GraspSelectionConfig& config,
+                                        const RopeSegmenter& segmenter,
                                         const DebugWriter* debug = nullptr);
 
 //! The point at arc length l_gp below the rod's lower edge along one section line of `frame`
 //! (from find_rope_sections). Errors: kInvalidArgument (l_gp not in (0, 2] m, a line of fewer
 //! than 2 pixels).
-Result<SectionPoint> point_on_section(const RgbdFrame& frame, const RodEstimate& rod, const RopeEstimate& rope,
-                                      const std::vector<cv::Point>& line_px, double l_gp_m,
+Result<SectionPoint> point_on_section(const RgbdFrame& frame,
+                                      const RodEstimate& rod,
+                                      const RopeEstimate& rope,
+                                      const std::vector<cv::Point>& line_px,
+                                      double l_gp_m,
                                       const GraspSelectionConfig& config);
 
 //! Both grasp points: find_rope_sections, then point_on_section at each l_gp.
 //! Errors: kInvalidArgument (frame, or l_gp not in (0, 2] m), kNotVisible (no rope line below
 //! the rod of at least min_line_px), and the segmenter's errors.
-Result<GraspSelection> select_grasp(const RgbdFrame& frame, const RodEstimate& rod, const RopeEstimate& rope,
-                                    const GraspRequest& request, const GraspSelectionConfig& config,
-                                    const RopeSegmenter& segmenter, const DebugWriter* debug = nullptr);
+Result<GraspSelection> select_grasp(const RgbdFrame& frame,
+                                    const RodEstimate& rod,
+                                    const RopeEstimate& rope,
+                                    const GraspRequest& request,
+                                    const GraspSelectionConfig& config,
+                                    const RopeSegmenter& segmenter,
+                                    const DebugWriter* debug = nullptr);
 
 }  // namespace ropewrap::perception

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
-
 #include <unsupported/Eigen/NonLinearOptimization>
 #include <unsupported/Eigen/NumericalDiff>
 
@@ -13,7 +12,8 @@ namespace ropewrap::perception {
 
 cv::Mat chroma_mask(const cv::Mat& hsv, const ChromaGate& gate, const cv::Mat& roi_mask) {
   cv::Mat mask;
-  cv::inRange(hsv, cv::Scalar(0, gate.min_saturation, gate.min_value), cv::Scalar(180, 255, 255), mask);
+  cv::inRange(
+      hsv, cv::Scalar(0, gate.min_saturation, gate.min_value), cv::Scalar(180, 255, 255), mask);
   if (!roi_mask.empty()) cv::bitwise_and(mask, roi_mask, mask);
   return mask;
 }
@@ -97,7 +97,8 @@ Gaussian fit_gaussian(const HueHistogram& hist, int lo, int hi) {
   if (total <= 0) return g;
   m /= total;
   double var = 0, peak = 0;
-  for (int h = lo; h < hi; ++h) var += hist[h] * (h - m) * (h - m), peak = std::max(peak, hist[h] / total);
+  for (int h = lo; h < hi; ++h)
+    var += hist[h] * (h - m) * (h - m), peak = std::max(peak, hist[h] / total);
   // pad the fitted interval by 3 empty bins on each side so a narrow peak still constrains sigma
   for (int h = std::max(0, lo - 3); h < std::min(kHueBins, hi + 3); ++h) {
     f.x.push_back(h);

@@ -7,9 +7,8 @@
 // empty arc sits at the ends; Otsu and the Gaussian fit then run on an ordinary line.
 
 #include <array>
-#include <vector>
-
 #include <opencv2/core/mat.hpp>
+#include <vector>
 
 #include "perception/perception_config.hpp"
 
@@ -36,7 +35,7 @@ HueHistogram rotate(const HueHistogram& hist, int offset);
 int otsu_threshold(const HueHistogram& hist);
 
 struct Gaussian {
-  double mu{0};     //!< [bins of the histogram it was fitted on]
+  double mu{0};  //!< [bins of the histogram it was fitted on]
   double sigma{0};
   double amplitude{0};
 };

@@ -37,7 +37,8 @@ cv::Rect largest_inscribed_rect(const cv::Mat& mask) {
 std::array<cv::Point2f, 4> largest_inscribed_rotated_rect(const cv::Mat& mask, double angle_rad) {
   const cv::Point2f centre(0.5f * (mask.cols - 1), 0.5f * (mask.rows - 1));
   const double deg = angle_rad * 180.0 / CV_PI;
-  // rotating the image by +deg (OpenCV: counter-clockwise on screen) makes direction angle horizontal
+  // rotating the image by +deg (OpenCV: counter-clockwise on screen) makes direction angle
+  // horizontal
   cv::Mat M = cv::getRotationMatrix2D(centre, deg, 1.0);
   const double c = std::abs(std::cos(angle_rad)), s = std::abs(std::sin(angle_rad));
   const int W = static_cast<int>(std::ceil(mask.cols * c + mask.rows * s));
@@ -57,8 +58,10 @@ std::array<cv::Point2f, 4> largest_inscribed_rotated_rect(const cv::Mat& mask, d
                                   {float(r.x), float(r.y + r.height - 1)}};
   for (int i = 0; i < 4; ++i) {
     const double x = corners[i].x, y = corners[i].y;
-    out[i] = cv::Point2f(static_cast<float>(Minv.at<double>(0, 0) * x + Minv.at<double>(0, 1) * y + Minv.at<double>(0, 2)),
-                         static_cast<float>(Minv.at<double>(1, 0) * x + Minv.at<double>(1, 1) * y + Minv.at<double>(1, 2)));
+    out[i] = cv::Point2f(static_cast<float>(Minv.at<double>(0, 0) * x + Minv.at<double>(0, 1) * y +
+                                            Minv.at<double>(0, 2)),
+                         static_cast<float>(Minv.at<double>(1, 0) * x + Minv.at<double>(1, 1) * y +
+                                            Minv.at<double>(1, 2)));
   }
   return out;
 }

@@ -3,7 +3,6 @@
 // OpenCV has none; this is the classic row-histogram + monotonic-stack algorithm, O(W H).
 
 #include <array>
-
 #include <opencv2/core/mat.hpp>
 
 namespace ropewrap::perception {

@@ -13,21 +13,23 @@ struct ChromaGate {
 
 struct RodEstimationConfig {
   // crop of the world-frame cloud (paper: between robot and camera, above the table)
-  double crop_front_of_marker_m{0.15};  //!< keep points at least this far in front (world x) of the marker
-  double crop_above_table_m{0.03};      //!< and this high above the tabletop (world z = 0)
-  double crop_half_width_m{0.40};       //!< and within this |y| of the camera's y
-  double voxel_m{0.004};                //!< voxel grid leaf
-  double dbscan_eps_m{0.010};           //!< DBSCAN neighbourhood radius
-  int dbscan_min_points{10};            //!< DBSCAN core-point threshold
-  int min_cluster_points{300};          //!< smaller clusters are rope fragments or noise
-  double bbox_pad_m{0.004};             //!< 3-D box padding (~3 sigma_z at 0.6 m: keeps the nearest points)
+  //! keep points at least this far in front (world x) of the marker
+  double crop_front_of_marker_m{0.15};
+  double crop_above_table_m{0.03};  //!< and this high above the tabletop (world z = 0)
+  double crop_half_width_m{0.40};   //!< and within this |y| of the camera's y
+  double voxel_m{0.004};            //!< voxel grid leaf
+  double dbscan_eps_m{0.010};       //!< DBSCAN neighbourhood radius
+  int dbscan_min_points{10};        //!< DBSCAN core-point threshold
+  int min_cluster_points{300};      //!< smaller clusters are rope fragments or noise
+  double bbox_pad_m{0.004};  //!< 3-D box padding (~3 sigma_z at 0.6 m: keeps the nearest points)
   ChromaGate gate{};
-  int close_kernel_px{25};              //!< closes the rod mask across the rope (a 25 x 5 px box: wider than the rope)
-  double min_radius_m{0.004};           //!< plausible rod radii
+  //! closes the rod mask across the rope (a 25 x 5 px box: wider than the rope)
+  int close_kernel_px{25};
+  double min_radius_m{0.004};  //!< plausible rod radii
   double max_radius_m{0.10};
-  double min_length_m{0.05};            //!< plausible rod lengths
+  double min_length_m{0.05};  //!< plausible rod lengths
   int icp_iterations{30};
-  double icp_voxel_m{0.002};            //!< P' is thinned to this before ICP
+  double icp_voxel_m{0.002};  //!< P' is thinned to this before ICP
   double icp_max_correspondence_m{0.02};
   int fit_max_points{6000};             //!< LM cylinder fit uses at most this many points of P'
   double fit_huber_m{0.0015};           //!< robust loss scale of the cylinder fit
@@ -36,14 +38,14 @@ struct RodEstimationConfig {
 
 struct RopeEstimationConfig {
   ChromaGate gate{};
-  double sigma_range{3.0};      //!< hue range = mu +- this many sigma (paper: 3)
-  double min_sigma_hue{1.5};    //!< floor of the fitted sigma [hue units]: frames drift by ~2 units
+  double sigma_range{3.0};    //!< hue range = mu +- this many sigma (paper: 3)
+  double min_sigma_hue{1.5};  //!< floor of the fitted sigma [hue units]: frames drift by ~2 units
   //! the range is widened by this on each side [hue units]: it is estimated on one frame and
   //! reused on every later one, and the hue drifts ~2 units per frame (2 x 2 between two); without
   //! it the wrap check lost a third of a red rope's pixels on a frame drifted the other way
   double frame_hue_drift{4.0};
-  int min_rope_pixels{40};      //!< fewer rope pixels in Q' = "no rope on the rod"
-  double min_hue_separation{8}; //!< rope and rod means closer than this [hue units] = same hue
+  int min_rope_pixels{40};       //!< fewer rope pixels in Q' = "no rope on the rod"
+  double min_hue_separation{8};  //!< rope and rod means closer than this [hue units] = same hue
   //! The hanging section's width is read in 60 rows from 10 px below the rod's lower outline,
   //! or from 10 px below this depth under it [m]: the end of a fixed section the robot holds
   //! there (the session sets it), which would merge with the active section in the image
@@ -51,15 +53,15 @@ struct RopeEstimationConfig {
 };
 
 struct GraspSelectionConfig {
-  int side_margin_px{120};      //!< sub-image: the rod box widened by this on each side
-  int loose_hue_margin{6};      //!< M2 = hue range widened by this [hue units]
+  int side_margin_px{120};  //!< sub-image: the rod box widened by this on each side
+  int loose_hue_margin{6};  //!< M2 = hue range widened by this [hue units]
   ChromaGate loose_gate{30, 25};
   //! of M2's horizontal runs wider than this many rope diameters only the pixels within one
   //! diameter of M1 in the same row are kept (the table's beige beside an orange or red cord:
   //! a 60 px block carried the line off a paracord)
   double loose_max_width_diameters{3.0};
-  int min_line_px{40};          //!< shorter skeleton lines are not rope sections
-  int extrapolate_fit_px{60};   //!< a line ending before l_gp is extrapolated along its last part
+  int min_line_px{40};         //!< shorter skeleton lines are not rope sections
+  int extrapolate_fit_px{60};  //!< a line ending before l_gp is extrapolated along its last part
   //! a line ending at least this far above the image's bottom edge ends where the rope does
   //! (the section is shorter than l_gp), not where the camera's view does
   int image_bottom_margin_px{10};
@@ -70,10 +72,13 @@ struct GraspSelectionConfig {
 };
 
 struct WrapQualityConfig {
-  double below_rod_m{0.03};     //!< height region: the rod box extended this far below (paper: 30 px)
-  double contact_runs{1.5};     //!< a first run longer than this many d = wraps in contact (paper; also one wider than a strand by d/2)
-  double edge_margin{0.15};     //!< rows this fraction of the rod's image height from its edges are skipped
-  double crossing_min_slope_diff{0.25};  //!< strand slopes [px/px] differing by more = crossing candidates
+  double below_rod_m{0.03};  //!< height region: the rod box extended this far below (paper: 30 px)
+  double contact_runs{1.5};  //!< a first run longer than this many d = wraps in contact (paper;
+                             //!< also one wider than a strand by d/2)
+  //! rows this fraction of the rod's image height from its edges are skipped
+  double edge_margin{0.15};
+  //! strand slopes [px/px] differing by more = crossing candidates
+  double crossing_min_slope_diff{0.25};
 };
 
 struct PerceptionConfig {

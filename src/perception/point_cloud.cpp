@@ -6,7 +6,9 @@
 
 namespace ropewrap::perception {
 
-std::vector<Eigen::Vector3f> world_cloud(const RgbdFrame& frame, const Pose& T_world_camera, const WorldBox& box,
+std::vector<Eigen::Vector3f> world_cloud(const RgbdFrame& frame,
+                                         const Pose& T_world_camera,
+                                         const WorldBox& box,
                                          int stride) {
   std::vector<Eigen::Vector3f> out;
   const auto& K = frame.intrinsics;
@@ -37,16 +39,20 @@ cv::Mat box_mask(const RgbdFrame& frame, const Pose& T_world_camera, const World
   double u0 = 1e9, u1 = -1e9, v0 = 1e9, v1 = -1e9;
   bool in_front = true;
   for (int c = 0; c < 8; ++c) {
-    const Eigen::Vector3d p((c & 1 ? box.hi : box.lo).x(), (c & 2 ? box.hi : box.lo).y(), (c & 4 ? box.hi : box.lo).z());
+    const Eigen::Vector3d p((c & 1 ? box.hi : box.lo).x(),
+                            (c & 2 ? box.hi : box.lo).y(),
+                            (c & 4 ? box.hi : box.lo).z());
     const Eigen::Vector3d q = T_camera_world * p;
     if (q.z() <= 1e-3) in_front = false;
     if (!in_front) break;
     const Eigen::Vector2d px = frame.intrinsics.project(q);
-    u0 = std::min(u0, px.x()), u1 = std::max(u1, px.x()), v0 = std::min(v0, px.y()), v1 = std::max(v1, px.y());
+    u0 = std::min(u0, px.x()), u1 = std::max(u1, px.x()), v0 = std::min(v0, px.y()),
+    v1 = std::max(v1, px.y());
   }
   if (in_front) {
-    roi &= cv::Rect(cv::Point(static_cast<int>(std::floor(u0)) - 1, static_cast<int>(std::floor(v0)) - 1),
-                    cv::Point(static_cast<int>(std::ceil(u1)) + 2, static_cast<int>(std::ceil(v1)) + 2));
+    roi &= cv::Rect(
+        cv::Point(static_cast<int>(std::floor(u0)) - 1, static_cast<int>(std::floor(v0)) - 1),
+        cv::Point(static_cast<int>(std::ceil(u1)) + 2, static_cast<int>(std::ceil(v1)) + 2));
   }
   const auto& K = frame.intrinsics;
   const Eigen::Matrix3f R = T_world_camera.linear().cast<float>();
@@ -58,15 +64,18 @@ cv::Mat box_mask(const RgbdFrame& frame, const Pose& T_world_camera, const World
     for (int u = roi.x; u < roi.x + roi.width; ++u) {
       if (row[u] == 0) continue;
       const float z = row[u] * scale;
-      const Eigen::Vector3f p =
-          R * Eigen::Vector3f(static_cast<float>((u - K.cx) / K.fx) * z, static_cast<float>((v - K.cy) / K.fy) * z, z) + t;
+      const Eigen::Vector3f p = R * Eigen::Vector3f(static_cast<float>((u - K.cx) / K.fx) * z,
+                                                    static_cast<float>((v - K.cy) / K.fy) * z,
+                                                    z) +
+                                t;
       if (box.contains(p)) m[u] = 255;
     }
   }
   return mask;
 }
 
-std::vector<Eigen::Vector3f> voxel_downsample(const std::vector<Eigen::Vector3f>& points, double leaf_m) {
+std::vector<Eigen::Vector3f> voxel_downsample(const std::vector<Eigen::Vector3f>& points,
+                                              double leaf_m) {
   // key = 21 bits per axis around an origin at the minimum corner
   Eigen::Vector3f lo(1e9f, 1e9f, 1e9f);
   for (const auto& p : points) lo = lo.cwiseMin(p);
@@ -82,7 +91,8 @@ std::vector<Eigen::Vector3f> voxel_downsample(const std::vector<Eigen::Vector3f>
   for (std::size_t i = 0; i < keyed.size();) {
     std::size_t j = i;
     Eigen::Vector3f sum(0, 0, 0);
-    for (; j < keyed.size() && keyed[j].first == keyed[i].first; ++j) sum += points[keyed[j].second];
+    for (; j < keyed.size() && keyed[j].first == keyed[i].first; ++j)
+      sum += points[keyed[j].second];
     out.push_back(sum / static_cast<float>(j - i));
     i = j;
   }

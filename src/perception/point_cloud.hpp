@@ -5,9 +5,8 @@
 // Crop and voxel grid are written here (a few lines each, 3-5x faster than PCL or Open3D on
 // this data, notes/perception-findings.md §3); Eigen types, no templates in the interface.
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "core/rgbd_frame.hpp"
 
@@ -24,7 +23,10 @@ struct WorldBox {
 
 //! Every `stride`-th valid depth pixel (in u and v) inside `box`, back-projected and moved to
 //! the world frame [m].
-std::vector<Eigen::Vector3f> world_cloud(const RgbdFrame& frame, const Pose& T_world_camera, const WorldBox& box = {}, int stride = 1);
+std::vector<Eigen::Vector3f> world_cloud(const RgbdFrame& frame,
+                                         const Pose& T_world_camera,
+                                         const WorldBox& box = {},
+                                         int stride = 1);
 
 //! CV_8UC1 mask of the pixels whose depth point lies inside `box` (every pixel, searched only
 //! within the image rectangle the box projects to).
@@ -32,6 +34,7 @@ cv::Mat box_mask(const RgbdFrame& frame, const Pose& T_world_camera, const World
 
 //! Voxel grid: the centroid of the points in each occupied cube of edge `leaf_m`, in a
 //! deterministic order (sorted by voxel key).
-std::vector<Eigen::Vector3f> voxel_downsample(const std::vector<Eigen::Vector3f>& points, double leaf_m);
+std::vector<Eigen::Vector3f> voxel_downsample(const std::vector<Eigen::Vector3f>& points,
+                                              double leaf_m);
 
 }  // namespace ropewrap::perception

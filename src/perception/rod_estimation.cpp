@@ -1,11 +1,10 @@
 #include "perception/rod_estimation.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
-
-#include <Eigen/Eigenvalues>
 
 #include "core/units.hpp"
 #include "perception/cylinder_fit.hpp"
@@ -25,7 +24,9 @@ std::string mm(double m) {
 }
 
 //! Principal direction (largest eigenvector) and centroid of 3-D points.
-void principal_axis(const std::vector<Eigen::Vector3d>& pts, Eigen::Vector3d& centroid, Eigen::Vector3d& axis) {
+void principal_axis(const std::vector<Eigen::Vector3d>& pts,
+                    Eigen::Vector3d& centroid,
+                    Eigen::Vector3d& axis) {
   centroid.setZero();
   for (const auto& p : pts) centroid += p;
   centroid /= static_cast<double>(pts.size());
@@ -40,9 +41,11 @@ void principal_axis(const std::vector<Eigen::Vector3d>& pts, Eigen::Vector3d& ce
 double thickness_px(const cv::Mat& mask) {
   const cv::Rect box = cv::boundingRect(mask);
   if (box.empty()) return 0;
-  const cv::Rect r = (box + cv::Size(8, 8) - cv::Point(4, 4)) & cv::Rect(0, 0, mask.cols, mask.rows);
+  const cv::Rect r =
+      (box + cv::Size(8, 8) - cv::Point(4, 4)) & cv::Rect(0, 0, mask.cols, mask.rows);
   cv::Mat closed, dist;
-  cv::morphologyEx(mask(r), closed, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, {5, 5}));
+  cv::morphologyEx(
+      mask(r), closed, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, {5, 5}));
   cv::distanceTransform(closed, dist, cv::DIST_L2, 3);
   double max = 0;
   cv::minMaxLoc(dist, nullptr, &max);
@@ -66,11 +69,17 @@ cv::Mat rod_class_mask(const cv::Mat& hsv, const cv::Mat& gated, int& rod_pixels
     return cv::Vec2f(static_cast<float>(std::cos(a)), static_cast<float>(std::sin(a)));
   };
   cv::Mat samples(static_cast<int>((px.size() + stride - 1) / stride), 2, CV_32F);
-  for (std::size_t i = 0; i < px.size(); i += stride) samples.at<cv::Vec2f>(static_cast<int>(i / stride)) = unit(px[i]);
+  for (std::size_t i = 0; i < px.size(); i += stride)
+    samples.at<cv::Vec2f>(static_cast<int>(i / stride)) = unit(px[i]);
   cv::Mat labels, centres;
   cv::theRNG().state = 0x5eed;  // deterministic k-means++ seeding
-  cv::kmeans(samples, 2, labels, cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 30, 1e-4), 3,
-             cv::KMEANS_PP_CENTERS, centres);
+  cv::kmeans(samples,
+             2,
+             labels,
+             cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 30, 1e-4),
+             3,
+             cv::KMEANS_PP_CENTERS,
+             centres);
   const cv::Vec2f c0 = centres.at<cv::Vec2f>(0), c1 = centres.at<cv::Vec2f>(1);
   std::vector<std::uint8_t> label(px.size());
   int count[2] = {0, 0};
@@ -79,13 +88,15 @@ cv::Mat rod_class_mask(const cv::Mat& hsv, const cv::Mat& gated, int& rod_pixels
     label[i] = cv::norm(x - c1) < cv::norm(x - c0) ? 1 : 0;
     ++count[label[i]];
   }
-  cv::Mat classes[2] = {cv::Mat::zeros(gated.size(), CV_8UC1), cv::Mat::zeros(gated.size(), CV_8UC1)};
+  cv::Mat classes[2] = {cv::Mat::zeros(gated.size(), CV_8UC1),
+                        cv::Mat::zeros(gated.size(), CV_8UC1)};
   for (std::size_t i = 0; i < px.size(); ++i) classes[label[i]].at<std::uint8_t>(px[i]) = 255;
   const double thick0 = thickness_px(classes[0]), thick1 = thickness_px(classes[1]);
   const int rod = thick1 > thick0 || (thick1 == thick0 && count[1] > count[0]) ? 1 : 0;
   out = classes[rod];
   rod_pixels = count[rod];
-  double h = std::atan2(centres.at<float>(rod, 1), centres.at<float>(rod, 0)) * kHueBins / (2 * CV_PI);
+  double h =
+      std::atan2(centres.at<float>(rod, 1), centres.at<float>(rod, 0)) * kHueBins / (2 * CV_PI);
   rod_hue = h < 0 ? h + kHueBins : h;
   return out;
 }
@@ -95,7 +106,8 @@ cv::Mat largest_component(const cv::Mat& mask) {
   const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8);
   int best = 0, best_area = 0;
   for (int i = 1; i < n; ++i) {
-    if (stats.at<int>(i, cv::CC_STAT_AREA) > best_area) best_area = stats.at<int>(i, cv::CC_STAT_AREA), best = i;
+    if (stats.at<int>(i, cv::CC_STAT_AREA) > best_area)
+      best_area = stats.at<int>(i, cv::CC_STAT_AREA), best = i;
   }
   cv::Mat out = cv::Mat::zeros(mask.size(), CV_8UC1);
   if (best > 0) out.setTo(255, labels == best);
@@ -109,7 +121,9 @@ double RodEstimate::front_scale_m_per_px(double fx) const {
   return std::max(1e-3, (center_world - cam).norm() - radius_m) / fx;
 }
 
-std::array<cv::Point2f, 4> rod_outline(const RodEstimate& rod, const CameraIntrinsics& K, const Pose& T_world_camera) {
+std::array<cv::Point2f, 4> rod_outline(const RodEstimate& rod,
+                                       const CameraIntrinsics& K,
+                                       const Pose& T_world_camera) {
   const Eigen::Vector3d u = rod.axis_world.normalized();
   const Eigen::Vector3d o = T_world_camera.translation();
   const Pose T_camera_world = T_world_camera.inverse();
@@ -118,12 +132,14 @@ std::array<cv::Point2f, 4> rod_outline(const RodEstimate& rod, const CameraIntri
   const double D = std::max(w.norm(), rod.radius_m * 1.0001);
   const Eigen::Vector3d wh = w / D, side = u.cross(wh);
   const double c = rod.radius_m / D, s = std::sqrt(1 - c * c);
-  std::array<Eigen::Vector3d, 2> generator = {rod.radius_m * (c * wh + s * side), rod.radius_m * (c * wh - s * side)};
+  std::array<Eigen::Vector3d, 2> generator = {rod.radius_m * (c * wh + s * side),
+                                              rod.radius_m * (c * wh - s * side)};
   std::array<cv::Point2f, 4> px;
   std::array<std::array<cv::Point2f, 2>, 2> ends;  // [generator][end]
   for (int g = 0; g < 2; ++g) {
     for (int e = 0; e < 2; ++e) {
-      const Eigen::Vector3d p = rod.center_world + (e ? 0.5 : -0.5) * rod.length_m * u + generator[g];
+      const Eigen::Vector3d p =
+          rod.center_world + (e ? 0.5 : -0.5) * rod.length_m * u + generator[g];
       const Eigen::Vector2d q = K.project(T_camera_world * p);
       ends[g][e] = cv::Point2f(static_cast<float>(q.x()), static_cast<float>(q.y()));
     }
@@ -140,25 +156,31 @@ std::array<cv::Point2f, 4> rod_outline(const RodEstimate& rod, const CameraIntri
   return px;
 }
 
-Result<RodEstimate> estimate_rod(const RgbdFrame& frame, const Pose& T_world_camera,
-                                 const Eigen::Vector3d& p_world_marker, const RodEstimationConfig& cfg,
+Result<RodEstimate> estimate_rod(const RgbdFrame& frame,
+                                 const Pose& T_world_camera,
+                                 const Eigen::Vector3d& p_world_marker,
+                                 const RodEstimationConfig& cfg,
                                  const DebugWriter* debug) {
   if (auto s = frame.validate(); !s) return s.error();
   if (cv::countNonZero(frame.depth) == 0) {
-    return make_error(ErrorCode::kInvalidArgument, "depth image has no valid pixel (all zero), expected a depth map");
+    return make_error(ErrorCode::kInvalidArgument,
+                      "depth image has no valid pixel (all zero), expected a depth map");
   }
   const Eigen::Vector3d cam = T_world_camera.translation();
   WorldBox box;
   box.lo = Eigen::Vector3f(static_cast<float>(p_world_marker.x() + cfg.crop_front_of_marker_m),
-                           static_cast<float>(cam.y() - cfg.crop_half_width_m), static_cast<float>(cfg.crop_above_table_m));
-  box.hi = Eigen::Vector3f(static_cast<float>(cam.x()), static_cast<float>(cam.y() + cfg.crop_half_width_m),
+                           static_cast<float>(cam.y() - cfg.crop_half_width_m),
+                           static_cast<float>(cfg.crop_above_table_m));
+  box.hi = Eigen::Vector3f(static_cast<float>(cam.x()),
+                           static_cast<float>(cam.y() + cfg.crop_half_width_m),
                            static_cast<float>(cam.z() + 0.5));
   // every second pixel suffices for clusters of 4 mm voxels (6 px at 0.6 m)
   const std::vector<Eigen::Vector3f> cloud = world_cloud(frame, T_world_camera, box, 2);
   if (cloud.size() < 100) {
-    return make_error(ErrorCode::kNotVisible, "only " + std::to_string(cloud.size()) +
-                                                  " depth points between the robot and the camera above the table; "
-                                                  "expected a rod there (at least 100)");
+    return make_error(ErrorCode::kNotVisible,
+                      "only " + std::to_string(cloud.size()) +
+                          " depth points between the robot and the camera above the table; "
+                          "expected a rod there (at least 100)");
   }
   // 2. voxel grid + DBSCAN, nearest large cluster
   const auto voxels = voxel_downsample(cloud, cfg.voxel_m);
@@ -178,12 +200,14 @@ Result<RodEstimate> estimate_rod(const RgbdFrame& frame, const Pose& T_world_cam
     if (size[c] >= cfg.min_cluster_points) candidates.push_back(c);
   }
   if (candidates.empty()) {
-    return make_error(ErrorCode::kNotVisible, "no point cluster of at least " + std::to_string(cfg.min_cluster_points) +
-                                                  " voxels in front of the robot (largest: " + std::to_string(largest) +
-                                                  " of " + std::to_string(voxels.size()) + "); no rod in view");
+    return make_error(ErrorCode::kNotVisible,
+                      "no point cluster of at least " + std::to_string(cfg.min_cluster_points) +
+                          " voxels in front of the robot (largest: " + std::to_string(largest) +
+                          " of " + std::to_string(voxels.size()) + "); no rod in view");
   }
-  std::sort(candidates.begin(), candidates.end(),
-            [&](int a, int b) { return dist[a] / size[a] < dist[b] / size[b]; });
+  std::sort(candidates.begin(), candidates.end(), [&](int a, int b) {
+    return dist[a] / size[a] < dist[b] / size[b];
+  });
   // The nearest cluster is the rod and its support (paper); a grey gripper or arm link nearer
   // the camera fails the chroma gate and is passed over.
   cv::Mat hsv;
@@ -214,19 +238,23 @@ Result<RodEstimate> estimate_rod(const RgbdFrame& frame, const Pose& T_world_cam
     }
   }
   if (chosen < 0) {
-    return make_error(ErrorCode::kNotVisible, "none of the " + std::to_string(candidates.size()) +
-                                                  " large clusters in front of the robot has 200 coloured pixels "
-                                                  "(saturation >= " + std::to_string(cfg.gate.min_saturation) +
-                                                  "); expected a coloured rod");
+    return make_error(ErrorCode::kNotVisible,
+                      "none of the " + std::to_string(candidates.size()) +
+                          " large clusters in front of the robot has 200 coloured pixels "
+                          "(saturation >= " +
+                          std::to_string(cfg.gate.min_saturation) + "); expected a coloured rod");
   }
   // 4. close across the rope, main direction, inscribed rectangle
   cv::Mat closed = cv::Mat::zeros(rod_class.size(), CV_8UC1);
   {
-    const cv::Rect roi = (cv::boundingRect(rod_class) + cv::Size(2 * cfg.close_kernel_px, 2 * cfg.close_kernel_px)) -
-                         cv::Point(cfg.close_kernel_px, cfg.close_kernel_px);
+    const cv::Rect roi =
+        (cv::boundingRect(rod_class) + cv::Size(2 * cfg.close_kernel_px, 2 * cfg.close_kernel_px)) -
+        cv::Point(cfg.close_kernel_px, cfg.close_kernel_px);
     const cv::Rect r = roi & cv::Rect(0, 0, rod_class.cols, rod_class.rows);
     // a flat kernel bridges the rope where it crosses the rod; rectangles are separable, fast
-    cv::morphologyEx(rod_class(r), closed(r), cv::MORPH_CLOSE,
+    cv::morphologyEx(rod_class(r),
+                     closed(r),
+                     cv::MORPH_CLOSE,
                      cv::getStructuringElement(cv::MORPH_RECT, {cfg.close_kernel_px, 5}));
   }
   closed = largest_component(closed);
@@ -237,7 +265,8 @@ Result<RodEstimate> estimate_rod(const RgbdFrame& frame, const Pose& T_world_cam
   for (const auto& p : rect) poly.emplace_back(cvRound(p.x), cvRound(p.y));
   cv::Mat q_prime = cv::Mat::zeros(frame.depth.size(), CV_8UC1);
   if (cv::contourArea(poly) < 100) {
-    return make_error(ErrorCode::kNotVisible, "the rod mask holds no rectangle of 100 px or more; no rod in view");
+    return make_error(ErrorCode::kNotVisible,
+                      "the rod mask holds no rectangle of 100 px or more; no rod in view");
   }
   cv::fillConvexPoly(q_prime, poly, 255);
 
@@ -254,8 +283,9 @@ Result<RodEstimate> estimate_rod(const RgbdFrame& frame, const Pose& T_world_cam
     }
   }
   if (p_prime.size() < 200) {
-    return make_error(ErrorCode::kNotVisible, "the rod rectangle has " + std::to_string(p_prime.size()) +
-                                                  " pixels with depth; expected at least 200");
+    return make_error(ErrorCode::kNotVisible,
+                      "the rod rectangle has " + std::to_string(p_prime.size()) +
+                          " pixels with depth; expected at least 200");
   }
   // 5. initial cylinder, ICP, robust fit
   Eigen::Vector3d centroid, axis;
@@ -278,15 +308,20 @@ Result<RodEstimate> estimate_rod(const RgbdFrame& frame, const Pose& T_world_cam
   for (std::size_t i = 0; i < p_prime.size(); ++i) pf[i] = p_prime[i].cast<float>();
   std::vector<Eigen::Vector3d> thinned;
   for (const auto& p : voxel_downsample(pf, cfg.icp_voxel_m)) thinned.push_back(p.cast<double>());
-  auto icp = icp_half_cylinder(thinned, init, extent_hi - extent_lo, cam, cfg.icp_iterations,
-                               cfg.icp_max_correspondence_m);
-  if (!icp) return make_error(ErrorCode::kNotVisible, "the rod rectangle's points are not a cylinder: " + icp.error().message);
+  auto icp = icp_half_cylinder(
+      thinned, init, extent_hi - extent_lo, cam, cfg.icp_iterations, cfg.icp_max_correspondence_m);
+  if (!icp)
+    return make_error(ErrorCode::kNotVisible,
+                      "the rod rectangle's points are not a cylinder: " + icp.error().message);
   auto fit = fit_cylinder(p_prime, icp->cylinder, cfg.fit_huber_m, cfg.fit_max_points, &cam);
-  if (!fit) return make_error(ErrorCode::kNotVisible, "the rod rectangle's points are not a cylinder: " + fit.error().message);
+  if (!fit)
+    return make_error(ErrorCode::kNotVisible,
+                      "the rod rectangle's points are not a cylinder: " + fit.error().message);
   const Cylinder& cyl = fit->cylinder;
   if (cyl.radius_m < cfg.min_radius_m || cyl.radius_m > cfg.max_radius_m) {
-    return make_error(ErrorCode::kNotVisible, "fitted rod radius " + mm(cyl.radius_m) + " outside [" +
-                                                  mm(cfg.min_radius_m) + ", " + mm(cfg.max_radius_m) + "]");
+    return make_error(ErrorCode::kNotVisible,
+                      "fitted rod radius " + mm(cyl.radius_m) + " outside [" +
+                          mm(cfg.min_radius_m) + ", " + mm(cfg.max_radius_m) + "]");
   }
   // 6. ends from the rod-class points on the fitted surface
   Eigen::Vector3d u = cyl.axis.normalized();
@@ -320,8 +355,9 @@ Result<RodEstimate> estimate_rod(const RgbdFrame& frame, const Pose& T_world_cam
   out.cluster_points = size[chosen];
   out.hue = rod_hue;
   if (out.length_m < cfg.min_length_m) {
-    return make_error(ErrorCode::kNotVisible,
-                      "rod length " + mm(out.length_m) + " below the minimum " + mm(cfg.min_length_m));
+    return make_error(
+        ErrorCode::kNotVisible,
+        "rod length " + mm(out.length_m) + " below the minimum " + mm(cfg.min_length_m));
   }
   out.outline_px = rod_outline(out, K, T_world_camera);
   // The fitted cylinder must look as wide as the coloured mask it came from: a thin coloured
@@ -339,7 +375,9 @@ Result<RodEstimate> estimate_rod(const RgbdFrame& frame, const Pose& T_world_cam
     for (int dir : {-1, 1}) {
       for (int t = dir > 0 ? 0 : 1;; ++t) {
         const cv::Point p(cvRound(mid.x + dir * t * normal.x), cvRound(mid.y + dir * t * normal.y));
-        if (p.x < 0 || p.y < 0 || p.x >= closed.cols || p.y >= closed.rows || !closed.at<std::uint8_t>(p)) break;
+        if (p.x < 0 || p.y < 0 || p.x >= closed.cols || p.y >= closed.rows ||
+            !closed.at<std::uint8_t>(p))
+          break;
         ++run;
       }
     }
@@ -352,8 +390,9 @@ Result<RodEstimate> estimate_rod(const RgbdFrame& frame, const Pose& T_world_cam
   if (mask_px < 0.6 * outline_px || mask_px > 1.3 * outline_px) {
     std::ostringstream m;
     m.precision(3);
-    m << "the rod mask is " << mask_px << " px wide but the fitted cylinder (r " << m_to_mm(out.radius_m)
-      << " mm) would look " << outline_px << " px wide; expected 0.6-1.3 times: no rod in view";
+    m << "the rod mask is " << mask_px << " px wide but the fitted cylinder (r "
+      << m_to_mm(out.radius_m) << " mm) would look " << outline_px
+      << " px wide; expected 0.6-1.3 times: no rod in view";
     return make_error(ErrorCode::kNotVisible, m.str());
   }
   if (debug) {

@@ -14,8 +14,8 @@
 
 #include <Eigen/Core>
 
-#include "core/rgbd_frame.hpp"
 #include "core/result.hpp"
+#include "core/rgbd_frame.hpp"
 #include "perception/debug_images.hpp"
 #include "perception/estimates.hpp"
 #include "perception/perception_config.hpp"
@@ -26,12 +26,16 @@ namespace ropewrap::perception {
 //! kInvalidArgument (frame.validate(), or depth with no valid pixel), kNotVisible (nothing in
 //! the crop box, no cluster large enough, no coloured rod class, no inscribed rectangle, or a
 //! fit outside the plausible radius/length ranges: each names what was seen and expected).
-Result<RodEstimate> estimate_rod(const RgbdFrame& frame, const Pose& T_world_camera,
-                                 const Eigen::Vector3d& p_world_marker, const RodEstimationConfig& config,
+Result<RodEstimate> estimate_rod(const RgbdFrame& frame,
+                                 const Pose& T_world_camera,
+                                 const Eigen::Vector3d& p_world_marker,
+                                 const RodEstimationConfig& config,
                                  const DebugWriter* debug = nullptr);
 
 //! Image outline of a rod of the estimate's geometry seen from `T_world_camera`: the two
 //! silhouette generators' end points, ordered top-left, top-right, bottom-right, bottom-left.
-std::array<cv::Point2f, 4> rod_outline(const RodEstimate& rod, const CameraIntrinsics& K, const Pose& T_world_camera);
+std::array<cv::Point2f, 4> rod_outline(const RodEstimate& rod,
+                                       const CameraIntrinsics& K,
+                                       const Pose& T_world_camera);
 
 }  // namespace ropewrap::perception

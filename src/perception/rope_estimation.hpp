@@ -10,8 +10,8 @@
 // just below the rod (slant-corrected median run), falling back to the paper's where no
 // section hangs there. Metres through the rope's own depth (or the rod front's).
 
-#include "core/rgbd_frame.hpp"
 #include "core/result.hpp"
+#include "core/rgbd_frame.hpp"
 #include "perception/debug_images.hpp"
 #include "perception/estimates.hpp"
 #include "perception/perception_config.hpp"
@@ -21,11 +21,16 @@ namespace ropewrap::perception {
 //! Errors: kInvalidArgument (frame.validate()), kNotVisible ("no rope on the rod": fewer than
 //! min_rope_pixels of a second colour, or one hue peak only, which is also what a rope of the
 //! rod's colour looks like), kAmbiguous (a fitted rope range that holds the rod's hue).
-Result<RopeEstimate> estimate_rope(const RgbdFrame& frame, const RodEstimate& rod, const RopeEstimationConfig& config,
+Result<RopeEstimate> estimate_rope(const RgbdFrame& frame,
+                                   const RodEstimate& rod,
+                                   const RopeEstimationConfig& config,
                                    const DebugWriter* debug = nullptr);
 
 //! CV_8UC1 mask of the pixels whose hue lies in `range` and that pass `gate`, inside `roi`
 //! when it is not empty (the paper's hue threshold).
-cv::Mat hue_range_mask(const cv::Mat& hsv, const HueRange& range, const ChromaGate& gate, const cv::Mat& roi = {});
+cv::Mat hue_range_mask(const cv::Mat& hsv,
+                       const HueRange& range,
+                       const ChromaGate& gate,
+                       const cv::Mat& roi = {});
 
 }  // namespace ropewrap::perception

@@ -22,21 +22,26 @@ struct OnnxSegmenter::Net {
 OnnxSegmenter::OnnxSegmenter() : net_(std::make_unique<Net>()) {}
 OnnxSegmenter::~OnnxSegmenter() = default;
 
-Result<std::unique_ptr<OnnxSegmenter>> OnnxSegmenter::load(const std::filesystem::path& model, int input_width,
+Result<std::unique_ptr<OnnxSegmenter>> OnnxSegmenter::load(const std::filesystem::path& model,
+                                                           int input_width,
                                                            int input_height) {
   if (!std::filesystem::exists(model)) {
-    return make_error(ErrorCode::kFileNotFound, "no model: segmentation model " + model.string() +
-                                                    " does not exist (no weights ship with ropewrap; "
-                                                    "leave it unset to use the hue segmenter)");
+    return make_error(ErrorCode::kFileNotFound,
+                      "no model: segmentation model " + model.string() +
+                          " does not exist (no weights ship with ropewrap; "
+                          "leave it unset to use the hue segmenter)");
   }
   std::unique_ptr<OnnxSegmenter> s(new OnnxSegmenter());
   try {
     s->net_->net = cv::dnn::readNetFromONNX(model.string());
   } catch (const cv::Exception& e) {
-    return make_error(ErrorCode::kParseError, "segmentation model " + model.string() + " is not a readable ONNX file: " + e.what());
+    return make_error(
+        ErrorCode::kParseError,
+        "segmentation model " + model.string() + " is not a readable ONNX file: " + e.what());
   }
   if (s->net_->net.empty()) {
-    return make_error(ErrorCode::kParseError, "segmentation model " + model.string() + " holds no network");
+    return make_error(ErrorCode::kParseError,
+                      "segmentation model " + model.string() + " holds no network");
   }
   s->path_ = model.string();
   s->width_ = input_width;
@@ -47,18 +52,19 @@ Result<std::unique_ptr<OnnxSegmenter>> OnnxSegmenter::load(const std::filesystem
 Result<cv::Mat> OnnxSegmenter::segment(const cv::Mat& bgr) const {
   cv::Mat out;
   try {
-    const cv::Mat blob = cv::dnn::blobFromImage(bgr, 1.0 / 255, cv::Size(width_, height_), cv::Scalar(), true, false);
+    const cv::Mat blob = cv::dnn::blobFromImage(
+        bgr, 1.0 / 255, cv::Size(width_, height_), cv::Scalar(), true, false);
     net_->net.setInput(blob);
     out = net_->net.forward();
   } catch (const cv::Exception& e) {
-    return make_error(ErrorCode::kInvalidArgument, "segmentation model " + path_ + " failed on a " +
-                                                       std::to_string(bgr.cols) + "x" + std::to_string(bgr.rows) +
-                                                       " image: " + e.what());
+    return make_error(ErrorCode::kInvalidArgument,
+                      "segmentation model " + path_ + " failed on a " + std::to_string(bgr.cols) +
+                          "x" + std::to_string(bgr.rows) + " image: " + e.what());
   }
   if (out.dims != 4 || out.size[0] != 1 || out.size[1] != 1) {
-    return make_error(ErrorCode::kInvalidArgument, "segmentation model " + path_ +
-                                                       " must output 1x1xHxW (one rope map), got " +
-                                                       std::to_string(out.dims) + " dimensions");
+    return make_error(ErrorCode::kInvalidArgument,
+                      "segmentation model " + path_ + " must output 1x1xHxW (one rope map), got " +
+                          std::to_string(out.dims) + " dimensions");
   }
   cv::Mat map(out.size[2], out.size[3], CV_32F, out.ptr<float>());
   // logits or probabilities: >= 0.5 after a sigmoid is logit >= 0; probabilities are in [0, 1]

@@ -9,9 +9,8 @@
 
 #include <filesystem>
 #include <memory>
-#include <string>
-
 #include <opencv2/core/mat.hpp>
+#include <string>
 
 #include "core/result.hpp"
 #include "perception/estimates.hpp"
@@ -42,8 +41,9 @@ class OnnxSegmenter final : public RopeSegmenter {
  public:
   //! Errors: kFileNotFound ("no model": the file does not exist), kParseError (OpenCV cannot
   //! read it as ONNX, with its message).
-  static Result<std::unique_ptr<OnnxSegmenter>> load(const std::filesystem::path& model, int input_width = 640,
-                                                      int input_height = 480);
+  static Result<std::unique_ptr<OnnxSegmenter>> load(const std::filesystem::path& model,
+                                                     int input_width = 640,
+                                                     int input_height = 480);
   ~OnnxSegmenter() override;
   //! Errors: kInvalidArgument (the model's output is not one map per pixel, or inference throws).
   Result<cv::Mat> segment(const cv::Mat& bgr) const override;

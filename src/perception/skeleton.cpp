@@ -12,7 +12,8 @@ cv::Mat skeletonize(const cv::Mat& mask) {
   cv::Mat skeleton = cv::Mat::zeros(mask.size(), CV_8UC1);
   const cv::Rect box = cv::boundingRect(mask);
   if (box.area() == 0) return skeleton;
-  const cv::Rect padded = (box + cv::Size(2, 2) - cv::Point(1, 1)) & cv::Rect(0, 0, mask.cols, mask.rows);
+  const cv::Rect padded =
+      (box + cv::Size(2, 2) - cv::Point(1, 1)) & cv::Rect(0, 0, mask.cols, mask.rows);
   cv::Mat thin;
   cv::ximgproc::thinning(mask(padded), thin, cv::ximgproc::THINNING_ZHANGSUEN);
   thin.copyTo(skeleton(padded));
@@ -46,7 +47,8 @@ std::vector<cv::Point> farthest_path(const cv::Mat& skeleton, cv::Point from) {
     for (int dv = -1; dv <= 1; ++dv) {
       for (int du = -1; du <= 1; ++du) {
         const cv::Point q(p.x + du, p.y + dv);
-        if ((du || dv) && bounds.contains(q) && skeleton.at<std::uint8_t>(q) && parent.at<int>(q) < 0) {
+        if ((du || dv) && bounds.contains(q) && skeleton.at<std::uint8_t>(q) &&
+            parent.at<int>(q) < 0) {
           parent.at<int>(q) = p.y * skeleton.cols + p.x;
           queue.push_back(q);
         }
@@ -54,7 +56,7 @@ std::vector<cv::Point> farthest_path(const cv::Mat& skeleton, cv::Point from) {
     }
   }
   std::vector<cv::Point> path;
-  for (cv::Point p = last;; ) {
+  for (cv::Point p = last;;) {
     path.push_back(p);
     if (p == from) break;
     const int k = parent.at<int>(p);

@@ -4,9 +4,8 @@
 // breadth-first search on the 8-connected skeleton pixels, written here because OpenCV has
 // no graph search on images.
 
-#include <vector>
-
 #include <opencv2/core/mat.hpp>
+#include <vector>
 
 namespace ropewrap::perception {
 

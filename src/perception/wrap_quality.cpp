@@ -68,20 +68,29 @@ struct FollowedStrand {
 //! row by row: at each row the run nearest the column predicted from the strand's slope over
 //! the last d rows, within d/2 of it; through a run wider than `merged_px` (strands touching)
 //! the prediction is kept. Such a run below `v_junction` is a junction of two strands.
-FollowedStrand follow_up(const cv::Mat& mask, const Run& run, int v0, int v1, double v_junction, int u0, int u1,
-                         double d, double merged_px) {
+FollowedStrand follow_up(const cv::Mat& mask,
+                         const Run& run,
+                         int v0,
+                         int v1,
+                         double v_junction,
+                         int u0,
+                         int u1,
+                         double d,
+                         double merged_px) {
   FollowedStrand out;
   std::vector<double> track{run.centre()};
   const std::size_t window = static_cast<std::size_t>(std::max(2.0, std::ceil(d)));
   for (int v = v0 - 1; v >= v1; --v) {
     const std::size_t k = std::min(window, track.size() - 1);
-    const double slope = k > 0 ? (track.back() - track[track.size() - 1 - k]) / static_cast<double>(k) : 0.0;
+    const double slope =
+        k > 0 ? (track.back() - track[track.size() - 1 - k]) / static_cast<double>(k) : 0.0;
     const double predicted = track.back() + slope;
     const auto runs = runs_right_to_left(mask, v, u0, u1);
     const Run* best = nullptr;
     for (const Run& r : runs) {
       if (predicted < r.start - 0.5 * d || predicted > r.end - 1 + 0.5 * d) continue;
-      if (!best || std::abs(r.centre() - predicted) < std::abs(best->centre() - predicted)) best = &r;
+      if (!best || std::abs(r.centre() - predicted) < std::abs(best->centre() - predicted))
+        best = &r;
     }
     if (!best) return out;
     const bool merged = best->length() > merged_px;
@@ -97,7 +106,11 @@ FollowedStrand follow_up(const cv::Mat& mask, const Run& run, int v0, int v1, do
 //! rod's middle: the camera looks down on the rod, so this lies below the face's middle row.
 //! `fallback` for a rod standing upright, which has no level front, or a point that does not
 //! project.
-double front_row(const RgbdFrame& frame, const RodEstimate& rod, double rope_d_m, const cv::Mat& M, double fallback) {
+double front_row(const RgbdFrame& frame,
+                 const RodEstimate& rod,
+                 double rope_d_m,
+                 const cv::Mat& M,
+                 double fallback) {
   const Eigen::Vector3d axis = rod.axis_world.normalized();
   Eigen::Vector3d n = Eigen::Vector3d::UnitZ().cross(axis);
   if (!(n.norm() > 1e-6)) return fallback;
@@ -105,7 +118,8 @@ double front_row(const RgbdFrame& frame, const RodEstimate& rod, double rope_d_m
   if (n.dot(rod.T_world_camera.translation() - rod.center_world) < 0) n = -n;
   const Eigen::Vector3d p = rod.center_world + (rod.radius_m + 0.5 * rope_d_m) * n;
   const Eigen::Vector2d px = frame.intrinsics.project(rod.T_world_camera.inverse() * p);
-  std::vector<cv::Point2f> q{cv::Point2f(static_cast<float>(px.x()), static_cast<float>(px.y()))}, r;
+  std::vector<cv::Point2f> q{cv::Point2f(static_cast<float>(px.x()), static_cast<float>(px.y()))},
+      r;
   cv::transform(q, r, M);
   return std::isfinite(r[0].y) ? r[0].y : fallback;
 }
@@ -119,7 +133,8 @@ struct Strand {
     for (std::size_t i = 0; i < v.size(); ++i) mv += v[i], mu += u[i];
     mv /= n, mu /= n;
     double svv = 0, suv = 0;
-    for (std::size_t i = 0; i < v.size(); ++i) svv += (v[i] - mv) * (v[i] - mv), suv += (v[i] - mv) * (u[i] - mu);
+    for (std::size_t i = 0; i < v.size(); ++i)
+      svv += (v[i] - mv) * (v[i] - mv), suv += (v[i] - mv) * (u[i] - mu);
     slope = svv > 0 ? suv / svv : 0;
     intercept = mu - slope * mv;
   }
@@ -127,16 +142,24 @@ struct Strand {
 
 //! Clears the rope pixels of `held`'s image strip (1.5 rope widths each side of its projection)
 //! that do not lie in front of the rod's axis plane less r/2, or have no depth.
-void drop_held_section(cv::Mat& rope_mask, const RgbdFrame& frame, const RodEstimate& rod, double d_px,
+void drop_held_section(cv::Mat& rope_mask,
+                       const RgbdFrame& frame,
+                       const RodEstimate& rod,
+                       double d_px,
                        const HeldSection& held) {
   const Pose T_camera_world = rod.T_world_camera.inverse();
-  const Eigen::Vector3d top = T_camera_world * held.top_world, grasp = T_camera_world * held.grasp_world;
+  const Eigen::Vector3d top = T_camera_world * held.top_world,
+                        grasp = T_camera_world * held.grasp_world;
   if (!(top.z() > 0 && grasp.z() > 0)) return;
   const Eigen::Vector2d a = frame.intrinsics.project(top), b = frame.intrinsics.project(grasp);
   cv::Mat strip = cv::Mat::zeros(rope_mask.size(), CV_8UC1);
-  cv::line(strip, cv::Point(cvRound(a.x()), cvRound(a.y())), cv::Point(cvRound(b.x()), cvRound(b.y())), 255,
+  cv::line(strip,
+           cv::Point(cvRound(a.x()), cvRound(a.y())),
+           cv::Point(cvRound(b.x()), cvRound(b.y())),
+           255,
            std::max(3, static_cast<int>(std::ceil(3 * d_px))));
-  const Eigen::Vector3d c = T_camera_world * rod.center_world, axis = T_camera_world.linear() * rod.axis_world;
+  const Eigen::Vector3d c = T_camera_world * rod.center_world,
+                        axis = T_camera_world.linear() * rod.axis_world;
   const Eigen::Vector3d toward_camera = -(c - c.dot(axis) * axis).normalized();
   std::vector<cv::Point> px;
   cv::findNonZero(strip & rope_mask, px);
@@ -144,15 +167,22 @@ void drop_held_section(cv::Mat& rope_mask, const RgbdFrame& frame, const RodEsti
     const bool measured = frame.depth.at<std::uint16_t>(p.y, p.x) != 0;
     const bool in_front =
         measured &&
-        (frame.intrinsics.unproject(p.x, p.y, frame.depth_m(p.x, p.y)) - c).dot(toward_camera) >= -0.5 * rod.radius_m;
+        (frame.intrinsics.unproject(p.x, p.y, frame.depth_m(p.x, p.y)) - c).dot(toward_camera) >=
+            -0.5 * rod.radius_m;
     if (!in_front) rope_mask.at<std::uint8_t>(p.y, p.x) = 0;
   }
 }
 
 //! The overlay (kept valley piece blue, S_r/S_g rows, rod edge red, valley green) and the
 //! rotated rope mask; `kept` may be empty and `q` null when the check stopped before the valley.
-void write_debug(const DebugWriter& debug, const RgbdFrame& frame, const RodEstimate& rod, const cv::Mat& M,
-                 const cv::Mat& mask, const cv::Mat& face_paint, const cv::Mat& kept, const WrapQuality* q) {
+void write_debug(const DebugWriter& debug,
+                 const RgbdFrame& frame,
+                 const RodEstimate& rod,
+                 const cv::Mat& M,
+                 const cv::Mat& mask,
+                 const cv::Mat& face_paint,
+                 const cv::Mat& kept,
+                 const WrapQuality* q) {
   cv::Mat overlay = frame.color.clone();
   cv::Mat Minv;
   cv::invertAffineTransform(M, Minv);
@@ -173,23 +203,30 @@ void write_debug(const DebugWriter& debug, const RgbdFrame& frame, const RodEsti
 
 }  // namespace
 
-Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, const RopeEstimate& rope,
-                               const WrapQualityConfig& cfg, const DebugWriter* debug, const HeldSection* held) {
+Result<WrapQuality> check_wrap(const RgbdFrame& frame,
+                               const RodEstimate& rod,
+                               const RopeEstimate& rope,
+                               const WrapQualityConfig& cfg,
+                               const DebugWriter* debug,
+                               const HeldSection* held) {
   if (auto s = frame.validate(); !s) return s.error();
   const double d = rope.diameter_px;
   if (!(d >= 1)) {
-    return make_error(ErrorCode::kInvalidArgument, "rope diameter " + std::to_string(d) + " px, expected >= 1");
+    return make_error(ErrorCode::kInvalidArgument,
+                      "rope diameter " + std::to_string(d) + " px, expected >= 1");
   }
   const double scale = rod.front_scale_m_per_px(frame.intrinsics.fx);
   // rotate so the lower outline is horizontal
   const cv::Point2f bl = rod.outline_px[3], br = rod.outline_px[2];
   const double angle = std::atan2(br.y - bl.y, br.x - bl.x) * 180.0 / CV_PI;
-  const cv::Point2f centre = 0.25f * (rod.outline_px[0] + rod.outline_px[1] + rod.outline_px[2] + rod.outline_px[3]);
+  const cv::Point2f centre =
+      0.25f * (rod.outline_px[0] + rod.outline_px[1] + rod.outline_px[2] + rod.outline_px[3]);
   const cv::Mat M = cv::getRotationMatrix2D(centre, angle, 1.0);
   cv::Mat hsv, rope_mask, mask;
   cv::cvtColor(frame.color, hsv, cv::COLOR_BGR2HSV);
   rope_mask = hue_range_mask(hsv, rope.hue, ChromaGate{});
-  cv::morphologyEx(rope_mask, rope_mask, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, {2, 2}));
+  cv::morphologyEx(
+      rope_mask, rope_mask, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, {2, 2}));
   if (held) drop_held_section(rope_mask, frame, rod, d, *held);
   cv::warpAffine(rope_mask, mask, M, frame.color.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT, 0);
   std::vector<cv::Point2f> o;
@@ -217,7 +254,8 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, c
   // narrower than 1.5 d: a paracord turn laid 1.1 mm onto the previous one made a 7 px run,
   // 3 px strands and d = 4.8 px, and read as one strand 2.8 mm from the pair before it).
   const double merged_px = std::min(cfg.contact_runs * d, strand_px + 0.5 * d);
-  cv::Mat face_paint = debug ? cv::Mat::zeros(mask.size(), CV_8UC3) : cv::Mat();  // S_r blue, S_g red
+  cv::Mat face_paint =
+      debug ? cv::Mat::zeros(mask.size(), CV_8UC3) : cv::Mat();  // S_r blue, S_g red
   for (std::size_t r = 0; r < face_runs.size(); ++r) {
     const auto& runs = face_runs[r];
     const int v = face_rows[r];
@@ -231,12 +269,15 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, c
       ++out.gap_rows;
       continue;
     }
-    if (runs.size() < 2) continue;  // the background reaches the rod's end: no previous wrap in this row
-    const double gap = std::max(0.0, last.centre() - right_strand_centre(runs[1], strand_px, merged_px) - d);
+    if (runs.size() < 2)
+      continue;  // the background reaches the rod's end: no previous wrap in this row
+    const double gap =
+        std::max(0.0, last.centre() - right_strand_centre(runs[1], strand_px, merged_px) - d);
     if (debug) {
       face_paint(cv::Range(v, v + 1), cv::Range(last.start, last.end)).setTo(cv::Scalar(255, 0, 0));
       if (runs[1].end < last.start) {
-        face_paint(cv::Range(v, v + 1), cv::Range(runs[1].end, last.start)).setTo(cv::Scalar(0, 0, 255));
+        face_paint(cv::Range(v, v + 1), cv::Range(runs[1].end, last.start))
+            .setTo(cv::Scalar(0, 0, 255));
       }
     }
     out.gap_area_px += gap;
@@ -244,15 +285,17 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, c
     ++out.gap_rows;
   }
   if (rope_rows == 0) {
-    return make_error(ErrorCode::kNotVisible, "no rope pixel on the rod's face (hue range [" +
-                                                  std::to_string(rope.hue.lo) + ", " + std::to_string(rope.hue.hi) +
-                                                  "]); expected the wrapped rope there");
+    return make_error(ErrorCode::kNotVisible,
+                      "no rope pixel on the rod's face (hue range [" + std::to_string(rope.hue.lo) +
+                          ", " + std::to_string(rope.hue.hi) +
+                          "]); expected the wrapped rope there");
   }
   if (out.gap_rows == 0) {
     if (debug) write_debug(*debug, frame, rod, M, mask, face_paint, cv::Mat(), nullptr);
     std::ostringstream m;
-    m << "each of the " << rope_rows << " rope rows on the rod's face holds one strand no wider than "
-      << cfg.contact_runs << " d: no turn lies beside an earlier one, the wrap laid no turn (the rope slipped off "
+    m << "each of the " << rope_rows
+      << " rope rows on the rod's face holds one strand no wider than " << cfg.contact_runs
+      << " d: no turn lies beside an earlier one, the wrap laid no turn (the rope slipped off "
       << "or was not wound)";
     return make_error(ErrorCode::kRopeLost, m.str());
   }
@@ -270,7 +313,8 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, c
       if (run.length() > cfg.contact_runs * d) continue;  // merged strands: ends what it touches
       int match = -1;
       for (std::size_t k = 0; k < open_runs.size(); ++k) {
-        if (run.start < open_runs[k].end && open_runs[k].start < run.end) match = static_cast<int>(k);
+        if (run.start < open_runs[k].end && open_runs[k].start < run.end)
+          match = static_cast<int>(k);
       }
       Strand s = match >= 0 ? open[match] : Strand{};
       if (match >= 0) open_runs[match] = Run{0, 0};  // one continuation per strand
@@ -286,7 +330,8 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, c
     open_runs = std::move(next_runs);
   }
   for (auto& s : open) strands.push_back(std::move(s));
-  const std::size_t min_rows = std::max<std::size_t>(4, static_cast<std::size_t>(0.25 * face_runs.size()));
+  const std::size_t min_rows =
+      std::max<std::size_t>(4, static_cast<std::size_t>(0.25 * face_runs.size()));
   std::vector<Strand> long_strands;
   for (auto& s : strands) {
     if (s.v.size() >= min_rows) {
@@ -305,7 +350,8 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, c
       std::ostringstream m;
       m.precision(3);
       m << "two strands on the rod's face (slopes " << A.slope << " and " << B.slope
-        << " px/px) meet at row " << v_meet << " of the rod (rows " << v_top << "-" << v_bottom << ")";
+        << " px/px) meet at row " << v_meet << " of the rod (rows " << v_top << "-" << v_bottom
+        << ")";
       out.crossed = true;
       out.crossing_note = m.str();
       break;
@@ -326,7 +372,9 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, c
       // camera looks down on the rod, and on the sessions' slanted turns the face's middle row
       // read a turn that went back 13.6 mm as 11.1
       const std::size_t fi = static_cast<std::size_t>(std::clamp<long>(
-          std::lround(front_row(frame, rod, d * scale, M, face_rows[face_rows.size() / 2])) - face_rows[0], 0,
+          std::lround(front_row(frame, rod, d * scale, M, face_rows[face_rows.size() / 2])) -
+              face_rows[0],
+          0,
           static_cast<long>(face_rows.size()) - 1));
       const auto& front = face_runs[fi];
       // A turn that sprang forward leaves the hanging section slanting back under the rod: there
@@ -337,15 +385,20 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, c
       // more than d/2 below its lower edge, where the earlier turns pass under it.
       const double v_junction = v_bottom + 0.5 * d;
       const FollowedStrand followed =
-          hanging.empty() ? FollowedStrand{}
-                          : follow_up(mask, hanging[0], probe, face_rows[fi], v_junction, u_lo, u_hi, d, merged_px);
-      const bool hanging_is_rightmost = !front.empty() && !followed.joined_below_rod &&
-                                        followed.column >= front[0].start - 0.5 * d;  // false for NaN
-      if (!hanging.empty() && !front.empty() && front[0].centre() > hanging[0].centre() + d && !hanging_is_rightmost) {
+          hanging.empty()
+              ? FollowedStrand{}
+              : follow_up(
+                    mask, hanging[0], probe, face_rows[fi], v_junction, u_lo, u_hi, d, merged_px);
+      const bool hanging_is_rightmost =
+          !front.empty() && !followed.joined_below_rod &&
+          followed.column >= front[0].start - 0.5 * d;  // false for NaN
+      if (!hanging.empty() && !front.empty() && front[0].centre() > hanging[0].centre() + d &&
+          !hanging_is_rightmost) {
         std::ostringstream m;
         m.precision(4);
-        m << "rope on the rod's face at column " << front[0].centre() << " lies beyond the hanging section at "
-          << hanging[0].centre() << ": the last wrap went back over earlier turns";
+        m << "rope on the rod's face at column " << front[0].centre()
+          << " lies beyond the hanging section at " << hanging[0].centre()
+          << ": the last wrap went back over earlier turns";
         out.crossed = true;
         out.went_back = true;
         out.crossing_note = m.str();
@@ -400,12 +453,14 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, c
     // The largest kept piece, and every other of at least a rope width squared: a loose last
     // turn hangs as a loop whose lower part is a piece of its own (a paracord variant's 44 mm
     // loop read h = 2.1 mm from the largest piece alone, and converged); smaller ones are specks.
-    const auto largest = std::max_element(contours.begin(), contours.end(), [](const auto& a, const auto& b) {
-      return cv::contourArea(a) < cv::contourArea(b);
-    });
+    const auto largest =
+        std::max_element(contours.begin(), contours.end(), [](const auto& a, const auto& b) {
+          return cv::contourArea(a) < cv::contourArea(b);
+        });
     cv::Mat piece = cv::Mat::zeros(kept.size(), CV_8UC1);
     for (std::size_t i = 0; i < contours.size(); ++i) {
-      if (contours.begin() + static_cast<std::ptrdiff_t>(i) == largest || cv::contourArea(contours[i]) >= d * d) {
+      if (contours.begin() + static_cast<std::ptrdiff_t>(i) == largest ||
+          cv::contourArea(contours[i]) >= d * d) {
         cv::drawContours(piece, contours, static_cast<int>(i), 255, cv::FILLED);
       }
     }

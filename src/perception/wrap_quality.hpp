@@ -36,8 +36,8 @@
 // r + d/2 behind it). Without depth (the D415's shadow of the nearer active section) they are
 // dropped too.
 
-#include "core/rgbd_frame.hpp"
 #include "core/result.hpp"
+#include "core/rgbd_frame.hpp"
 #include "perception/debug_images.hpp"
 #include "perception/estimates.hpp"
 #include "perception/perception_config.hpp"
@@ -47,8 +47,11 @@ namespace ropewrap::perception {
 //! Errors: kInvalidArgument (frame.validate(), a rope diameter below 1 px), kNotVisible (no rope
 //! pixel on the rod's face: the rope is not on the rod), kRopeLost (rope on the face, but no row
 //! where the last turn lies beside or against an earlier one: the wrap laid no turn).
-Result<WrapQuality> check_wrap(const RgbdFrame& frame, const RodEstimate& rod, const RopeEstimate& rope,
-                               const WrapQualityConfig& config, const DebugWriter* debug = nullptr,
+Result<WrapQuality> check_wrap(const RgbdFrame& frame,
+                               const RodEstimate& rod,
+                               const RopeEstimate& rope,
+                               const WrapQualityConfig& config,
+                               const DebugWriter* debug = nullptr,
                                const HeldSection* held = nullptr);
 
 }  // namespace ropewrap::perception

@@ -2,9 +2,9 @@
 
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
-#include "core/urdf_file.hpp"
 
 #include "core/check.hpp"
+#include "core/urdf_file.hpp"
 #include "planning/detail/kdl_chain.hpp"
 
 namespace ropewrap::planning {
@@ -19,8 +19,9 @@ struct ArmModel::Data {
 namespace {
 
 KDL::Frame to_kdl(const urdf::Pose& p) {
-  return KDL::Frame(KDL::Rotation::Quaternion(p.rotation.x, p.rotation.y, p.rotation.z, p.rotation.w),
-                    KDL::Vector(p.position.x, p.position.y, p.position.z));
+  return KDL::Frame(
+      KDL::Rotation::Quaternion(p.rotation.x, p.rotation.y, p.rotation.z, p.rotation.w),
+      KDL::Vector(p.position.x, p.position.y, p.position.z));
 }
 
 }  // namespace
@@ -31,15 +32,18 @@ Result<ArmModel> ArmModel::load(const std::filesystem::path& urdf_path, const Ar
   const std::shared_ptr<urdf::ModelInterface> model = loaded.value();
   for (const std::string* l : {&spec.base_link, &spec.tip_link}) {
     if (!model->getLink(*l)) {
-      return make_error(ErrorCode::kInvalidArgument, urdf_path.string() + " has no link '" + *l + "'");
+      return make_error(ErrorCode::kInvalidArgument,
+                        urdf_path.string() + " has no link '" + *l + "'");
     }
   }
   // walk up from the tip to the base
   std::vector<urdf::JointConstSharedPtr> joints;
-  for (urdf::LinkConstSharedPtr l = model->getLink(spec.tip_link); l->name != spec.base_link; l = l->getParent()) {
+  for (urdf::LinkConstSharedPtr l = model->getLink(spec.tip_link); l->name != spec.base_link;
+       l = l->getParent()) {
     if (!l->parent_joint) {
-      return make_error(ErrorCode::kInvalidArgument, "link '" + spec.tip_link + "' does not hang below '" +
-                                                         spec.base_link + "' in " + urdf_path.string());
+      return make_error(ErrorCode::kInvalidArgument,
+                        "link '" + spec.tip_link + "' does not hang below '" + spec.base_link +
+                            "' in " + urdf_path.string());
     }
     joints.push_back(l->parent_joint);
   }
@@ -53,25 +57,34 @@ Result<ArmModel> ArmModel::load(const std::filesystem::path& urdf_path, const Ar
     KDL::Joint kj(j.name, KDL::Joint::None);
     if (j.type == urdf::Joint::REVOLUTE || j.type == urdf::Joint::PRISMATIC) {
       if (!j.limits || !(j.limits->upper > j.limits->lower)) {
-        return make_error(ErrorCode::kInvalidArgument, "joint '" + j.name + "' has no limits or an empty range");
+        return make_error(ErrorCode::kInvalidArgument,
+                          "joint '" + j.name + "' has no limits or an empty range");
       }
-      kj = KDL::Joint(j.name, F.p, axis, j.type == urdf::Joint::REVOLUTE ? KDL::Joint::RotAxis : KDL::Joint::TransAxis);
+      kj =
+          KDL::Joint(j.name,
+                     F.p,
+                     axis,
+                     j.type == urdf::Joint::REVOLUTE ? KDL::Joint::RotAxis : KDL::Joint::TransAxis);
       data->names.push_back(j.name);
       lo.push_back(j.limits->lower);
       hi.push_back(j.limits->upper);
       vel.push_back(j.limits->velocity > 0 ? j.limits->velocity : 1.0);
     } else if (j.type != urdf::Joint::FIXED) {
       return make_error(ErrorCode::kInvalidArgument,
-                        "joint '" + j.name + "' is continuous, floating or planar; an arm chain takes revolute, "
-                        "prismatic and fixed joints");
+                        "joint '" + j.name +
+                            "' is continuous, floating or planar; an arm chain takes revolute, "
+                            "prismatic and fixed joints");
     }
     data->chain.chain.addSegment(KDL::Segment(j.child_link_name, kj, F));
   }
   if (data->names.empty()) {
-    return make_error(ErrorCode::kInvalidArgument, "no movable joint between '" + spec.base_link + "' and '" +
-                                                       spec.tip_link + "'");
+    return make_error(
+        ErrorCode::kInvalidArgument,
+        "no movable joint between '" + spec.base_link + "' and '" + spec.tip_link + "'");
   }
-  const auto vec = [](const std::vector<double>& v) { return Eigen::Map<const Eigen::VectorXd>(v.data(), v.size()).eval(); };
+  const auto vec = [](const std::vector<double>& v) {
+    return Eigen::Map<const Eigen::VectorXd>(v.data(), v.size()).eval();
+  };
   data->lower = vec(lo);
   data->upper = vec(hi);
   data->velocity = vec(vel);

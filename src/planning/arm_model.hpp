@@ -8,12 +8,11 @@
 // the driver's order 1, 2, 7, 3, 4, 5, 6; fixed joints are folded into the links. KDL stays
 // out of this header.
 
+#include <Eigen/Core>
 #include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/pose.hpp"
 #include "core/result.hpp"
@@ -36,7 +35,7 @@ class ArmModel {
 
   int dof() const;
   const std::vector<std::string>& joint_names() const;
-  const Eigen::VectorXd& lower() const;         //!< [rad or m]
+  const Eigen::VectorXd& lower() const;  //!< [rad or m]
   const Eigen::VectorXd& upper() const;
   const Eigen::VectorXd& max_velocity() const;  //!< [rad/s or m/s]
   const ArmSpec& spec() const;

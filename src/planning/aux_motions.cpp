@@ -22,14 +22,18 @@ std::vector<Pose> straight_line(const Pose& a, const Pose& b, double step_m) {
   return out;
 }
 
-PickPoses pick_poses(const Pose& T_world_rod, const SpiralParams& spiral, int samples,
-                     const Eigen::Vector3d& p_world_grasp, const AuxOptions& o) {
+PickPoses pick_poses(const Pose& T_world_rod,
+                     const SpiralParams& spiral,
+                     int samples,
+                     const Eigen::Vector3d& p_world_grasp,
+                     const AuxOptions& o) {
   PickPoses p;
   p.grasp = T_world_rod * spiral_pose_in_rod(spiral, 0.0);
   p.grasp.translation() = p_world_grasp;
   p.entry = p.grasp;
   // the rope frame's y points toward the gripper base, z away from the rope's plane
-  p.entry.translation() += o.entry_back_m * p.grasp.linear().col(1) - o.entry_side_m * p.grasp.linear().col(2);
+  p.entry.translation() +=
+      o.entry_back_m * p.grasp.linear().col(1) - o.entry_side_m * p.grasp.linear().col(2);
   p.connection = T_world_rod * spiral_pose_in_rod(spiral, 2 * kPi / samples);
   return p;
 }
@@ -47,12 +51,17 @@ Pose withdraw_pose(const Pose& after_slide, const AuxOptions& o) {
   return away;
 }
 
-std::vector<Pose> alignment_poses(const Pose& T_world_rod, const Pose& T_world_gripper, double r,
-                                  double rope_axial_m, const AuxOptions& o) {
+std::vector<Pose> alignment_poses(const Pose& T_world_rod,
+                                  const Pose& T_world_gripper,
+                                  double r,
+                                  double rope_axial_m,
+                                  const AuxOptions& o) {
   // the gripper's side faces the section: its current orientation turned by align_turn_rad
   // about the vertical
   Pose turned = T_world_gripper;
-  turned.linear() = Eigen::AngleAxisd(o.align_turn_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix() * turned.linear();
+  turned.linear() =
+      Eigen::AngleAxisd(o.align_turn_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+      turned.linear();
   const auto at = [&](double x) {
     Pose P = turned;
     P.translation() = T_world_rod * Eigen::Vector3d(x, rope_axial_m, -r - o.align_below_m);

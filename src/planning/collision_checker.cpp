@@ -1,14 +1,15 @@
 #include "planning/collision_checker.hpp"
 
-#include <algorithm>
-#include <random>
-#include <set>
-#include <sstream>
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
+
+#include <algorithm>
+#include <random>
+#include <set>
+#include <sstream>
 
 #include "core/check.hpp"
 #include "core/units.hpp"
@@ -19,7 +20,8 @@ namespace {
 std::shared_ptr<fcl::CollisionGeometryd> geometry(const CollisionPrimitive& p, double pad) {
   switch (p.shape) {
     case CollisionPrimitive::Shape::kBox:
-      return std::make_shared<fcl::Boxd>(p.size.x() + 2 * pad, p.size.y() + 2 * pad, p.size.z() + 2 * pad);
+      return std::make_shared<fcl::Boxd>(
+          p.size.x() + 2 * pad, p.size.y() + 2 * pad, p.size.z() + 2 * pad);
     case CollisionPrimitive::Shape::kCylinder:
       return std::make_shared<fcl::Cylinderd>(p.size.x() + pad, p.size.y() + 2 * pad);
     case CollisionPrimitive::Shape::kSphere:
@@ -76,7 +78,8 @@ EnvironmentBody rod_body(const Pose& T_world_rod, double radius_m, double length
   b.primitive.shape = CollisionPrimitive::Shape::kCylinder;
   b.primitive.size = Eigen::Vector3d(radius_m, length_m, 0);
   Pose z_to_y = Pose::Identity();
-  z_to_y.linear() = Eigen::AngleAxisd(-kPi / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();  // cylinder z -> rod y
+  z_to_y.linear() = Eigen::AngleAxisd(-kPi / 2, Eigen::Vector3d::UnitX())
+                        .toRotationMatrix();  // cylinder z -> rod y
   b.primitive.T_link_geom = T_world_rod * z_to_y;
   return b;
 }
@@ -94,23 +97,26 @@ EnvironmentBody table_body() {
 struct CollisionChecker::Impl {
   const RobotTree* tree{nullptr};
   std::vector<std::string> moving_joints;
-  std::vector<Owned> moving;             // moving links' primitives
-  std::map<std::size_t, Pose> tip_rigid;  // index into `moving` -> T_tip_link of links rigid with the tip
-  std::vector<Owned> statics;            // the rest and the environment
+  std::vector<Owned> moving;  // moving links' primitives
+  std::map<std::size_t, Pose>
+      tip_rigid;               // index into `moving` -> T_tip_link of links rigid with the tip
+  std::vector<Owned> statics;  // the rest and the environment
   std::map<const fcl::CollisionObjectd*, std::string> names;
   std::set<std::pair<std::string, std::string>> allowed;  // (moving link, static body)
-  std::vector<std::vector<const fcl::CollisionObjectd*>> allowed_objects;  // per moving object: `allowed`, sorted
+  std::vector<std::vector<const fcl::CollisionObjectd*>>
+      allowed_objects;  // per moving object: `allowed`, sorted
   fcl::DynamicAABBTreeCollisionManagerd manager;
 
-  std::vector<double> q_all;              // every joint's value by RobotTree::joint_index
-  std::vector<int> moving_joint_index;    // the arm's joints in q_all
-  std::vector<int> moving_link_index;     // per moving object: its link's RobotTree::link_index
-  std::vector<Pose> poses;                // scratch: every link's pose
+  std::vector<double> q_all;            // every joint's value by RobotTree::joint_index
+  std::vector<int> moving_joint_index;  // the arm's joints in q_all
+  std::vector<int> moving_link_index;   // per moving object: its link's RobotTree::link_index
+  std::vector<Pose> poses;              // scratch: every link's pose
 
   //! Poses the moving links at q; calls `each(i, object)` per moving object until it returns true.
   template <class F>
   void pose_moving(const Eigen::VectorXd& q, F each) {
-    for (std::size_t i = 0; i < moving_joint_index.size(); ++i) q_all[moving_joint_index[i]] = q[static_cast<int>(i)];
+    for (std::size_t i = 0; i < moving_joint_index.size(); ++i)
+      q_all[moving_joint_index[i]] = q[static_cast<int>(i)];
     tree->link_poses(q_all, poses);
     for (std::size_t i = 0; i < moving.size(); ++i) {
       Owned& o = moving[i];
@@ -126,17 +132,21 @@ CollisionChecker::~CollisionChecker() = default;
 CollisionChecker::CollisionChecker(CollisionChecker&&) noexcept = default;
 CollisionChecker& CollisionChecker::operator=(CollisionChecker&&) noexcept = default;
 
-Result<CollisionChecker> CollisionChecker::create(const RobotTree& tree, const ArmModel& arm,
+Result<CollisionChecker> CollisionChecker::create(const RobotTree& tree,
+                                                  const ArmModel& arm,
                                                   const std::map<std::string, double>& fixed_joints,
-                                                  const std::vector<EnvironmentBody>& environment, double pad) {
+                                                  const std::vector<EnvironmentBody>& environment,
+                                                  double pad) {
   const std::vector<std::string>& moving_joints = arm.joint_names();
   if (!(pad >= 0 && pad <= 0.05)) {
-    return make_error(ErrorCode::kInvalidArgument, "collision padding " + std::to_string(pad) + " m, expected in [0, 0.05]");
+    return make_error(ErrorCode::kInvalidArgument,
+                      "collision padding " + std::to_string(pad) + " m, expected in [0, 0.05]");
   }
   const auto all = tree.joint_names();
   for (const auto& j : moving_joints) {
     if (std::find(all.begin(), all.end(), j) == all.end()) {
-      return make_error(ErrorCode::kInvalidArgument, "joint '" + j + "' is not a movable joint of the robot model");
+      return make_error(ErrorCode::kInvalidArgument,
+                        "joint '" + j + "' is not a movable joint of the robot model");
     }
   }
   CollisionChecker c;
@@ -169,7 +179,9 @@ Result<CollisionChecker> CollisionChecker::create(const RobotTree& tree, const A
     }
   }
   for (const EnvironmentBody& b : environment) {
-    Owned o{b.name, std::make_unique<fcl::CollisionObjectd>(geometry(b.primitive, pad)), Pose::Identity()};
+    Owned o{b.name,
+            std::make_unique<fcl::CollisionObjectd>(geometry(b.primitive, pad)),
+            Pose::Identity()};
     o.object->setTransform(to_fcl(b.primitive.T_link_geom));
     o.object->computeAABB();
     m.names[o.object.get()] = b.name;
@@ -185,7 +197,8 @@ Result<CollisionChecker> CollisionChecker::create(const RobotTree& tree, const A
   constexpr int kSamples = 200;
   for (int k = 0; k < kSamples; ++k) {
     Eigen::VectorXd q(arm.dof());
-    for (int i = 0; i < arm.dof(); ++i) q[i] = std::uniform_real_distribution<double>(arm.lower()[i], arm.upper()[i])(rng);
+    for (int i = 0; i < arm.dof(); ++i)
+      q[i] = std::uniform_real_distribution<double>(arm.lower()[i], arm.upper()[i])(rng);
     std::set<std::pair<std::string, std::string>> seen;
     m.pose_moving(q, [&](std::size_t, Owned& o) {
       std::set<std::string> others;
@@ -216,7 +229,8 @@ std::vector<std::pair<std::string, std::string>> CollisionChecker::allowed_pairs
 
 std::optional<std::string> CollisionChecker::first_contact(const Eigen::VectorXd& q) const {
   Impl& m = *impl_;
-  ROPEWRAP_CHECK(q.size() == static_cast<Eigen::Index>(m.moving_joints.size()), "first_contact: q has the wrong size");
+  ROPEWRAP_CHECK(q.size() == static_cast<Eigen::Index>(m.moving_joints.size()),
+                 "first_contact: q has the wrong size");
   std::optional<std::string> contact;
   m.pose_moving(q, [&](std::size_t i, Owned& o) {
     Hit hit{&m.names, o.object.get(), &m.allowed_objects[i], std::nullopt, nullptr};
@@ -227,7 +241,8 @@ std::optional<std::string> CollisionChecker::first_contact(const Eigen::VectorXd
   return contact;
 }
 
-std::optional<std::string> first_contact_along(const CollisionChecker& collisions, const JointTrajectory& t,
+std::optional<std::string> first_contact_along(const CollisionChecker& collisions,
+                                               const JointTrajectory& t,
                                                double max_step_rad) {
   for (std::size_t i : points_to_check(t, max_step_rad)) {
     if (auto c = collisions.first_contact(t.points[i].q)) {

@@ -9,13 +9,12 @@
 // contact in >= 95 % of them is not reported (MoveIt's "always in collision" rule). Shapes are
 // grown by `padding_m`.
 
+#include <Eigen/Core>
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/result.hpp"
 #include "planning/arm_model.hpp"
@@ -25,8 +24,8 @@
 namespace ropewrap::planning {
 
 struct EnvironmentBody {
-  std::string name;               //!< e.g. "rod", "table"
-  CollisionPrimitive primitive;   //!< T_link_geom is its pose in the world
+  std::string name;              //!< e.g. "rod", "table"
+  CollisionPrimitive primitive;  //!< T_link_geom is its pose in the world
 };
 
 //! A cylinder body of radius r along the rod frame's y axis (the rod frame of wrap_path.hpp).
@@ -39,9 +38,11 @@ class CollisionChecker {
   //! The planned arm's joints move (chain order); every other joint stays at its value in
   //! `fixed_joints` (0 when absent). Errors: kInvalidArgument (an arm joint not in the tree,
   //! a padding outside [0, 0.05] m).
-  static Result<CollisionChecker> create(const RobotTree& tree, const ArmModel& arm,
+  static Result<CollisionChecker> create(const RobotTree& tree,
+                                         const ArmModel& arm,
                                          const std::map<std::string, double>& fixed_joints,
-                                         const std::vector<EnvironmentBody>& environment, double padding_m = 0.003);
+                                         const std::vector<EnvironmentBody>& environment,
+                                         double padding_m = 0.003);
   ~CollisionChecker();
   CollisionChecker(CollisionChecker&&) noexcept;
   CollisionChecker& operator=(CollisionChecker&&) noexcept;
@@ -67,7 +68,8 @@ class CollisionChecker {
 
 //! The first contact along a timed trajectory ("yumi_link_4_l touches rod at t = 5.14 s of
 //! 7.36 s"), tested at points_to_check(trajectory, max_step_rad); nothing when it is free.
-std::optional<std::string> first_contact_along(const CollisionChecker& collisions, const JointTrajectory& trajectory,
+std::optional<std::string> first_contact_along(const CollisionChecker& collisions,
+                                               const JointTrajectory& trajectory,
                                                double max_step_rad);
 
 }  // namespace ropewrap::planning

@@ -30,7 +30,7 @@ struct FeasibilityOptions {
   double lprime_min_m{0.02};
   double lprime_step_m{0.01};
   double radius_step_m{0.005};
-  double radius_ceiling_m{0};     //!< climb up to this R when nothing below is feasible (0: never)
+  double radius_ceiling_m{0};  //!< climb up to this R when nothing below is feasible (0: never)
   double radius_up_step_m{0.002};
   WrapPathOptions path;
   TimingOptions timing;
@@ -41,16 +41,21 @@ struct FeasibilityOptions {
 };
 
 struct FeasibleSpiral {
-  SpiralParams spiral;               //!< the chosen R and L′ (a and the axial origin as asked)
+  SpiralParams spiral;  //!< the chosen R and L′ (a and the axial origin as asked)
   JointPath path;
   JointTrajectory trajectory;
-  std::vector<std::string> rejected;  //!< "R 31.5 mm, L' 60 mm: yumi_link_4_l touches rod at t = ..."
+  //! "R 31.5 mm, L' 60 mm: yumi_link_4_l touches rod at t = ..."
+  std::vector<std::string> rejected;
 };
 
 //! Errors: kInvalidArgument (a rod radius <= 0, an empty L′ range), kUnreachable when no pair
 //! is feasible: the message lists every pair tried and why it failed.
-Result<FeasibleSpiral> find_feasible_spiral(const IkSolver& ik, const CollisionChecker& collisions,
-                                            const Pose& T_world_rod, double rod_radius_m, const SpiralParams& start,
-                                            const Eigen::VectorXd& seed, const FeasibilityOptions& options = {});
+Result<FeasibleSpiral> find_feasible_spiral(const IkSolver& ik,
+                                            const CollisionChecker& collisions,
+                                            const Pose& T_world_rod,
+                                            double rod_radius_m,
+                                            const SpiralParams& start,
+                                            const Eigen::VectorXd& seed,
+                                            const FeasibilityOptions& options = {});
 
 }  // namespace ropewrap::planning

@@ -33,8 +33,8 @@ struct HoldOptions {
   //! advance passes over the section's axial place (the session holds 30 mm along:
   //! control::ControllerConfig::hold_along_rod_m)
   double along_rod_m{0.0};
-  double entry_back_m{0.06};     //!< entry: this far back along the approach direction [m]
-  double step_m{0.01};           //!< the pick line is sampled this densely [m]
+  double entry_back_m{0.06};  //!< entry: this far back along the approach direction [m]
+  double step_m{0.01};        //!< the pick line is sampled this densely [m]
   //! approach directions tried, about +z from +x: positive yaws keep the gripper body on the
   //! right arm's side (−y), away from the left arm's wrapping zone
   std::vector<double> yaw_deg{60, 45, 30, 15, 0};
@@ -57,9 +57,13 @@ double fixed_section_axial_m(double departure_axial_m, double rope_diameter_m, i
 //! the rod-frame y where the section leaves the rod; the grasp is options.along_rod_m before
 //! it. Errors: kInvalidArgument (a non-finite rod pose, radius or diameter <= 0, a start of the
 //! wrong size), kUnreachable listing each direction's failure.
-Result<FixedSectionHold> plan_fixed_section_hold(const IkSolver& ik, const CollisionChecker& collisions,
-                                                 const Pose& T_world_rod, double rod_radius_m, double rope_diameter_m,
-                                                 double axial_m, const Eigen::VectorXd& q_start,
+Result<FixedSectionHold> plan_fixed_section_hold(const IkSolver& ik,
+                                                 const CollisionChecker& collisions,
+                                                 const Pose& T_world_rod,
+                                                 double rod_radius_m,
+                                                 double rope_diameter_m,
+                                                 double axial_m,
+                                                 const Eigen::VectorXd& q_start,
                                                  const HoldOptions& options = {},
                                                  const FeasibilityOptions& timing = {});
 

@@ -1,15 +1,15 @@
 #include "planning/ik_solver.hpp"
 
+#include <nlopt.h>
+
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
-#include <nlopt.h>
 #include <random>
 #include <sstream>
-
-#include <Eigen/Cholesky>
 
 #include "core/units.hpp"
 #include "planning/detail/kdl_chain.hpp"
@@ -29,7 +29,12 @@ struct IkSolver::Impl {
   mutable KDL::Jacobian J;
 
   Impl(ArmModel a, IkOptions o)
-      : arm(std::move(a)), options(o), fk(arm.chain().chain), jac(arm.chain().chain), jq(arm.dof()), J(arm.dof()) {}
+      : arm(std::move(a)),
+        options(o),
+        fk(arm.chain().chain),
+        jac(arm.chain().chain),
+        jq(arm.dof()),
+        J(arm.dof()) {}
 
   //! Twist error target ⊖ FK(q) in the base frame: (p_t - p, rotation vector of R_t R^T).
   Eigen::Matrix<double, 6, 1> error(const Eigen::VectorXd& q, const KDL::Frame& target) const {
@@ -53,13 +58,15 @@ namespace {
 struct Query {
   const IkSolver::Impl* s;
   KDL::Frame target;
-  std::vector<int> free;           // indices of the solved joints
-  Eigen::VectorXd full;            // scratch: all joints
+  std::vector<int> free;  // indices of the solved joints
+  Eigen::VectorXd full;   // scratch: all joints
   Clock::time_point deadline;
   double tol;
 };
 
-bool converged(const Eigen::Matrix<double, 6, 1>& e, double tol) { return e.cwiseAbs().maxCoeff() <= tol; }
+bool converged(const Eigen::Matrix<double, 6, 1>& e, double tol) {
+  return e.cwiseAbs().maxCoeff() <= tol;
+}
 
 //! Brings revolute joints that left their range back by ±2π when that fits, else clamps.
 void wrap_into_limits(Eigen::VectorXd& q, const ArmModel& arm) {
@@ -83,7 +90,8 @@ bool newton(Query& Q, Eigen::VectorXd& q, int iterations) {
     const Jacobian& J = Q.s->jacobian(q);
     for (int k = 0; k < n; ++k) Jf.col(k) = J.col(Q.free[k]);
     // damped least squares: dq = J^T (J J^T + λ² I)^-1 e
-    const Eigen::Matrix<double, 6, 6> A = Jf * Jf.transpose() + 1e-8 * Eigen::Matrix<double, 6, 6>::Identity();
+    const Eigen::Matrix<double, 6, 6> A =
+        Jf * Jf.transpose() + 1e-8 * Eigen::Matrix<double, 6, 6>::Identity();
     const Eigen::VectorXd dq = Jf.transpose() * A.ldlt().solve(e);
     const Eigen::VectorXd before = q;
     for (int k = 0; k < n; ++k) q[Q.free[k]] += dq[k];
@@ -135,28 +143,33 @@ bool slsqp(Query& Q, Eigen::VectorXd& q, int evaluations) {
 
 }  // namespace
 
-IkSolver::IkSolver(ArmModel arm, IkOptions options) : impl_(std::make_unique<Impl>(std::move(arm), options)) {}
+IkSolver::IkSolver(ArmModel arm, IkOptions options)
+    : impl_(std::make_unique<Impl>(std::move(arm), options)) {}
 IkSolver::~IkSolver() = default;
 IkSolver::IkSolver(IkSolver&&) noexcept = default;
 IkSolver& IkSolver::operator=(IkSolver&&) noexcept = default;
 const ArmModel& IkSolver::arm() const { return impl_->arm; }
 const IkOptions& IkSolver::options() const { return impl_->options; }
 
-Result<IkSolution> IkSolver::solve(const Pose& T_base_tip, const Eigen::VectorXd& seed,
+Result<IkSolution> IkSolver::solve(const Pose& T_base_tip,
+                                   const Eigen::VectorXd& seed,
                                    const std::optional<FixedJoint>& fixed) const {
   const ArmModel& arm = impl_->arm;
   const int dof = arm.dof();
-  if (!T_base_tip.matrix().allFinite()) return make_error(ErrorCode::kInvalidArgument, "IK target pose is not finite");
+  if (!T_base_tip.matrix().allFinite())
+    return make_error(ErrorCode::kInvalidArgument, "IK target pose is not finite");
   if (seed.size() != dof || !seed.allFinite()) {
-    return make_error(ErrorCode::kInvalidArgument, "IK seed has " + std::to_string(seed.size()) +
-                                                       " finite values, expected " + std::to_string(dof));
+    return make_error(ErrorCode::kInvalidArgument,
+                      "IK seed has " + std::to_string(seed.size()) + " finite values, expected " +
+                          std::to_string(dof));
   }
   Query Q;
   Q.s = impl_.get();
   Q.target = detail::to_kdl(T_base_tip);
   Q.tol = impl_->options.tolerance;
   const Clock::time_point t0 = Clock::now();
-  Q.deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(impl_->options.timeout_s));
+  Q.deadline = t0 + std::chrono::duration_cast<Clock::duration>(
+                        std::chrono::duration<double>(impl_->options.timeout_s));
   Eigen::VectorXd start = seed;
   wrap_into_limits(start, arm);
   for (int i = 0; i < dof; ++i) {
@@ -164,10 +177,11 @@ Result<IkSolution> IkSolver::solve(const Pose& T_base_tip, const Eigen::VectorXd
   }
   if (fixed) {
     if (fixed->index < 0 || fixed->index >= dof || !std::isfinite(fixed->value_rad) ||
-        fixed->value_rad < arm.lower()[fixed->index] || fixed->value_rad > arm.upper()[fixed->index]) {
+        fixed->value_rad < arm.lower()[fixed->index] ||
+        fixed->value_rad > arm.upper()[fixed->index]) {
       std::ostringstream m;
-      m << "fixed joint " << fixed->index << " at " << fixed->value_rad << " rad: expected a joint index below " << dof
-        << " and a value within its limits";
+      m << "fixed joint " << fixed->index << " at " << fixed->value_rad
+        << " rad: expected a joint index below " << dof << " and a value within its limits";
       return make_error(ErrorCode::kInvalidArgument, m.str());
     }
     start[fixed->index] = fixed->value_rad;
@@ -175,7 +189,8 @@ Result<IkSolution> IkSolver::solve(const Pose& T_base_tip, const Eigen::VectorXd
   std::mt19937_64 rng(impl_->options.random_seed);
   const auto random_q = [&]() {
     Eigen::VectorXd q = start;
-    for (int i : Q.free) q[i] = std::uniform_real_distribution<double>(arm.lower()[i], arm.upper()[i])(rng);
+    for (int i : Q.free)
+      q[i] = std::uniform_real_distribution<double>(arm.lower()[i], arm.upper()[i])(rng);
     return q;
   };
   const bool distance = impl_->options.solve_type == IkSolveType::kDistance;

@@ -16,11 +16,10 @@
 // `IkOptions::max_attempts` set, a query also ends after that many attempts; when the deadline
 // is then only a safety net, the answer no longer depends on how busy the machine is.
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <optional>
 #include <string>
-
-#include <Eigen/Core>
 
 #include "core/pose.hpp"
 #include "core/result.hpp"
@@ -31,13 +30,13 @@ namespace ropewrap::planning {
 enum class IkSolveType { kSpeed, kDistance };
 
 struct IkOptions {
-  double tolerance{1e-5};         //!< per twist component [m, rad]
-  double timeout_s{0.005};        //!< deadline per query [s]
+  double tolerance{1e-5};   //!< per twist component [m, rad]
+  double timeout_s{0.005};  //!< deadline per query [s]
   IkSolveType solve_type{IkSolveType::kSpeed};
-  std::uint64_t random_seed{1};   //!< restarts' generator
-  int newton_iterations{60};      //!< per Newton attempt
-  int slsqp_evaluations{200};     //!< per SLSQP attempt
-  int max_attempts{0};            //!< > 0: also stop after this many attempts (0: the deadline only)
+  std::uint64_t random_seed{1};  //!< restarts' generator
+  int newton_iterations{60};     //!< per Newton attempt
+  int slsqp_evaluations{200};    //!< per SLSQP attempt
+  int max_attempts{0};           //!< > 0: also stop after this many attempts (0: the deadline only)
 };
 
 //! The paper's 6-joint mode: joint `index` (chain order) held at `value_rad`.
@@ -48,9 +47,9 @@ struct FixedJoint {
 
 struct IkSolution {
   Eigen::VectorXd q;
-  double max_error{0};   //!< largest twist component at q
+  double max_error{0};  //!< largest twist component at q
   int attempts{0};
-  std::string solver;    //!< "newton" or "slsqp"
+  std::string solver;  //!< "newton" or "slsqp"
 };
 
 class IkSolver {
@@ -64,7 +63,8 @@ class IkSolver {
   //! non-finite target, a seed of the wrong size, or a fixed joint out of range or outside its
   //! limits), kUnreachable (no solution before the deadline or within max_attempts: names the
   //! best error reached, the attempts made and the time taken).
-  Result<IkSolution> solve(const Pose& T_base_tip, const Eigen::VectorXd& seed,
+  Result<IkSolution> solve(const Pose& T_base_tip,
+                           const Eigen::VectorXd& seed,
                            const std::optional<FixedJoint>& fixed = std::nullopt) const;
 
   const ArmModel& arm() const;

@@ -1,12 +1,13 @@
 #include "planning/robot_tree.hpp"
 
 #include <urdf_model/model.h>
-#include "core/check.hpp"
-#include "core/urdf_file.hpp"
 
 #include <algorithm>
 #include <deque>
 #include <filesystem>
+
+#include "core/check.hpp"
+#include "core/urdf_file.hpp"
 
 namespace ropewrap::planning {
 namespace {
@@ -62,9 +63,10 @@ Result<RobotTree> RobotTree::load(const std::string& path) {
       joint.child = j->child_link_name;
       joint.T_parent_joint = to_pose(j->parent_to_joint_origin_transform);
       joint.axis = Eigen::Vector3d(j->axis.x, j->axis.y, j->axis.z);
-      joint.type = j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::CONTINUOUS
-                       ? Joint::Type::kRevolute
-                       : (j->type == urdf::Joint::PRISMATIC ? Joint::Type::kPrismatic : Joint::Type::kFixed);
+      joint.type =
+          j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::CONTINUOUS
+              ? Joint::Type::kRevolute
+              : (j->type == urdf::Joint::PRISMATIC ? Joint::Type::kPrismatic : Joint::Type::kFixed);
       scene.joints_.push_back(joint);
     }
     for (const auto& child : link->child_links) queue.push_back(child);
@@ -93,14 +95,16 @@ std::map<std::string, Pose> RobotTree::link_poses(const std::map<std::string, do
 }
 
 void RobotTree::link_poses(const std::vector<double>& q, std::vector<Pose>& out) const {
-  ROPEWRAP_CHECK(q.size() == joints_.size(), "link_poses: q holds " + std::to_string(q.size()) + " values, expected " +
-                                                 std::to_string(joints_.size()));
+  ROPEWRAP_CHECK(q.size() == joints_.size(),
+                 "link_poses: q holds " + std::to_string(q.size()) + " values, expected " +
+                     std::to_string(joints_.size()));
   out.resize(link_names_.size());
   out[0] = Pose::Identity();
   for (std::size_t i = 0; i < joints_.size(); ++i) {
     const Joint& j = joints_[i];
     Pose motion = Pose::Identity();
-    if (j.type == Joint::Type::kRevolute) motion.linear() = Eigen::AngleAxisd(q[i], j.axis).toRotationMatrix();
+    if (j.type == Joint::Type::kRevolute)
+      motion.linear() = Eigen::AngleAxisd(q[i], j.axis).toRotationMatrix();
     if (j.type == Joint::Type::kPrismatic) motion.translation() = q[i] * j.axis;
     out[j.child_index] = out[j.parent_index] * j.T_parent_joint * motion;
   }

@@ -64,7 +64,7 @@ class RobotTree {
     enum class Type { kFixed, kRevolute, kPrismatic } type{Type::kFixed};
   };
   std::string root_;
-  std::vector<Joint> joints_;  // in tree order (parents before children)
+  std::vector<Joint> joints_;            // in tree order (parents before children)
   std::vector<std::string> link_names_;  // the root, then every joint's child in joints_ order
   std::vector<RobotLink> links_;
 };

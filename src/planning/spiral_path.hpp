@@ -15,10 +15,10 @@
 namespace ropewrap::planning {
 
 struct SpiralParams {
-  double radius_m{0.021};   //!< R = r_rod + ε, the spiral's base radius [m]
-  double lprime_m{0.06};    //!< L′, safe distance for the gripper's size [m]
-  double advance_m{0.02};   //!< a, axial displacement of the gripper over one wrap [m]
-  double axial_origin_m{0}; //!< rod-frame y of the departure point B at θ = 0 [m]
+  double radius_m{0.021};    //!< R = r_rod + ε, the spiral's base radius [m]
+  double lprime_m{0.06};     //!< L′, safe distance for the gripper's size [m]
+  double advance_m{0.02};    //!< a, axial displacement of the gripper over one wrap [m]
+  double axial_origin_m{0};  //!< rod-frame y of the departure point B at θ = 0 [m]
 
   //! L = 2πR + L′, the rope length from B to the grasp point [m].
   double rope_length_to_grasp_m() const;

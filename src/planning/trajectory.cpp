@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
-
 #include <unsupported/Eigen/Splines>
 
 namespace ropewrap::planning {
@@ -23,7 +22,8 @@ struct PathSplines {
     const Eigen::DenseIndex p = first.degree(), span = first.span(s);
     const auto basis = first.basisFunctionDerivatives<Eigen::Dynamic>(s, 3);
     for (std::size_t j = 0; j < joints.size(); ++j) {
-      const Eigen::Block<const Spline1::ControlPointVectorType, 1, 4> ctrl(joints[j].ctrls(), 0, span - p, 1, p + 1);
+      const Eigen::Block<const Spline1::ControlPointVectorType, 1, 4> ctrl(
+          joints[j].ctrls(), 0, span - p, 1, p + 1);
       double* out[3] = {&q[j], &dq[j], &ddq[j]};
       for (int k = 0; k < 3; ++k) {
         const Eigen::Replicate<decltype(basis.row(k)), 1, 1> weights(basis.row(k));
@@ -66,29 +66,37 @@ Eigen::VectorXd position_at(const JointTrajectory& t, double t_s) {
   const auto& pts = t.points;
   if (t_s <= pts.front().time_s) return pts.front().q;
   if (t_s >= pts.back().time_s) return pts.back().q;
-  const auto next = std::upper_bound(pts.begin(), pts.end(), t_s,
-                                     [](double v, const TrajectoryPoint& p) { return v < p.time_s; });
+  const auto next = std::upper_bound(
+      pts.begin(), pts.end(), t_s, [](double v, const TrajectoryPoint& p) { return v < p.time_s; });
   const TrajectoryPoint& a = *(next - 1);
   const TrajectoryPoint& b = *next;
   const double h = b.time_s - a.time_s;
   const double u = (t_s - a.time_s) / h, u2 = u * u, u3 = u2 * u;
-  return (2 * u3 - 3 * u2 + 1) * a.q + (u3 - 2 * u2 + u) * h * a.qd + (-2 * u3 + 3 * u2) * b.q + (u3 - u2) * h * b.qd;
+  return (2 * u3 - 3 * u2 + 1) * a.q + (u3 - 2 * u2 + u) * h * a.qd + (-2 * u3 + 3 * u2) * b.q +
+         (u3 - u2) * h * b.qd;
 }
 
-Result<JointTrajectory> time_parameterise(const std::vector<std::string>& names, const std::vector<Eigen::VectorXd>& knots,
-                                          const Eigen::VectorXd& vmax, const TimingOptions& o) {
+Result<JointTrajectory> time_parameterise(const std::vector<std::string>& names,
+                                          const std::vector<Eigen::VectorXd>& knots,
+                                          const Eigen::VectorXd& vmax,
+                                          const TimingOptions& o) {
   const int n = static_cast<int>(names.size());
-  if (knots.size() < 2) return make_error(ErrorCode::kInvalidArgument, "a trajectory needs at least 2 knots");
+  if (knots.size() < 2)
+    return make_error(ErrorCode::kInvalidArgument, "a trajectory needs at least 2 knots");
   if (vmax.size() != n || !(vmax.array() > 0).all()) {
-    return make_error(ErrorCode::kInvalidArgument, "velocity limits: expected " + std::to_string(n) + " positive values");
+    return make_error(ErrorCode::kInvalidArgument,
+                      "velocity limits: expected " + std::to_string(n) + " positive values");
   }
-  if (!(o.speed_scale > 0 && o.speed_scale <= 1) || !(o.max_acceleration_rad_s2 > 0) || !(o.sample_dt_s > 0)) {
-    return make_error(ErrorCode::kInvalidArgument, "timing: expected 0 < speed_scale <= 1, positive acceleration and dt");
+  if (!(o.speed_scale > 0 && o.speed_scale <= 1) || !(o.max_acceleration_rad_s2 > 0) ||
+      !(o.sample_dt_s > 0)) {
+    return make_error(ErrorCode::kInvalidArgument,
+                      "timing: expected 0 < speed_scale <= 1, positive acceleration and dt");
   }
   for (std::size_t k = 0; k < knots.size(); ++k) {
     if (knots[k].size() != n || !knots[k].allFinite()) {
-      return make_error(ErrorCode::kInvalidArgument, "knot " + std::to_string(k) + " has not " + std::to_string(n) +
-                                                         " finite joint values");
+      return make_error(
+          ErrorCode::kInvalidArgument,
+          "knot " + std::to_string(k) + " has not " + std::to_string(n) + " finite joint values");
     }
   }
   // chord-length parameter; repeated knots are merged
@@ -144,7 +152,8 @@ Result<JointTrajectory> time_parameterise(const std::vector<std::string>& names,
   const auto knots_s = path.joints.front().knots();  // the B-spline's knots (all joints share them)
   for (int k = 0; k < knots_s.size(); ++k) {
     double lo = 0, hi = 1;  // s_of is increasing: bisect s_of(τ) = knot
-    for (int it = 0; it < 40; ++it) (s_of(0.5 * (lo + hi)) < knots_s[k] ? lo : hi) = 0.5 * (lo + hi);
+    for (int it = 0; it < 40; ++it)
+      (s_of(0.5 * (lo + hi)) < knots_s[k] ? lo : hi) = 0.5 * (lo + hi);
     taus.push_back(0.5 * (lo + hi));
   }
   for (const double tau : taus) {

@@ -9,10 +9,9 @@
 // shortest for which every joint stays within speed_scale × its URDF velocity limit and
 // speed_scale × max_acceleration at every sample (exact: q̇ scales with 1/T, q̈ with 1/T²).
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/result.hpp"
 
@@ -57,6 +56,7 @@ JointTrajectory reversed(const JointTrajectory& trajectory);
 //! non-finite knots, a speed scale outside (0, 1], non-positive limits).
 Result<JointTrajectory> time_parameterise(const std::vector<std::string>& joint_names,
                                           const std::vector<Eigen::VectorXd>& knots,
-                                          const Eigen::VectorXd& max_velocity, const TimingOptions& options = {});
+                                          const Eigen::VectorXd& max_velocity,
+                                          const TimingOptions& options = {});
 
 }  // namespace ropewrap::planning

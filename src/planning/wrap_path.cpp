@@ -32,10 +32,14 @@ Pose rod_frame(const Eigen::Vector3d& center, const Eigen::Vector3d& axis) {
   return T;
 }
 
-Result<JointPath> plan_spiral(const IkSolver& ik, const Pose& T_world_rod, const SpiralParams& spiral,
-                              const Eigen::VectorXd& seed, const WrapPathOptions& o) {
+Result<JointPath> plan_spiral(const IkSolver& ik,
+                              const Pose& T_world_rod,
+                              const SpiralParams& spiral,
+                              const Eigen::VectorXd& seed,
+                              const WrapPathOptions& o) {
   if (o.samples < 4) {
-    return make_error(ErrorCode::kInvalidArgument, "spiral samples " + std::to_string(o.samples) + ", expected >= 4");
+    return make_error(ErrorCode::kInvalidArgument,
+                      "spiral samples " + std::to_string(o.samples) + ", expected >= 4");
   }
   if (!T_world_rod.matrix().allFinite()) {
     return make_error(ErrorCode::kInvalidArgument, "the rod pose is not finite");
@@ -50,7 +54,8 @@ Result<JointPath> plan_spiral(const IkSolver& ik, const Pose& T_world_rod, const
   const auto rejected_at = [&](const std::string& reason, int k) {
     std::ostringstream m;
     m.precision(4);
-    m << reason << " at spiral waypoint " << k << " (theta " << rad_to_deg(thetas[k - 1]) << " deg)";
+    m << reason << " at spiral waypoint " << k << " (theta " << rad_to_deg(thetas[k - 1])
+      << " deg)";
     return make_error(ErrorCode::kUnreachable, m.str());
   };
   for (int k = 1; o.check_target && k < o.samples; ++k) {
@@ -66,8 +71,8 @@ Result<JointPath> plan_spiral(const IkSolver& ik, const Pose& T_world_rod, const
     if (!s) {
       std::ostringstream m;
       m.precision(4);
-      m << "spiral waypoint " << k << " of " << o.samples - 1 << " (theta " << rad_to_deg(theta) << " deg, axis 6 "
-        << rad_to_deg(wrist) << " deg): " << s.error().message;
+      m << "spiral waypoint " << k << " of " << o.samples - 1 << " (theta " << rad_to_deg(theta)
+        << " deg, axis 6 " << rad_to_deg(wrist) << " deg): " << s.error().message;
       return make_error(ErrorCode::kUnreachable, m.str());
     }
     if (k > 1) {
@@ -76,9 +81,9 @@ Result<JointPath> plan_spiral(const IkSolver& ik, const Pose& T_world_rod, const
       if (step > o.max_joint_step_rad) {
         std::ostringstream m;
         m.precision(3);
-        m << "branch jump at spiral waypoint " << k << " (theta " << rad_to_deg(theta) << " deg): joint "
-          << ik.arm().joint_names()[joint] << " moves " << rad_to_deg(step) << " deg in one step, expected at most "
-          << rad_to_deg(o.max_joint_step_rad);
+        m << "branch jump at spiral waypoint " << k << " (theta " << rad_to_deg(theta)
+          << " deg): joint " << ik.arm().joint_names()[joint] << " moves " << rad_to_deg(step)
+          << " deg in one step, expected at most " << rad_to_deg(o.max_joint_step_rad);
         return make_error(ErrorCode::kUnreachable, m.str());
       }
     }

@@ -25,12 +25,15 @@ WrapPlanner::~WrapPlanner() = default;
 WrapPlanner::WrapPlanner(WrapPlanner&&) noexcept = default;
 WrapPlanner& WrapPlanner::operator=(WrapPlanner&&) noexcept = default;
 
-Result<WrapPlanner> WrapPlanner::create(const std::filesystem::path& urdf, const std::filesystem::path& home_yaml,
-                                        const RodModel& rod, const WrapPlannerOptions& options) {
-  if (!rod.center_m.allFinite() || !(rod.axis.norm() > 1e-9) || !(rod.radius_m > 0) || !(rod.length_m > 0) ||
-      !std::isfinite(rod.radius_m) || !std::isfinite(rod.length_m)) {
-    return make_error(ErrorCode::kInvalidArgument,
-                      "rod: expected a finite centre, a non-zero axis and a positive radius and length");
+Result<WrapPlanner> WrapPlanner::create(const std::filesystem::path& urdf,
+                                        const std::filesystem::path& home_yaml,
+                                        const RodModel& rod,
+                                        const WrapPlannerOptions& options) {
+  if (!rod.center_m.allFinite() || !(rod.axis.norm() > 1e-9) || !(rod.radius_m > 0) ||
+      !(rod.length_m > 0) || !std::isfinite(rod.radius_m) || !std::isfinite(rod.length_m)) {
+    return make_error(
+        ErrorCode::kInvalidArgument,
+        "rod: expected a finite centre, a non-zero axis and a positive radius and length");
   }
   WrapPlanner p;
   Impl& s = *p.impl_;
@@ -48,8 +51,11 @@ Result<WrapPlanner> WrapPlanner::create(const std::filesystem::path& urdf, const
   if (!home) return home.error();
   s.home = home.value();
   s.T_world_rod = rod_frame(rod.center_m, rod.axis.normalized());
-  auto cc = CollisionChecker::create(*s.tree, arm.value(), s.home_joints,
-                                     {rod_body(s.T_world_rod, rod.radius_m, rod.length_m), table_body()});
+  auto cc =
+      CollisionChecker::create(*s.tree,
+                               arm.value(),
+                               s.home_joints,
+                               {rod_body(s.T_world_rod, rod.radius_m, rod.length_m), table_body()});
   if (!cc) return cc.error();
   s.collisions = std::move(cc).value();
   s.ik.emplace(std::move(arm).value(), options.ik);
@@ -59,17 +65,26 @@ Result<WrapPlanner> WrapPlanner::create(const std::filesystem::path& urdf, const
   return p;
 }
 
-Result<WrapMotion> WrapPlanner::plan(const SpiralParams& start,
-                                     const std::function<Eigen::Vector3d(const SpiralParams&)>& grasp_point,
-                                     std::optional<double> radius_ceiling_m) const {
+Result<WrapMotion> WrapPlanner::plan(
+    const SpiralParams& start,
+    const std::function<Eigen::Vector3d(const SpiralParams&)>& grasp_point,
+    std::optional<double> radius_ceiling_m) const {
   const Impl& s = *impl_;
   FeasibilityOptions feasibility = s.options.feasibility;
   if (radius_ceiling_m) feasibility.radius_ceiling_m = *radius_ceiling_m;
-  return plan_wrap_motion(*s.ik, *s.collisions, s.T_world_rod, s.rod.radius_m, start, s.home, grasp_point,
-                          feasibility, s.options.aux);
+  return plan_wrap_motion(*s.ik,
+                          *s.collisions,
+                          s.T_world_rod,
+                          s.rod.radius_m,
+                          start,
+                          s.home,
+                          grasp_point,
+                          feasibility,
+                          s.options.aux);
 }
 
-Result<std::vector<JointTrajectory>> WrapPlanner::plan_spiral_exit(const WrapMotion& motion, double stop_s) const {
+Result<std::vector<JointTrajectory>> WrapPlanner::plan_spiral_exit(const WrapMotion& motion,
+                                                                   double stop_s) const {
   const Impl& s = *impl_;
   return planning::plan_spiral_exit(*s.ik, *s.collisions, motion, stop_s, s.options.feasibility);
 }
@@ -80,18 +95,32 @@ Result<FixedSectionHold> WrapPlanner::hold_fixed_section(double rope_diameter_m,
   auto right_home = select_joints(s.home_joints, right.joint_names());
   if (!right_home) return right_home.error();
   // the right arm moves; the left stays at home
-  auto cc = CollisionChecker::create(*s.tree, right, s.home_joints,
-                                     {rod_body(s.T_world_rod, s.rod.radius_m, s.rod.length_m), table_body()});
+  auto cc = CollisionChecker::create(
+      *s.tree,
+      right,
+      s.home_joints,
+      {rod_body(s.T_world_rod, s.rod.radius_m, s.rod.length_m), table_body()});
   if (!cc) return cc.error();
-  auto hold = plan_fixed_section_hold(*s.hold_ik, cc.value(), s.T_world_rod, s.rod.radius_m, rope_diameter_m, axial_m,
-                                      right_home.value(), s.options.hold, s.options.feasibility);
+  auto hold = plan_fixed_section_hold(*s.hold_ik,
+                                      cc.value(),
+                                      s.T_world_rod,
+                                      s.rod.radius_m,
+                                      rope_diameter_m,
+                                      axial_m,
+                                      right_home.value(),
+                                      s.options.hold,
+                                      s.options.feasibility);
   if (!hold) return hold.error();
   // from now on the left arm plans around the right arm where it holds
   std::map<std::string, double> holding = s.home_joints;
   const Eigen::VectorXd& q = hold->pick.points.back().q;
-  for (std::size_t j = 0; j < right.joint_names().size(); ++j) holding[right.joint_names()[j]] = q[static_cast<int>(j)];
-  auto left_cc = CollisionChecker::create(*s.tree, s.ik->arm(), holding,
-                                          {rod_body(s.T_world_rod, s.rod.radius_m, s.rod.length_m), table_body()});
+  for (std::size_t j = 0; j < right.joint_names().size(); ++j)
+    holding[right.joint_names()[j]] = q[static_cast<int>(j)];
+  auto left_cc = CollisionChecker::create(
+      *s.tree,
+      s.ik->arm(),
+      holding,
+      {rod_body(s.T_world_rod, s.rod.radius_m, s.rod.length_m), table_body()});
   if (!left_cc) return left_cc.error();
   s.collisions = std::move(left_cc).value();
   return hold;

@@ -29,7 +29,7 @@ struct RodModel {
 };
 
 struct WrapPlannerOptions {
-  std::string tip_link{"gripper_l_rope"};  //!< the arm's rope point
+  std::string tip_link{"gripper_l_rope"};      //!< the arm's rope point
   std::string hold_tip_link{"gripper_r_tip"};  //!< the holding arm's grasp frame (its finger tips)
   HoldOptions hold{};
   //! 24 attempts, with a 50 ms deadline only as a safety net, so that a plan does not depend on
@@ -51,8 +51,10 @@ class WrapPlanner {
  public:
   //! Errors: kFileNotFound / kParseError (URDF, home joints), kInvalidArgument (a rod with a
   //! non-finite centre, a zero axis or non-positive sizes; a tip the URDF lacks).
-  static Result<WrapPlanner> create(const std::filesystem::path& urdf, const std::filesystem::path& home_yaml,
-                                    const RodModel& rod, const WrapPlannerOptions& options = {});
+  static Result<WrapPlanner> create(const std::filesystem::path& urdf,
+                                    const std::filesystem::path& home_yaml,
+                                    const RodModel& rod,
+                                    const WrapPlannerOptions& options = {});
   ~WrapPlanner();
   WrapPlanner(WrapPlanner&&) noexcept;
   WrapPlanner& operator=(WrapPlanner&&) noexcept;
@@ -68,7 +70,8 @@ class WrapPlanner {
 
   //! The way home from `motion`'s spiral stopped at `stop_s` (plan_spiral_exit), around the
   //! robot and the rod as planned. Errors as plan_spiral_exit's.
-  Result<std::vector<JointTrajectory>> plan_spiral_exit(const WrapMotion& motion, double stop_s) const;
+  Result<std::vector<JointTrajectory>> plan_spiral_exit(const WrapMotion& motion,
+                                                        double stop_s) const;
 
   //! The right arm's approach and pick of the fixed section (rope diameter d, the section's
   //! rod-frame y `axial_m`); from then on the left arm plans around the right arm holding it.

@@ -17,7 +17,9 @@ double median(std::vector<double> v) {
   return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-double max_of(const std::vector<double>& v) { return v.empty() ? 0 : *std::max_element(v.begin(), v.end()); }
+double max_of(const std::vector<double>& v) {
+  return v.empty() ? 0 : *std::max_element(v.begin(), v.end());
+}
 
 bool within(const std::optional<double>& x, double limit) { return x && *x <= limit; }
 
@@ -45,7 +47,8 @@ ExperimentSummary summarise_experiment(const std::vector<ExperimentSession>& ses
     ++s.sessions;
     if (r.converged && !r.wraps.empty()) {
       ++s.converged;
-      s.most_wraps_to_converge = std::max(s.most_wraps_to_converge, r.wraps_to_converge.value_or(0));
+      s.most_wraps_to_converge =
+          std::max(s.most_wraps_to_converge, r.wraps_to_converge.value_or(0));
       if (tight(r.wraps.back(), d)) {
         ++s.tight;
       } else {
@@ -85,16 +88,18 @@ std::string experiment_summary_markdown(const ExperimentSummary& s) {
     << "| sessions converged (both stop rules) | all | " << of(s.converged, s.sessions) << " |\n"
     << "| wraps to converge, at most | 5 (goal 4) | " << s.most_wraps_to_converge << " |\n"
     << "| converged and tight by the truth: last turn's gap <= " << kTightGapD
-    << " d at the front and over the turn, sag <= " << kTightSagD << " d, no crossing | all converged | "
-    << of(s.tight, s.converged) << " |\n"
+    << " d at the front and over the turn, sag <= " << kTightSagD
+    << " d, no crossing | all converged | " << of(s.tight, s.converged) << " |\n"
     << "| perception's gap and h within " << kAgreeD << " d of the truth | 90 % of wraps | "
     << of(s.wraps_agreeing, s.wraps_with_truth);
   if (s.wraps_with_truth > 0) m << " (" << 100.0 * s.wraps_agreeing / s.wraps_with_truth << " %)";
   m << " |\n"
-    << "| computation per wrap (grasp + motion + feedback) | <= " << kComputationTargetMs << " ms | median "
-    << s.computation_ms_median << ", at most " << s.computation_ms_max << " ms |\n"
-    << "| simulated wall time per wrap | <= " << kWallTargetS << " s | median " << s.wall_s_median << ", at most "
-    << s.wall_s_max << " s; " << of(s.wraps_within_wall_target, s.wraps) << " wraps within |\n\n"
+    << "| computation per wrap (grasp + motion + feedback) | <= " << kComputationTargetMs
+    << " ms | median " << s.computation_ms_median << ", at most " << s.computation_ms_max
+    << " ms |\n"
+    << "| simulated wall time per wrap | <= " << kWallTargetS << " s | median " << s.wall_s_median
+    << ", at most " << s.wall_s_max << " s; " << of(s.wraps_within_wall_target, s.wraps)
+    << " wraps within |\n\n"
     << "The times are this machine's, with the experiment's sessions running side by side.\n";
   const auto list = [&](const char* what, const std::vector<std::string>& names) {
     if (names.empty()) return;

@@ -17,6 +17,8 @@ struct PlotSeries {
 
 //! An inline SVG line plot (no scripts): x = 1..n (the wrap index), one polyline and points per
 //! series, the y range padded to the data, a legend, axis ticks at the first, middle and last y.
-std::string svg_line_plot(const std::string& title, const std::string& y_label, const std::vector<PlotSeries>& series);
+std::string svg_line_plot(const std::string& title,
+                          const std::string& y_label,
+                          const std::vector<PlotSeries>& series);
 
 }  // namespace ropewrap::report

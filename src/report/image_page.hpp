@@ -10,14 +10,14 @@
 namespace ropewrap::report {
 
 struct PageImage {
-  std::string path;     //!< relative to the page
+  std::string path;  //!< relative to the page
   std::string caption;
 };
 
 struct ImagePage {
   std::string title;
-  std::string summary;                                        //!< one paragraph, plain text
-  std::vector<std::pair<std::string, std::string>> table;     //!< rows of (quantity, value)
+  std::string summary;                                     //!< one paragraph, plain text
+  std::vector<std::pair<std::string, std::string>> table;  //!< rows of (quantity, value)
   std::vector<PageImage> images;
 };
 

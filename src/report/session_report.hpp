@@ -4,9 +4,8 @@
 // and h per wrap, measured vs truth, and the timing table beside the paper's (Table IV). The
 // page has no scripts and needs no network.
 
-#include <string>
-
 #include <Eigen/Core>
+#include <string>
 
 #include "control/session_record.hpp"
 

@@ -26,8 +26,11 @@ class Robot {
   //! that stop's index; nothing when it ran to the end (the gripper held, or no stop was left).
   //! This default cannot watch: it runs to the end (a backend that can — YuMi's gripper reports
   //! its finger position during a motion — overrides it). Errors: as execute()'s.
-  virtual Result<std::optional<std::size_t>> execute_watching(const planning::JointTrajectory& trajectory, Arm arm,
-                                                              const std::vector<double>& stops_s, double braking_s) {
+  virtual Result<std::optional<std::size_t>> execute_watching(
+      const planning::JointTrajectory& trajectory,
+      Arm arm,
+      const std::vector<double>& stops_s,
+      double braking_s) {
     (void)arm, (void)stops_s, (void)braking_s;
     if (Status st = execute(trajectory); !st) return st.error();
     return std::optional<std::size_t>{};

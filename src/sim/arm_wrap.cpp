@@ -22,8 +22,10 @@ struct Watch {
 // play_trajectory, and play_trajectory_watching when `watch` is given: the same physics steps,
 // in one call of advance() or in chunks with a look at the gripper between them (a run that
 // keeps holding steps exactly as an unwatched one). The stop's index, or nothing.
-Result<std::optional<std::size_t>> play(SimWorld& world, const planning::ArmModel& arm,
-                                        const planning::JointTrajectory& traj, const Watch* watch,
+Result<std::optional<std::size_t>> play(SimWorld& world,
+                                        const planning::ArmModel& arm,
+                                        const planning::JointTrajectory& traj,
+                                        const Watch* watch,
                                         const std::function<void(double)>& observer) {
   if (traj.points.empty()) return make_error(ErrorCode::kInvalidArgument, "an empty trajectory");
   const bool moves_slot = traj.joint_names == arm.joint_names();
@@ -32,7 +34,8 @@ Result<std::optional<std::size_t>> play(SimWorld& world, const planning::ArmMode
   Status command_status;
   auto command = [&](double t_in) {
     const Eigen::VectorXd q = planning::position_at(traj, t_in);
-    for (std::size_t j = 0; j < traj.joint_names.size(); ++j) joints[traj.joint_names[j]] = q[static_cast<int>(j)];
+    for (std::size_t j = 0; j < traj.joint_names.size(); ++j)
+      joints[traj.joint_names[j]] = q[static_cast<int>(j)];
     if (Status st = world.set_arm_joints(joints); !st && command_status) command_status = st;
     if (moves_slot) world.set_gripper_pose(arm.fk(q) * tip_to_slot);
   };
@@ -77,33 +80,45 @@ Result<std::optional<std::size_t>> play(SimWorld& world, const planning::ArmMode
 
 }  // namespace
 
-Status play_trajectory(SimWorld& world, const planning::ArmModel& arm, const planning::JointTrajectory& traj,
+Status play_trajectory(SimWorld& world,
+                       const planning::ArmModel& arm,
+                       const planning::JointTrajectory& traj,
                        const std::function<void(double)>& observer) {
   auto played = play(world, arm, traj, nullptr, observer);
   if (!played) return played.error();
   return {};
 }
 
-Result<std::optional<std::size_t>> play_trajectory_watching(SimWorld& world, const planning::ArmModel& arm,
-                                                            const planning::JointTrajectory& traj,
-                                                            const std::function<bool()>& holds,
-                                                            const std::vector<double>& stops_s, double braking_s,
-                                                            const std::function<void(double)>& observer) {
+Result<std::optional<std::size_t>> play_trajectory_watching(
+    SimWorld& world,
+    const planning::ArmModel& arm,
+    const planning::JointTrajectory& traj,
+    const std::function<bool()>& holds,
+    const std::vector<double>& stops_s,
+    double braking_s,
+    const std::function<void(double)>& observer) {
   if (!(braking_s > 0) || !std::is_sorted(stops_s.begin(), stops_s.end())) {
-    return make_error(ErrorCode::kInvalidArgument, "watching a trajectory: expected a positive braking time and "
-                                                   "stops in time order");
+    return make_error(ErrorCode::kInvalidArgument,
+                      "watching a trajectory: expected a positive braking time and "
+                      "stops in time order");
   }
   const Watch watch{holds, stops_s, braking_s};
   return play(world, arm, traj, &watch, observer);
 }
 
-Status actuate_gripper(SimWorld& world, bool close, double seconds, const std::function<void(double)>& observer) {
+Status actuate_gripper(SimWorld& world,
+                       bool close,
+                       double seconds,
+                       const std::function<void(double)>& observer) {
   world.set_gripper_closed(close);
   return world.advance(seconds, observer);
 }
 
-Result<WrapOutcome> run_arm_wrap(SimWorld& world, const planning::WrapMotion& motion, const planning::ArmModel& arm,
-                                 const ArmWrapScript& s, const std::function<void(double)>& observer) {
+Result<WrapOutcome> run_arm_wrap(SimWorld& world,
+                                 const planning::WrapMotion& motion,
+                                 const planning::ArmModel& arm,
+                                 const ArmWrapScript& s,
+                                 const std::function<void(double)>& observer) {
   const auto wall0 = std::chrono::steady_clock::now();
   WrapOutcome out;
   const double t0 = world.time_s();
@@ -114,7 +129,8 @@ Result<WrapOutcome> run_arm_wrap(SimWorld& world, const planning::WrapMotion& mo
   auto check_held = [&](const std::string& phase) {
     return world.check_rope_held("the rope is not in the gripper after the " + phase);
   };
-  if (motion.segments.empty()) return make_error(ErrorCode::kInvalidArgument, "the wrap motion has no segments");
+  if (motion.segments.empty())
+    return make_error(ErrorCode::kInvalidArgument, "the wrap motion has no segments");
 
   world.set_gripper_closed(false);
   bool first = true;
@@ -123,7 +139,8 @@ Result<WrapOutcome> run_arm_wrap(SimWorld& world, const planning::WrapMotion& mo
     if (first) {
       // the arm at the first point, then a settle
       planning::JointTrajectory start = seg.trajectory;
-      if (start.points.empty()) return make_error(ErrorCode::kInvalidArgument, "segment '" + seg.name + "' is empty");
+      if (start.points.empty())
+        return make_error(ErrorCode::kInvalidArgument, "segment '" + seg.name + "' is empty");
       start.points.resize(1);
       if (Status st = play_trajectory(world, arm, start); !st) return st.error();
       if (Status st = world.advance(s.settle_s, track); !st) return st.error();

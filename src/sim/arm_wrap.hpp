@@ -29,7 +29,9 @@ struct ArmWrapScript {
 //! between the trajectory's points) pose the links, and the left slot follows the arm's tip
 //! when `arm` is the left arm (tip = the rope frame). Errors: kInvalidArgument (a joint the
 //! robot lacks, an empty trajectory; nothing moves then), SimWorld::advance's errors.
-Status play_trajectory(SimWorld& world, const planning::ArmModel& arm, const planning::JointTrajectory& trajectory,
+Status play_trajectory(SimWorld& world,
+                       const planning::ArmModel& arm,
+                       const planning::JointTrajectory& trajectory,
                        const std::function<void(double)>& observer = nullptr);
 
 //! play_trajectory with a look every 10 physics steps at whether the gripper `holds()`: once it
@@ -38,21 +40,28 @@ Status play_trajectory(SimWorld& world, const planning::ArmModel& arm, const pla
 //! still ahead by half that, and the call returns that stop's index; nothing when it ran to the
 //! end. A run that keeps holding steps exactly as play_trajectory. Errors: play_trajectory's, and
 //! kInvalidArgument (a braking time <= 0, stops out of order).
-Result<std::optional<std::size_t>> play_trajectory_watching(SimWorld& world, const planning::ArmModel& arm,
-                                                            const planning::JointTrajectory& trajectory,
-                                                            const std::function<bool()>& holds,
-                                                            const std::vector<double>& stops_s, double braking_s,
-                                                            const std::function<void(double)>& observer = nullptr);
+Result<std::optional<std::size_t>> play_trajectory_watching(
+    SimWorld& world,
+    const planning::ArmModel& arm,
+    const planning::JointTrajectory& trajectory,
+    const std::function<bool()>& holds,
+    const std::vector<double>& stops_s,
+    double braking_s,
+    const std::function<void(double)>& observer = nullptr);
 
 //! Closes the left gripper (the slot squeezes what lies in it) or opens it (the slot no longer
 //! touches the rope), then waits `seconds`.
-Status actuate_gripper(SimWorld& world, bool close, double seconds,
+Status actuate_gripper(SimWorld& world,
+                       bool close,
+                       double seconds,
                        const std::function<void(double)>& observer = nullptr);
 
 //! Plays `motion` (joint names and tip as `arm`'s). Errors: kRopeLost (the rope is not in the
 //! slot after the pick, the spiral or the release slide: the phase, time and distance seen),
 //! kInvalidArgument (a motion whose joints the robot lacks), and SimWorld::advance's errors.
-Result<WrapOutcome> run_arm_wrap(SimWorld& world, const planning::WrapMotion& motion, const planning::ArmModel& arm,
+Result<WrapOutcome> run_arm_wrap(SimWorld& world,
+                                 const planning::WrapMotion& motion,
+                                 const planning::ArmModel& arm,
                                  const ArmWrapScript& script = {},
                                  const std::function<void(double)>& observer = nullptr);
 

@@ -9,18 +9,28 @@ namespace {
 
 // Hue rotation = rotation about the grey axis (1,1,1)/√3 of RGB space (Rodrigues), times a gain.
 cv::Matx33f color_matrix(double gain, double hue_rad) {
-  const double c = std::cos(hue_rad), s = std::sin(hue_rad), k = (1 - c) / 3.0, q = s / std::sqrt(3.0);
+  const double c = std::cos(hue_rad), s = std::sin(hue_rad), k = (1 - c) / 3.0,
+               q = s / std::sqrt(3.0);
   const double a = c + k, b = k - q, e = k + q;
   // BGR order: rotating R→G→B in RGB is the same matrix with rows/cols permuted
-  return cv::Matx33f(static_cast<float>(gain * a), static_cast<float>(gain * e), static_cast<float>(gain * b),
-                     static_cast<float>(gain * b), static_cast<float>(gain * a), static_cast<float>(gain * e),
-                     static_cast<float>(gain * e), static_cast<float>(gain * b), static_cast<float>(gain * a));
+  return cv::Matx33f(static_cast<float>(gain * a),
+                     static_cast<float>(gain * e),
+                     static_cast<float>(gain * b),
+                     static_cast<float>(gain * b),
+                     static_cast<float>(gain * a),
+                     static_cast<float>(gain * e),
+                     static_cast<float>(gain * e),
+                     static_cast<float>(gain * b),
+                     static_cast<float>(gain * a));
 }
 
 }  // namespace
 
-RgbdFrame make_d415_frame(const cv::Mat& color_bgr, const cv::Mat& depth_m, const CameraIntrinsics& k,
-                          const D415NoiseOptions& o, std::uint64_t seed) {
+RgbdFrame make_d415_frame(const cv::Mat& color_bgr,
+                          const cv::Mat& depth_m,
+                          const CameraIntrinsics& k,
+                          const D415NoiseOptions& o,
+                          std::uint64_t seed) {
   RgbdFrame f;
   f.intrinsics = k;
   f.depth_scale_m = o.depth.depth_unit_m;
@@ -30,7 +40,8 @@ RgbdFrame make_d415_frame(const cv::Mat& color_bgr, const cv::Mat& depth_m, cons
     for (int v = 0; v < H; ++v) {
       const float* z = depth_m.ptr<float>(v);
       uint16_t* out = f.depth.ptr<uint16_t>(v);
-      for (int u = 0; u < W; ++u) out[u] = static_cast<uint16_t>(std::lround(std::min(z[u] / o.depth.depth_unit_m, 65535.0)));
+      for (int u = 0; u < W; ++u)
+        out[u] = static_cast<uint16_t>(std::lround(std::min(z[u] / o.depth.depth_unit_m, 65535.0)));
     }
     f.color = color_bgr.clone();
     return f;
@@ -66,7 +77,8 @@ RgbdFrame make_d415_frame(const cv::Mat& color_bgr, const cv::Mat& depth_m, cons
       if (valid && u > 0 && v > 0 && u + 1 < W && v + 1 < H) {
         // grazing incidence: the depth slope per metre of image-plane footprint gives
         // cos(incidence) = 1 / sqrt(1 + gx² + gy²) (the ray's own tilt, < 22° here, ignored)
-        const float zl = z[u - 1], zr = z[u + 1], zt = depth_m.ptr<float>(v - 1)[u], zb = depth_m.ptr<float>(v + 1)[u];
+        const float zl = z[u - 1], zr = z[u + 1], zt = depth_m.ptr<float>(v - 1)[u],
+                    zb = depth_m.ptr<float>(v + 1)[u];
         if (zl > 0 && zr > 0 && zt > 0 && zb > 0) {
           const double gx = (zr - zl) * k.fx / (2 * zu), gy = (zb - zt) * k.fy / (2 * zu);
           const double cos2 = 1.0 / (1.0 + gx * gx + gy * gy);
@@ -78,7 +90,8 @@ RgbdFrame make_d415_frame(const cv::Mat& color_bgr, const cv::Mat& depth_m, cons
         continue;
       }
       const double noisy = zu + o.depth.sigma_z(zu, k.fx) * g[u];
-      out[u] = static_cast<uint16_t>(std::clamp<long>(std::lround(noisy / o.depth.depth_unit_m), 1, 65535));
+      out[u] = static_cast<uint16_t>(
+          std::clamp<long>(std::lround(noisy / o.depth.depth_unit_m), 1, 65535));
     }
   }
 

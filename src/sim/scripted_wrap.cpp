@@ -13,14 +13,17 @@ double cosine_ramp(double u) { return 0.5 * (1 - std::cos(kPi * std::clamp(u, 0.
 Pose interpolate(const Pose& a, const Pose& b, double u) {
   Pose T = Pose::Identity();
   T.translation() = (1 - u) * a.translation() + u * b.translation();
-  T.linear() = Eigen::Quaterniond(a.linear()).slerp(u, Eigen::Quaterniond(b.linear())).toRotationMatrix();
+  T.linear() =
+      Eigen::Quaterniond(a.linear()).slerp(u, Eigen::Quaterniond(b.linear())).toRotationMatrix();
   return T;
 }
 
 }  // namespace
 
-Result<WrapOutcome> run_scripted_wrap(SimWorld& world, const planning::SpiralParams& spiral_in,
-                                      const WrapScript& s, const std::function<void(double)>& observer) {
+Result<WrapOutcome> run_scripted_wrap(SimWorld& world,
+                                      const planning::SpiralParams& spiral_in,
+                                      const WrapScript& s,
+                                      const std::function<void(double)>& observer) {
   const auto wall0 = std::chrono::steady_clock::now();
   WrapOutcome out;
   planning::SpiralParams spiral = spiral_in;

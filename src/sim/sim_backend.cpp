@@ -18,8 +18,10 @@ constexpr const char* kRightTipLink = "gripper_r_tip";
 SimBackend::SimBackend(Scenario scenario, SimOptions options, planning::ArmModel left)
     : scenario_(std::move(scenario)), options_(options), left_(std::move(left)) {}
 
-Result<std::unique_ptr<SimBackend>> SimBackend::create(const Scenario& scenario, const SimOptions& options) {
-  auto left = planning::ArmModel::load(data_path("robots/yumi/yumi.urdf"), {"world", "gripper_l_rope"});
+Result<std::unique_ptr<SimBackend>> SimBackend::create(const Scenario& scenario,
+                                                       const SimOptions& options) {
+  auto left =
+      planning::ArmModel::load(data_path("robots/yumi/yumi.urdf"), {"world", "gripper_l_rope"});
   if (!left) return left.error();
   SimOptions o = options;
   if (scenario.rope.hold == FixedHold::kRightArm) {
@@ -69,9 +71,11 @@ Status SimBackend::execute(const planning::JointTrajectory& trajectory) {
   return play_trajectory(*world_, left_, trajectory, observer_);
 }
 
-Result<std::optional<std::size_t>> SimBackend::execute_watching(const planning::JointTrajectory& trajectory,
-                                                                robot::Arm arm, const std::vector<double>& stops_s,
-                                                                double braking_s) {
+Result<std::optional<std::size_t>> SimBackend::execute_watching(
+    const planning::JointTrajectory& trajectory,
+    robot::Arm arm,
+    const std::vector<double>& stops_s,
+    double braking_s) {
   const auto holds = [&] {
     auto h = holding(arm);
     return !h || h.value();  // a failed look is not a loss: execute() would not stop either
@@ -83,8 +87,9 @@ Status SimBackend::set_gripper(robot::Arm arm, bool closed) {
   if (arm == robot::Arm::kRight) {
     // the rope's end is welded where the right gripper (the clamped one, the fixture) holds it
     if (!closed) {
-      return make_error(ErrorCode::kInvalidArgument,
-                        "the simulated right gripper does not let go of the fixed section (its end is welded)");
+      return make_error(
+          ErrorCode::kInvalidArgument,
+          "the simulated right gripper does not let go of the fixed section (its end is welded)");
     }
     if (!options_.right_arm_holds) return {};
     world_->set_right_gripper_closed(true);
@@ -99,7 +104,8 @@ Result<bool> SimBackend::holding(robot::Arm arm) {
     return world_->right_gripper_closed() &&
            world_->distance_to_rope_end_m(kRightTipLink) <= world_->slot_capture_radius_m();
   }
-  return world_->gripper_closed() && world_->rope_distance_to_gripper() <= world_->slot_capture_radius_m();
+  return world_->gripper_closed() &&
+         world_->rope_distance_to_gripper() <= world_->slot_capture_radius_m();
 }
 
 control::TruthSample SimBackend::truth() const {
@@ -117,20 +123,24 @@ control::TruthSample SimBackend::truth() const {
 Status SimBackend::save_state(const std::filesystem::path& path) const {
   std::ostringstream s;
   s.precision(17);  // the clock's offset round-trips exactly
-  s << "ropewrap-sim-state 3 " << captures_ << " " << clock_before_reset_s_ << "\n" << world_->save_state();
+  s << "ropewrap-sim-state 3 " << captures_ << " " << clock_before_reset_s_ << "\n"
+    << world_->save_state();
   return write_file_atomically(path, s.str());
 }
 
 Status SimBackend::restore_state(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) return make_error(ErrorCode::kFileNotFound, "simulator state " + path.string() + " cannot be opened");
+  if (!in)
+    return make_error(ErrorCode::kFileNotFound,
+                      "simulator state " + path.string() + " cannot be opened");
   std::string magic;
   int version = 0, captures = 0;
   double clock_before_reset_s = 0;  // version 2 (before the robot had a clock): none kept
   in >> magic >> version >> captures;
   if (version == 3) in >> clock_before_reset_s;
   if (magic != "ropewrap-sim-state" || (version != 2 && version != 3) || in.get() != '\n') {
-    return make_error(ErrorCode::kParseError, "simulator state " + path.string() + ": not a ropewrap state file");
+    return make_error(ErrorCode::kParseError,
+                      "simulator state " + path.string() + ": not a ropewrap state file");
   }
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (Status st = world_->restore_state(bytes); !st) return st;

@@ -33,13 +33,16 @@ class SimBackend final : public robot::Camera, public robot::Robot {
  public:
   //! The scene with the rope draped and the left gripper parked. Errors: SimWorld::create's,
   //! ArmModel::load's.
-  static Result<std::unique_ptr<SimBackend>> create(const Scenario& scenario, const SimOptions& options = {});
+  static Result<std::unique_ptr<SimBackend>> create(const Scenario& scenario,
+                                                    const SimOptions& options = {});
 
   Result<RgbdFrame> capture() override;
   Status execute(const planning::JointTrajectory& trajectory) override;
   //! Looks at the gripper every 10 ms of simulated time (play_trajectory_watching).
-  Result<std::optional<std::size_t>> execute_watching(const planning::JointTrajectory& trajectory, robot::Arm arm,
-                                                      const std::vector<double>& stops_s, double braking_s) override;
+  Result<std::optional<std::size_t>> execute_watching(const planning::JointTrajectory& trajectory,
+                                                      robot::Arm arm,
+                                                      const std::vector<double>& stops_s,
+                                                      double braking_s) override;
   Status set_gripper(robot::Arm arm, bool closed) override;
   Result<bool> holding(robot::Arm arm) override;
   Status reset_rope() override;

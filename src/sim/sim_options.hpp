@@ -6,18 +6,18 @@
 namespace ropewrap::sim {
 
 struct SimOptions {
-  double timestep_s{0.001};           //!< physics step [s]
-  double segment_length_m{0.0075};    //!< capsule length of the rope model [m]
-  int subchain_bodies{10};            //!< bodies per freejoint-rooted sub-chain
-  double damping_time_s{0.05};        //!< bending damping c = k τ [s]
-  double inertia_scale{10.0};         //!< rotational inertia inflation (statics unchanged)
-  double slot_squeeze{0.25};          //!< pad interference as a fraction of the rope radius
-  double slot_radial_play_m{0.004};   //!< radial play between the slot's closing capsules [m]
-  double pad_friction{1.0};           //!< gripper pad friction
-  double slot_length_m{0.016};        //!< length of the slot along the rope [m]
-  double pad_solref_s{0.004};         //!< contact time constant of the slot's pads [s]
-  double drag_coefficient{1.2};       //!< air drag C_d on the rope's normal velocity
-  double air_density{1.2};            //!< [kg/m³]
+  double timestep_s{0.001};          //!< physics step [s]
+  double segment_length_m{0.0075};   //!< capsule length of the rope model [m]
+  int subchain_bodies{10};           //!< bodies per freejoint-rooted sub-chain
+  double damping_time_s{0.05};       //!< bending damping c = k τ [s]
+  double inertia_scale{10.0};        //!< rotational inertia inflation (statics unchanged)
+  double slot_squeeze{0.25};         //!< pad interference as a fraction of the rope radius
+  double slot_radial_play_m{0.004};  //!< radial play between the slot's closing capsules [m]
+  double pad_friction{1.0};          //!< gripper pad friction
+  double slot_length_m{0.016};       //!< length of the slot along the rope [m]
+  double pad_solref_s{0.004};        //!< contact time constant of the slot's pads [s]
+  double drag_coefficient{1.2};      //!< air drag C_d on the rope's normal velocity
+  double air_density{1.2};           //!< [kg/m³]
   //! l_gp of the fixed section below the rod [m]: the clamp's (the paper's 13 mm), or with
   //! `hold: right_arm` the session's hold depth (control::ControllerConfig::hold_below_rod_m)
   double fixed_below_rod_m{0.013};
@@ -32,8 +32,8 @@ struct SimOptions {
   //! Where the rope first meets the rod, measured from the rod's free (+y) end [m]: the left
   //! wrist must pass beyond that end during the spiral (docs/design-notes.md).
   double start_from_free_end_m{0.065};
-  bool render{true};                  //!< create the offscreen renderer (needed by capture())
-  double max_penetration_m{0.001};    //!< rope inside the rod beyond this is a simulation error
+  bool render{true};                //!< create the offscreen renderer (needed by capture())
+  double max_penetration_m{0.001};  //!< rope inside the rod beyond this is a simulation error
 };
 
 }  // namespace ropewrap::sim

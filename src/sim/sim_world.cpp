@@ -1,27 +1,27 @@
 #include "sim/sim_world.hpp"
 
 #include <mujoco/mujoco.h>
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
-#include <optional>
 #include <cmath>
 #include <cstring>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <opencv2/aruco.hpp>
+#include <optional>
 #include <sstream>
 
 #include "core/data_paths.hpp"
 #include "core/fiducial_marker.hpp"
 #include "core/joint_values.hpp"
 #include "core/units.hpp"
+#include "planning/robot_tree.hpp"
 #include "planning/spiral_path.hpp"
 #include "sim/detail/offscreen_renderer.hpp"
 #include "sim/detail/rope_layout.hpp"
 #include "sim/detail/rope_mechanics.hpp"
 #include "sim/detail/scene_xml.hpp"
-#include "planning/robot_tree.hpp"
 
 namespace ropewrap::sim {
 namespace {
@@ -33,8 +33,9 @@ Result<detail::MarkerSpec> load_marker(const std::map<std::string, Pose>& link_p
   auto spec = load_fiducial_marker(path);
   if (!spec) return spec.error();
   if (!link_poses.count(spec->parent_link)) {
-    return make_error(ErrorCode::kParseError,
-                      path.string() + ": parent_link '" + spec->parent_link + "' is not a link of the robot");
+    return make_error(
+        ErrorCode::kParseError,
+        path.string() + ": parent_link '" + spec->parent_link + "' is not a link of the robot");
   }
   detail::MarkerSpec m;
   m.id = spec->id;
@@ -42,7 +43,8 @@ Result<detail::MarkerSpec> load_marker(const std::map<std::string, Pose>& link_p
   m.T_world_marker = link_poses.at(spec->parent_link) * spec->T_parent_marker;
   // one pixel per cell, border included, exactly as OpenCV prints the marker
   cv::Mat bits;
-  cv::aruco::drawMarker(cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50), m.id, 6, bits, 1);
+  cv::aruco::drawMarker(
+      cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50), m.id, 6, bits, 1);
   m.black.assign(6, std::vector<bool>(6, false));
   for (int r = 0; r < 6; ++r) {
     for (int c = 0; c < 6; ++c) m.black[r][c] = bits.at<uchar>(r, c) < 128;
@@ -51,7 +53,9 @@ Result<detail::MarkerSpec> load_marker(const std::map<std::string, Pose>& link_p
 }
 
 //! Distance from `g` to the segment a–b [m].
-double distance_to_segment(const Eigen::Vector3d& g, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+double distance_to_segment(const Eigen::Vector3d& g,
+                           const Eigen::Vector3d& a,
+                           const Eigen::Vector3d& b) {
   const Eigen::Vector3d ab = b - a;
   const double t = std::clamp((g - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
   return (a + t * ab - g).norm();
@@ -67,7 +71,9 @@ struct InitialLayout {
   planning::SpiralParams spiral;
 };
 
-InitialLayout initial_layout(const Scenario& scenario, const SimOptions& options, const InitialGrasp& grasp) {
+InitialLayout initial_layout(const Scenario& scenario,
+                             const SimOptions& options,
+                             const InitialGrasp& grasp) {
   const RopeProperties& rp = scenario.rope.properties;
   const double r = 0.5 * rp.diameter_m;
   InitialLayout out;
@@ -106,10 +112,11 @@ struct SimWorld::Impl {
   Eigen::Vector3d fixed_initial{0, 0, 0};
   std::optional<planning::RobotTree> robot;
   std::map<std::string, double> joints;
-  std::vector<std::string> joint_names;             // the robot's movable joints
-  std::vector<double> q_all;                        // `joints` by RobotTree::joint_index
-  std::vector<std::pair<int, int>> link_mocap;      // (RobotTree::link_index, mocap index) of drawn links
-  std::vector<Pose> link_poses;                     // scratch, by RobotTree::link_index
+  std::vector<std::string> joint_names;  // the robot's movable joints
+  std::vector<double> q_all;             // `joints` by RobotTree::joint_index
+  std::vector<std::pair<int, int>>
+      link_mocap;                // (RobotTree::link_index, mocap index) of drawn links
+  std::vector<Pose> link_poses;  // scratch, by RobotTree::link_index
   bool gripper_closed{true};
   bool right_gripper_closed{false};
 
@@ -127,12 +134,15 @@ struct SimWorld::Impl {
 SimWorld::SimWorld(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 SimWorld::~SimWorld() = default;
 
-double SimWorld::rope_to_grasp_m(const Scenario& scenario, const SimOptions& options, const InitialGrasp& grasp) {
+double SimWorld::rope_to_grasp_m(const Scenario& scenario,
+                                 const SimOptions& options,
+                                 const InitialGrasp& grasp) {
   const InitialLayout initial = initial_layout(scenario, options, grasp);
   return (detail::layout_rope(initial.input).grasp_segment + 0.5) * options.segment_length_m;
 }
 
-Result<std::unique_ptr<SimWorld>> SimWorld::create(const Scenario& scenario, const SimOptions& options,
+Result<std::unique_ptr<SimWorld>> SimWorld::create(const Scenario& scenario,
+                                                   const SimOptions& options,
                                                    const InitialGrasp& grasp) {
   auto impl = std::make_unique<Impl>();
   impl->scenario = scenario;
@@ -190,7 +200,9 @@ Result<std::unique_ptr<SimWorld>> SimWorld::create(const Scenario& scenario, con
     impl->m = mj_loadXML("scene.xml", vfs.get(), err, sizeof(err));
   }
   mj_deleteVFS(vfs.get());
-  if (!impl->m) return make_error(ErrorCode::kSimulationError, std::string("MuJoCo rejected the scene: ") + err);
+  if (!impl->m)
+    return make_error(ErrorCode::kSimulationError,
+                      std::string("MuJoCo rejected the scene: ") + err);
   impl->d = mj_makeData(impl->m);
 
   // write the draped shape into qpos: freejoint roots get the segment pose, hinges their angles
@@ -202,10 +214,12 @@ Result<std::unique_ptr<SimWorld>> SimWorld::create(const Scenario& scenario, con
       mjtNum* q = impl->d->qpos + impl->m->jnt_qposadr[j];
       const Eigen::Vector3d& p = impl->layout.nodes[i];
       const Eigen::Quaterniond& o = impl->layout.frames[i];
-      q[0] = p.x(), q[1] = p.y(), q[2] = p.z(), q[3] = o.w(), q[4] = o.x(), q[5] = o.y(), q[6] = o.z();
+      q[0] = p.x(), q[1] = p.y(), q[2] = p.z(), q[3] = o.w(), q[4] = o.x(), q[5] = o.y(),
+      q[6] = o.z();
     } else {
       for (int a = 0; a < 2; ++a) {
-        const int j = mj_name2id(impl->m, mjOBJ_JOINT, detail::rope_hinge_name(i, a == 0 ? 'y' : 'z').c_str());
+        const int j = mj_name2id(
+            impl->m, mjOBJ_JOINT, detail::rope_hinge_name(i, a == 0 ? 'y' : 'z').c_str());
         impl->d->qpos[impl->m->jnt_qposadr[j]] = impl->layout.hinge[i][a];
       }
     }
@@ -230,7 +244,9 @@ Result<std::unique_ptr<SimWorld>> SimWorld::create(const Scenario& scenario, con
   }
   for (const auto& link : impl->robot->links()) {
     const int body = mj_name2id(impl->m, mjOBJ_BODY, detail::robot_body_name(link.name).c_str());
-    if (body >= 0) impl->link_mocap.emplace_back(impl->robot->link_index(link.name), impl->m->body_mocapid[body]);
+    if (body >= 0)
+      impl->link_mocap.emplace_back(impl->robot->link_index(link.name),
+                                    impl->m->body_mocapid[body]);
   }
   impl->camera_id = mj_name2id(impl->m, mjOBJ_CAMERA, "d415");
   impl->gripper_mocap = impl->m->body_mocapid[mj_name2id(impl->m, mjOBJ_BODY, "gripper_l")];
@@ -243,8 +259,10 @@ Result<std::unique_ptr<SimWorld>> SimWorld::create(const Scenario& scenario, con
   }
   // the fixed section's reference point: the node nearest the back tangent point A
   {
-    const Eigen::Vector3d a = T_wr * Eigen::Vector3d(-(scenario.rod.radius_m + initial.input.rope_radius_m),
-                                                     initial.input.axial_start_m, 0);
+    const Eigen::Vector3d a =
+        T_wr * Eigen::Vector3d(-(scenario.rod.radius_m + initial.input.rope_radius_m),
+                               initial.input.axial_start_m,
+                               0);
     double best = 1e9;
     for (int i = 0; i <= n; ++i) {
       const double dist = (impl->layout.nodes[i] - a).norm();
@@ -253,8 +271,8 @@ Result<std::unique_ptr<SimWorld>> SimWorld::create(const Scenario& scenario, con
     impl->fixed_initial = impl->layout.nodes[impl->fixed_index];
   }
   if (options.render) {
-    auto renderer =
-        detail::OffscreenRenderer::create(impl->m, scenario.camera.intrinsics.width, scenario.camera.intrinsics.height);
+    auto renderer = detail::OffscreenRenderer::create(
+        impl->m, scenario.camera.intrinsics.width, scenario.camera.intrinsics.height);
     if (!renderer) return renderer.error();
     impl->renderer = std::move(renderer).value();
   }
@@ -268,7 +286,9 @@ int SimWorld::contact_count() const { return impl_->d->ncon; }
 double SimWorld::axial_departure_m() const { return impl_->layout.axial_departure_m; }
 
 RodGeometry SimWorld::rod() const {
-  return {impl_->scenario.rod.T_world_rod(), impl_->scenario.rod.radius_m, impl_->scenario.rod.length_m};
+  return {impl_->scenario.rod.T_world_rod(),
+          impl_->scenario.rod.radius_m,
+          impl_->scenario.rod.length_m};
 }
 
 Status SimWorld::advance(double seconds, const std::function<void(double)>& command) {
@@ -293,8 +313,9 @@ Status SimWorld::advance(double seconds, const std::function<void(double)>& comm
     }
     for (int i = 0; i < s.m->nq; ++i) {
       if (!std::isfinite(s.d->qpos[i])) {
-        return make_error(ErrorCode::kSimulationError,
-                          "the state became NaN at t = " + std::to_string(s.d->time) + " s (rope exploded)");
+        return make_error(
+            ErrorCode::kSimulationError,
+            "the state became NaN at t = " + std::to_string(s.d->time) + " s (rope exploded)");
       }
     }
     for (const Eigen::Vector3d& p : s.rope->nodes(s.d)) {
@@ -305,7 +326,8 @@ Status SimWorld::advance(double seconds, const std::function<void(double)>& comm
         std::ostringstream msg;
         msg.precision(3);
         msg << "the rope is " << m_to_mm(depth) << " mm inside the rod at t = " << s.d->time
-            << " s, expected at most " << m_to_mm(s.options.max_penetration_m) << " mm (tunnelling)";
+            << " s, expected at most " << m_to_mm(s.options.max_penetration_m)
+            << " mm (tunnelling)";
         return make_error(ErrorCode::kSimulationError, msg.str());
       }
     }
@@ -334,10 +356,12 @@ Status SimWorld::set_arm_joints(const std::map<std::string, double>& q) {
   const auto& names = impl_->joint_names;
   for (const auto& [name, value] : q) {
     if (std::find(names.begin(), names.end(), name) == names.end()) {
-      return make_error(ErrorCode::kInvalidArgument, "joint '" + name + "' is not in the robot model");
+      return make_error(ErrorCode::kInvalidArgument,
+                        "joint '" + name + "' is not in the robot model");
     }
     if (!std::isfinite(value)) {
-      return make_error(ErrorCode::kInvalidArgument, "joint '" + name + "' commanded to a non-finite value");
+      return make_error(ErrorCode::kInvalidArgument,
+                        "joint '" + name + "' commanded to a non-finite value");
     }
   }
   for (const auto& [name, value] : q) {
@@ -363,7 +387,8 @@ Pose SimWorld::robot_link_pose(const std::string& link) const {
   Pose T = Pose::Identity();
   const mjtNum* q = impl_->d->xquat + 4 * body;
   T.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
-  T.translation() = Eigen::Vector3d(impl_->d->xpos[3 * body], impl_->d->xpos[3 * body + 1], impl_->d->xpos[3 * body + 2]);
+  T.translation() = Eigen::Vector3d(
+      impl_->d->xpos[3 * body], impl_->d->xpos[3 * body + 1], impl_->d->xpos[3 * body + 2]);
   return T;
 }
 
@@ -441,8 +466,9 @@ Status SimWorld::restore_state(const std::string& bytes) {
   std::size_t expected = header.size() + 1 + n_rests + s.joints.size() + 2;
   for (const Block& b : blocks) expected += b.n;
   if (bytes.size() != expected * sizeof(double)) {
-    return make_error(ErrorCode::kParseError, "simulator state: " + std::to_string(bytes.size()) + " bytes, expected " +
-                                                  std::to_string(expected * sizeof(double)) + " for this scene");
+    return make_error(ErrorCode::kParseError,
+                      "simulator state: " + std::to_string(bytes.size()) + " bytes, expected " +
+                          std::to_string(expected * sizeof(double)) + " for this scene");
   }
   std::vector<double> v(expected);
   std::memcpy(v.data(), bytes.data(), bytes.size());
@@ -455,7 +481,9 @@ Status SimWorld::restore_state(const std::string& bytes) {
   const auto copy_blocks = [&] {
     std::size_t at = blocks_at;
     for (const Block& b : blocks) {
-      std::copy(v.begin() + static_cast<std::ptrdiff_t>(at), v.begin() + static_cast<std::ptrdiff_t>(at + b.n), b.data);
+      std::copy(v.begin() + static_cast<std::ptrdiff_t>(at),
+                v.begin() + static_cast<std::ptrdiff_t>(at + b.n),
+                b.data);
       at += b.n;
     }
     return at;
@@ -498,26 +526,34 @@ Status SimWorld::check_rope_held(const std::string& what) const {
   if (dist <= limit) return {};
   std::ostringstream m;
   m.precision(3);
-  m << what << ": nearest rope point " << m_to_mm(dist) << " mm from the slot centre at t = " << time_s()
-    << " s, expected <= " << m_to_mm(limit) << " mm";
+  m << what << ": nearest rope point " << m_to_mm(dist)
+    << " mm from the slot centre at t = " << time_s() << " s, expected <= " << m_to_mm(limit)
+    << " mm";
   return make_error(ErrorCode::kRopeLost, m.str());
 }
 
-std::vector<Eigen::Vector3d> SimWorld::rope_centreline() const { return impl_->rope->nodes(impl_->d); }
+std::vector<Eigen::Vector3d> SimWorld::rope_centreline() const {
+  return impl_->rope->nodes(impl_->d);
+}
 
 WrapMetrics SimWorld::metrics() const {
-  return compute_wrap_metrics(rope_centreline(), rod(), impl_->scenario.rope.properties.diameter_m,
-                              impl_->fixed_index, impl_->fixed_initial);
+  return compute_wrap_metrics(rope_centreline(),
+                              rod(),
+                              impl_->scenario.rope.properties.diameter_m,
+                              impl_->fixed_index,
+                              impl_->fixed_initial);
 }
 
 Result<RgbdFrame> SimWorld::capture(std::uint64_t noise_seed) {
   if (!impl_->renderer) {
-    return make_error(ErrorCode::kRenderError, "capture() on a SimWorld created with options.render = false");
+    return make_error(ErrorCode::kRenderError,
+                      "capture() on a SimWorld created with options.render = false");
   }
   const detail::RenderedImages& img = impl_->renderer->render(impl_->m, impl_->d, impl_->camera_id);
   D415NoiseOptions noise;
   noise.enabled = impl_->scenario.camera.noise;
-  RgbdFrame f = make_d415_frame(img.color_bgr, img.depth_m, impl_->scenario.camera.intrinsics, noise, noise_seed);
+  RgbdFrame f = make_d415_frame(
+      img.color_bgr, img.depth_m, impl_->scenario.camera.intrinsics, noise, noise_seed);
   f.T_world_camera = impl_->scenario.camera.T_world_camera();
   return f;
 }
@@ -542,7 +578,9 @@ std::string SimWorld::truth_json() const {
   const Eigen::Matrix4d M = impl_->marker.T_world_marker.matrix();
   std::vector<double> flat;
   for (int i = 0; i < 16; ++i) flat.push_back(M(i / 4, i % 4));
-  j["marker"] = {{"id", impl_->marker.id}, {"size_mm", m_to_mm(impl_->marker.size_m)}, {"T_world_marker", flat}};
+  j["marker"] = {{"id", impl_->marker.id},
+                 {"size_mm", m_to_mm(impl_->marker.size_m)},
+                 {"T_world_marker", flat}};
   j["wrap"] = nlohmann::json::parse(metrics().to_json());
   return j.dump(1);
 }

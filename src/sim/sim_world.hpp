@@ -25,21 +25,24 @@ namespace ropewrap::sim {
 
 //! Where the left gripper starts.
 struct InitialGrasp {
-  bool grasped{true};       //!< false: gripper parked away, rope hanging free (perception input)
-  double radius_m{0.021};   //!< R of the first spiral: the grasp point is its θ = 0 point
-  double lprime_m{0.06};    //!< L′ of the first spiral
+  bool grasped{true};      //!< false: gripper parked away, rope hanging free (perception input)
+  double radius_m{0.021};  //!< R of the first spiral: the grasp point is its θ = 0 point
+  double lprime_m{0.06};   //!< L′ of the first spiral
 };
 
 class SimWorld {
  public:
   //! Builds and compiles the scene. Errors: kFileNotFound (robot model or marker file),
   //! kSimulationError (MuJoCo rejected the model, with its message), kRenderError.
-  static Result<std::unique_ptr<SimWorld>> create(const Scenario& scenario, const SimOptions& options = {},
+  static Result<std::unique_ptr<SimWorld>> create(const Scenario& scenario,
+                                                  const SimOptions& options = {},
                                                   const InitialGrasp& grasp = {});
   //! Rope length from the fixed end to the grasp point (the first spiral's θ = 0 point) in the
   //! initial layout `create` would build [m]: the fixed section, the drape and pre-wraps, and
-  //! L = 2πR + L′ from B. The rest, ℓ minus this, is the tail past the gripper. Nothing is compiled.
-  static double rope_to_grasp_m(const Scenario& scenario, const SimOptions& options = {},
+  //! L = 2πR + L′ from B. The rest, ℓ minus this, is the tail past the gripper. Nothing is
+  //! compiled.
+  static double rope_to_grasp_m(const Scenario& scenario,
+                                const SimOptions& options = {},
                                 const InitialGrasp& grasp = {});
   ~SimWorld();
   SimWorld(const SimWorld&) = delete;

@@ -1,9 +1,8 @@
 #include "sim/wrap_metrics.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "core/units.hpp"
 
@@ -29,8 +28,11 @@ std::optional<double> axial_at(const std::vector<Polar>& p, int begin, int end, 
 
 }  // namespace
 
-WrapMetrics compute_wrap_metrics(const std::vector<Eigen::Vector3d>& c, const RodGeometry& rod, double d,
-                                 int fixed_index, const Eigen::Vector3d& p_fixed0) {
+WrapMetrics compute_wrap_metrics(const std::vector<Eigen::Vector3d>& c,
+                                 const RodGeometry& rod,
+                                 double d,
+                                 int fixed_index,
+                                 const Eigen::Vector3d& p_fixed0) {
   WrapMetrics m;
   if (c.size() < 2) return m;
   const double r = 0.5 * d;
@@ -93,7 +95,8 @@ WrapMetrics compute_wrap_metrics(const std::vector<Eigen::Vector3d>& c, const Ro
     }
   }
 
-  if (front_axial.size() >= 2) m.gap_at_front_m = front_axial.back() - front_axial[front_axial.size() - 2] - d;
+  if (front_axial.size() >= 2)
+    m.gap_at_front_m = front_axial.back() - front_axial[front_axial.size() - 2] - d;
   const std::size_t nc = m.crossing_axial_m.size();
   if (nc >= 2) {
     m.gap_at_top_m = m.crossing_axial_m[nc - 1] - m.crossing_axial_m[nc - 2] - d;
@@ -162,7 +165,9 @@ WrapMetrics compute_wrap_metrics(const std::vector<Eigen::Vector3d>& c, const Ro
 
 std::string WrapMetrics::to_json() const {
   nlohmann::json j;
-  auto opt_mm = [](const std::optional<double>& v) { return v ? nlohmann::json(m_to_mm(*v)) : nlohmann::json(); };
+  auto opt_mm = [](const std::optional<double>& v) {
+    return v ? nlohmann::json(m_to_mm(*v)) : nlohmann::json();
+  };
   j["winding_deg"] = rad_to_deg(winding_rad);
   j["turns"] = turns();
   j["gap_mm"] = opt_mm(gap_m);

@@ -18,11 +18,14 @@ namespace {
 // The calibrated setup (docs/simulation.md): the preset's rope (0.7 m) on the paper's 21 mm rod.
 constexpr double kReferenceRodRadius_m = 0.021;
 
-Result<Scenario> scenario_with_rope(const std::string& preset, double rod_radius_m, std::optional<double> length_m) {
+Result<Scenario> scenario_with_rope(const std::string& preset,
+                                    double rod_radius_m,
+                                    std::optional<double> length_m) {
   std::ostringstream y;
   y.precision(9);
   y << "name: sweep_" << preset << "_r" << std::lround(m_to_mm(rod_radius_m)) << "\nseed: 1\n"
-    << "rod: {radius_mm: " << m_to_mm(rod_radius_m) << ", length_mm: 120, center_m: [0.45, -0.04, 0.40]}\n"
+    << "rod: {radius_mm: " << m_to_mm(rod_radius_m)
+    << ", length_mm: 120, center_m: [0.45, -0.04, 0.40]}\n"
     << "rope: {preset: " << preset << ", prewraps: 1";
   if (length_m) y << ", length_m: " << *length_m;
   y << "}\ncamera: {position_m: [1.05, -0.03, 0.46], look_at_m: [0.45, -0.03, 0.34]}\n";
@@ -42,11 +45,13 @@ Result<Scenario> sweep_scenario(const std::string& preset, double rod_radius_m) 
   const double to_grasp = SimWorld::rope_to_grasp_m(sc.value(), {}, {true, rod_radius_m, 0.06});
   const double to_grasp_reference =
       SimWorld::rope_to_grasp_m(reference.value(), {}, {true, kReferenceRodRadius_m, 0.06});
-  return scenario_with_rope(preset, rod_radius_m,
-                            sc->rope.properties.length_m - (to_grasp_reference - to_grasp));
+  return scenario_with_rope(
+      preset, rod_radius_m, sc->rope.properties.length_m - (to_grasp_reference - to_grasp));
 }
 
-SweepRun run_sweep_case(const SweepCase& c, const SimOptions& options_in, const WrapScript& script) {
+SweepRun run_sweep_case(const SweepCase& c,
+                        const SimOptions& options_in,
+                        const WrapScript& script) {
   SweepRun run;
   run.c = c;
   auto sc = sweep_scenario(c.preset, c.rod_radius_m);
@@ -83,12 +88,15 @@ SweepRun run_sweep_case(const SweepCase& c, const SimOptions& options_in, const 
   return run;
 }
 
-std::vector<SweepRun> run_sweep(const std::vector<SweepCase>& cases, int jobs, const SimOptions& options,
+std::vector<SweepRun> run_sweep(const std::vector<SweepCase>& cases,
+                                int jobs,
+                                const SimOptions& options,
                                 const WrapScript& script) {
   std::vector<SweepRun> runs(cases.size());
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
-    for (std::size_t i = next++; i < cases.size(); i = next++) runs[i] = run_sweep_case(cases[i], options, script);
+    for (std::size_t i = next++; i < cases.size(); i = next++)
+      runs[i] = run_sweep_case(cases[i], options, script);
   };
   std::vector<std::thread> pool;
   for (int j = 0; j < std::max(1, jobs); ++j) pool.emplace_back(worker);
@@ -106,7 +114,8 @@ std::optional<double> gap_at(const std::vector<SweepRun>& runs, double a) {
       return *runs[i].metrics.gap_m;
     }
     if (i + 1 < runs.size() && runs[i].c.advance_m < a && a < runs[i + 1].c.advance_m) {
-      if (!runs[i].ok || !runs[i + 1].ok || !runs[i].metrics.gap_m || !runs[i + 1].metrics.gap_m) return std::nullopt;
+      if (!runs[i].ok || !runs[i + 1].ok || !runs[i].metrics.gap_m || !runs[i + 1].metrics.gap_m)
+        return std::nullopt;
       const double t = (a - runs[i].c.advance_m) / (runs[i + 1].c.advance_m - runs[i].c.advance_m);
       return *runs[i].metrics.gap_m + t * (*runs[i + 1].metrics.gap_m - *runs[i].metrics.gap_m);
     }
@@ -126,7 +135,9 @@ std::string fmt(double v, int prec = 1) {
 
 std::optional<double> knee_advance(const std::vector<SweepRun>& runs_in, double tol) {
   std::vector<SweepRun> runs = runs_in;
-  std::sort(runs.begin(), runs.end(), [](const SweepRun& a, const SweepRun& b) { return a.c.advance_m < b.c.advance_m; });
+  std::sort(runs.begin(), runs.end(), [](const SweepRun& a, const SweepRun& b) {
+    return a.c.advance_m < b.c.advance_m;
+  });
   std::optional<double> best;
   for (const SweepRun& r : runs) {
     if (!r.ok || !r.metrics.gap_m || r.metrics.crossed) continue;
@@ -138,7 +149,8 @@ std::optional<double> knee_advance(const std::vector<SweepRun>& runs_in, double 
     double prev = *r.metrics.gap_m;
     for (const SweepRun& q : runs) {
       if (q.c.advance_m <= a0 || q.c.advance_m > a0 + 0.030 + 1e-9) continue;
-      if (!q.ok || !q.metrics.gap_m || q.metrics.crossed || *q.metrics.gap_m < prev - tol) monotone = false;
+      if (!q.ok || !q.metrics.gap_m || q.metrics.crossed || *q.metrics.gap_m < prev - tol)
+        monotone = false;
       if (q.ok && q.metrics.gap_m) prev = std::max(prev, *q.metrics.gap_m);
     }
     const auto g30 = gap_at(runs, a0 + 0.030);
@@ -157,10 +169,14 @@ std::string sweep_report_markdown(const std::vector<SweepRun>& runs, double tol)
   std::size_t columns = 0;
   for (const auto& [key, list] : main_runs) columns = std::max(columns, list.size());
   std::ostringstream md;
-  md << "Settled signed axial gap (mm) after one scripted wrap from one pre-wrap, R = r_rod, L' = 60 mm, "
-        "every rod with as much rope past the grasp point as the preset's 0.7 m rope leaves on the 21 mm rod "
-        "(the rope's length in the sag table), at each preset's advances a (mm). `X` = the new turn crossed or rode on the previous one, "
-        "`lost` = the rope left the gripper, `err` = simulation error.\n\n| preset | rod r (mm) | |";
+  md << "Settled signed axial gap (mm) after one scripted wrap from one pre-wrap, R = r_rod, L' = "
+        "60 mm, "
+        "every rod with as much rope past the grasp point as the preset's 0.7 m rope leaves on the "
+        "21 mm rod "
+        "(the rope's length in the sag table), at each preset's advances a (mm). `X` = the new "
+        "turn crossed or rode on the previous one, "
+        "`lost` = the rope left the gripper, `err` = simulation error.\n\n| preset | rod r (mm) | "
+        "|";
   for (std::size_t i = 0; i < columns; ++i) md << " " << i + 1 << " |";
   md << " a* (mm) |\n|---|---|---|";
   for (std::size_t i = 0; i < columns; ++i) md << "---|";
@@ -170,7 +186,9 @@ std::string sweep_report_markdown(const std::vector<SweepRun>& runs, double tol)
   double worst_sag_ratio = 0, rtf_min = 1e9, rtf_max = 0;
   std::map<std::string, std::pair<double, int>> rtf_by_preset;
   for (auto& [key, list] : main_runs) {
-    std::sort(list.begin(), list.end(), [](const SweepRun& a, const SweepRun& b) { return a.c.advance_m < b.c.advance_m; });
+    std::sort(list.begin(), list.end(), [](const SweepRun& a, const SweepRun& b) {
+      return a.c.advance_m < b.c.advance_m;
+    });
     knees[key] = knee_advance(list, tol);
     md << "| " << key.first << " | " << fmt(m_to_mm(key.second), 0) << " | a |";
     for (const SweepRun& r : list) md << " " << fmt(m_to_mm(r.c.advance_m), 0) << " |";
@@ -188,25 +206,32 @@ std::string sweep_report_markdown(const std::vector<SweepRun>& runs, double tol)
       rtf_max = std::max(rtf_max, r.real_time_factor);
       rtf_by_preset[r.c.preset].first += r.real_time_factor;
       rtf_by_preset[r.c.preset].second += 1;
-      if (r.metrics.sag_m) worst_sag_ratio = std::max(worst_sag_ratio, *r.metrics.sag_m / r.rope_diameter_m);
-      md << " " << (r.metrics.crossed ? "X " : "") << (r.metrics.gap_m ? fmt(m_to_mm(*r.metrics.gap_m)) : "n/a") << " |";
+      if (r.metrics.sag_m)
+        worst_sag_ratio = std::max(worst_sag_ratio, *r.metrics.sag_m / r.rope_diameter_m);
+      md << " " << (r.metrics.crossed ? "X " : "")
+         << (r.metrics.gap_m ? fmt(m_to_mm(*r.metrics.gap_m)) : "n/a") << " |";
     }
     md << " " << (knees[key] ? fmt(m_to_mm(*knees[key]), 0) : "none") << " |\n";
   }
-  md << "\nSag of the last turn below the rod (mm), same runs:\n\n| preset | rod r (mm) | d (mm) | 1.5 d | rope length (m) | sag min–max |\n|---|---|---|---|---|---|\n";
+  md << "\nSag of the last turn below the rod (mm), same runs:\n\n| preset | rod r (mm) | d (mm) | "
+        "1.5 d | rope length (m) | sag min–max |\n|---|---|---|---|---|---|\n";
   for (const auto& [key, list] : main_runs) {
     double lo = 1e9, hi = 0, d = 0, length = 0;
     for (const SweepRun& r : list) {
       d = r.rope_diameter_m;
       length = r.rope_length_m;
-      if (r.ok && r.metrics.sag_m) lo = std::min(lo, *r.metrics.sag_m), hi = std::max(hi, *r.metrics.sag_m);
+      if (r.ok && r.metrics.sag_m)
+        lo = std::min(lo, *r.metrics.sag_m), hi = std::max(hi, *r.metrics.sag_m);
     }
-    md << "| " << key.first << " | " << fmt(m_to_mm(key.second), 0) << " | " << fmt(m_to_mm(d)) << " | "
-       << fmt(1.5 * m_to_mm(d)) << " | " << fmt(length, 4) << " | " << (hi > 0 ? fmt(m_to_mm(lo)) + "–" + fmt(m_to_mm(hi)) : "n/a") << " |\n";
+    md << "| " << key.first << " | " << fmt(m_to_mm(key.second), 0) << " | " << fmt(m_to_mm(d))
+       << " | " << fmt(1.5 * m_to_mm(d)) << " | " << fmt(length, 4) << " | "
+       << (hi > 0 ? fmt(m_to_mm(lo)) + "–" + fmt(m_to_mm(hi)) : "n/a") << " |\n";
   }
   bool wide_larger = false;
   if (!wide_runs.empty()) {
-    md << "\nR = 1.5 r_rod (the paper's R0) against R = r_rod at the same a:\n\n| preset | rod r (mm) | a (mm) | sag R=r (mm) | sag R=1.5r (mm) | gap R=1.5r (mm) |\n|---|---|---|---|---|---|\n";
+    md << "\nR = 1.5 r_rod (the paper's R0) against R = r_rod at the same a:\n\n| preset | rod r "
+          "(mm) | a (mm) | sag R=r (mm) | sag R=1.5r (mm) | gap R=1.5r (mm) "
+          "|\n|---|---|---|---|---|---|\n";
     for (const auto& [key, list] : wide_runs) {
       for (const SweepRun& w : list) {
         std::optional<double> base;
@@ -216,9 +241,9 @@ std::string sweep_report_markdown(const std::vector<SweepRun>& runs, double tol)
         const bool has_sag = w.ok && w.metrics.sag_m.has_value();
         const double sag = has_sag ? w.metrics.sag_m.value() : 0.0;
         if (has_sag && base && sag > *base + 0.25 * w.rope_diameter_m) wide_larger = true;
-        md << "| " << key.first << " | " << fmt(m_to_mm(key.second), 0) << " | " << fmt(m_to_mm(w.c.advance_m), 0)
-           << " | " << (base ? fmt(m_to_mm(*base)) : "n/a") << " | "
-           << (has_sag ? fmt(m_to_mm(sag)) : (w.ok ? "n/a" : "failed")) << " | "
+        md << "| " << key.first << " | " << fmt(m_to_mm(key.second), 0) << " | "
+           << fmt(m_to_mm(w.c.advance_m), 0) << " | " << (base ? fmt(m_to_mm(*base)) : "n/a")
+           << " | " << (has_sag ? fmt(m_to_mm(sag)) : (w.ok ? "n/a" : "failed")) << " | "
            << (w.ok && w.metrics.gap_m ? fmt(m_to_mm(*w.metrics.gap_m)) : "n/a") << " |\n";
       }
     }
@@ -226,7 +251,9 @@ std::string sweep_report_markdown(const std::vector<SweepRun>& runs, double tol)
   // verdicts
   // each verdict names the preset and rod cases that break it
   std::string c1_missing, c2_missing;
-  const auto also = [](std::string& list, const std::string& item) { list += (list.empty() ? "" : ", ") + item; };
+  const auto also = [](std::string& list, const std::string& item) {
+    list += (list.empty() ? "" : ", ") + item;
+  };
   std::set<double> rods;
   for (const auto& [key, k] : knees) {
     if (!k) also(c1_missing, key.first + " on the " + fmt(m_to_mm(key.second), 0) + " mm rod");
@@ -234,22 +261,28 @@ std::string sweep_report_markdown(const std::vector<SweepRun>& runs, double tol)
   }
   for (double rod : rods) {
     const auto kp = knees[{"paracord", rod}], ky = knees[{"yarn_light", rod}];
-    if (!(kp && ky && *kp <= *ky - 0.010 + 1e-9)) also(c2_missing, "the " + fmt(m_to_mm(rod), 0) + " mm rod");
+    if (!(kp && ky && *kp <= *ky - 0.010 + 1e-9))
+      also(c2_missing, "the " + fmt(m_to_mm(rod), 0) + " mm rod");
   }
   md << "\nCriteria (monotonicity tolerance " << fmt(m_to_mm(tol), 1) << " mm):\n\n";
-  md << "- C.1 a tight wrap exists and the gap rises monotonically above it (a* found for every preset and rod): **"
-     << (c1_missing.empty() ? "holds" : "fails") << "**" << (c1_missing.empty() ? "" : " (no a* for " + c1_missing + ")")
-     << "\n";
-  md << "- C.2 a*(paracord) <= a*(yarn_light) - 10 mm on every rod: **" << (c2_missing.empty() ? "holds" : "fails")
-     << "**" << (c2_missing.empty() ? "" : " (not on " + c2_missing + ")") << "\n";
+  md << "- C.1 a tight wrap exists and the gap rises monotonically above it (a* found for every "
+        "preset and rod): **"
+     << (c1_missing.empty() ? "holds" : "fails") << "**"
+     << (c1_missing.empty() ? "" : " (no a* for " + c1_missing + ")") << "\n";
+  md << "- C.2 a*(paracord) <= a*(yarn_light) - 10 mm on every rod: **"
+     << (c2_missing.empty() ? "holds" : "fails") << "**"
+     << (c2_missing.empty() ? "" : " (not on " + c2_missing + ")") << "\n";
   md << "- C.3 sag <= 1.5 d with R = r_rod (worst " << fmt(worst_sag_ratio, 2) << " d): **"
-     << (worst_sag_ratio <= 1.5 ? "holds" : "fails") << "**; R = 1.5 r_rod gives a visibly larger sag (> +0.25 d) "
-     << "for at least one preset: **" << (wide_larger ? "holds" : (wide_runs.empty() ? "not run" : "fails")) << "**\n";
+     << (worst_sag_ratio <= 1.5 ? "holds" : "fails")
+     << "**; R = 1.5 r_rod gives a visibly larger sag (> +0.25 d) "
+     << "for at least one preset: **"
+     << (wide_larger ? "holds" : (wide_runs.empty() ? "not run" : "fails")) << "**\n";
   md << "- C.4 of " << total << " runs: " << lost << " lost the rope, " << inside
      << " pushed a capsule more than 1 mm inside the rod, " << failed << " failed otherwise: **"
      << (lost == 0 && inside == 0 && failed == 0 ? "holds" : "fails") << "**\n";
   md << "\nReal-time factor (simulated / wall time, this machine, sweep on 2 threads):";
-  for (const auto& [preset, acc] : rtf_by_preset) md << " " << preset << " " << fmt(acc.first / acc.second, 2) << ";";
+  for (const auto& [preset, acc] : rtf_by_preset)
+    md << " " << preset << " " << fmt(acc.first / acc.second, 2) << ";";
   md << " range " << fmt(rtf_min == 1e9 ? 0 : rtf_min, 2) << "–" << fmt(rtf_max, 2) << ".\n";
   return md.str();
 }

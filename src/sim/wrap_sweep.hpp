@@ -44,16 +44,21 @@ Result<Scenario> sweep_scenario(const std::string& preset, double rod_radius_m);
 
 //! One case: build, run the scripted wrap, measure. Never fails as a call: a failed run is a
 //! SweepRun with ok = false and the error (rope lost, instability) recorded.
-SweepRun run_sweep_case(const SweepCase& c, const SimOptions& options = {}, const WrapScript& script = {});
+SweepRun run_sweep_case(const SweepCase& c,
+                        const SimOptions& options = {},
+                        const WrapScript& script = {});
 
 //! Runs all cases on `jobs` threads (results in input order).
-std::vector<SweepRun> run_sweep(const std::vector<SweepCase>& cases, int jobs, const SimOptions& options = {},
+std::vector<SweepRun> run_sweep(const std::vector<SweepCase>& cases,
+                                int jobs,
+                                const SimOptions& options = {},
                                 const WrapScript& script = {});
 
 //! Knee of one preset on one rod: the largest sampled a* with gap(a*) ≤ 0.1 d, gap
 //! non-decreasing over [a*, a* + 30 mm] (within `tolerance_m`) and gap(a* + 20 mm) ≥ 0.5 d;
 //! gaps between samples are interpolated linearly. nullopt when no sample qualifies.
-std::optional<double> knee_advance(const std::vector<SweepRun>& runs_of_one_preset_and_rod, double tolerance_m);
+std::optional<double> knee_advance(const std::vector<SweepRun>& runs_of_one_preset_and_rod,
+                                   double tolerance_m);
 
 //! Markdown: the gap table, the sag table, knees and the verdict on criteria C.1–C.4.
 std::string sweep_report_markdown(const std::vector<SweepRun>& runs, double tolerance_m);

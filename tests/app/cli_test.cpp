@@ -3,9 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <opencv2/core.hpp>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
 
 #include "core/rgbd_frame.hpp"
 #include "testing/cli_run.hpp"
@@ -20,10 +20,12 @@ CliRun run(const std::string& args) { return testing::run_cli(args); }
 
 class Cli : public testing::TempDirTest {
  protected:
-  fs::path write_scenario(const std::string& rope_line, const std::string& rod_center = "[0.45, 0.02, 0.40]",
+  fs::path write_scenario(const std::string& rope_line,
+                          const std::string& rod_center = "[0.45, 0.02, 0.40]",
                           const std::string& size = "") {
     const fs::path p = dir_ / "s.yaml";
-    std::ofstream(p) << "name: cli\nrod: {radius_mm: 21, length_mm: 280, center_m: " << rod_center << "}\n"
+    std::ofstream(p) << "name: cli\nrod: {radius_mm: 21, length_mm: 280, center_m: " << rod_center
+                     << "}\n"
                      << rope_line << "\ncamera: {" << size
                      << "position_m: [1.05, 0.02, 0.48], look_at_m: [0.45, 0.02, 0.40]}\n";
     return p;
@@ -48,21 +50,24 @@ TEST_F(Cli, UnreachableRodExitsWithBadInput) {
 
 TEST_F(Cli, NegativeSpiralRadiusExitsWithBadInput) {
   const auto s = write_scenario("rope: {preset: paracord}");
-  const CliRun r = run("sim-wrap --scenario " + s.string() + " --radius-mm -5 --out " + (dir_ / "w").string());
+  const CliRun r =
+      run("sim-wrap --scenario " + s.string() + " --radius-mm -5 --out " + (dir_ / "w").string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("--radius-mm -5"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir_ / "w"));
 }
 
 TEST_F(Cli, MissingScenarioFileIsNamed) {
-  const CliRun r = run("sim-frame --scenario " + (dir_ / "none.yaml").string() + " --out " + (dir_ / "f").string());
+  const CliRun r = run("sim-frame --scenario " + (dir_ / "none.yaml").string() + " --out " +
+                       (dir_ / "f").string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("none.yaml' cannot be opened"), std::string::npos) << r.output;
 }
 
 TEST_F(Cli, SimFrameWritesALoadableFrameWithTruth) {
   const auto s = write_scenario("rope: {preset: yarn_light}");
-  const CliRun r = run("sim-frame --scenario " + s.string() + " --seed 4 --out " + (dir_ / "f").string());
+  const CliRun r =
+      run("sim-frame --scenario " + s.string() + " --seed 4 --out " + (dir_ / "f").string());
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_TRUE(fs::exists(dir_ / "f" / "truth.json"));
   const auto f = load_frame(dir_ / "f");
@@ -73,7 +78,8 @@ TEST_F(Cli, SimFrameWritesALoadableFrameWithTruth) {
 }
 
 TEST_F(Cli, SimFrameRendersTheVgaMode) {
-  const auto s = write_scenario("rope: {preset: paracord}", "[0.45, 0.02, 0.40]", "width: 640, height: 480, ");
+  const auto s =
+      write_scenario("rope: {preset: paracord}", "[0.45, 0.02, 0.40]", "width: 640, height: 480, ");
   const CliRun r = run("sim-frame --scenario " + s.string() + " --out " + (dir_ / "f").string());
   ASSERT_EQ(r.code, 0) << r.output;
   const auto f = load_frame(dir_ / "f");
@@ -89,7 +95,8 @@ TEST_F(Cli, SimFrameRendersTheVgaMode) {
 TEST_F(Cli, PerceiveOnASimulatedFramePrintsTheEstimatesAndWritesOverlays) {
   const auto s = write_scenario("rope: {preset: yarn_light}");
   ASSERT_EQ(run("sim-frame --scenario " + s.string() + " --out " + (dir_ / "f").string()).code, 0);
-  const CliRun r = run("perceive --frame " + (dir_ / "f").string() + " --stage all --debug " + (dir_ / "dbg").string());
+  const CliRun r = run("perceive --frame " + (dir_ / "f").string() + " --stage all --debug " +
+                       (dir_ / "dbg").string());
   ASSERT_EQ(r.code, 0) << r.output;
   const auto j = nlohmann::json::parse(r.output);
   EXPECT_NEAR(j["rod_estimate"]["radius_mm"].get<double>(), 21.0, 0.5);
@@ -104,7 +111,8 @@ TEST_F(Cli, PerceiveOnASimulatedFramePrintsTheEstimatesAndWritesOverlays) {
   EXPECT_FALSE(j.contains("wrap_quality"));
   EXPECT_NE(j["wrap_quality_error"].get<std::string>().find("laid no turn"), std::string::npos);
   EXPECT_EQ(j["camera"]["source"], "marker+depth");
-  for (const char* png : {"rod_overlay.png", "rope_overlay.png", "grasp_overlay.png", "wrap_overlay.png"}) {
+  for (const char* png :
+       {"rod_overlay.png", "rope_overlay.png", "grasp_overlay.png", "wrap_overlay.png"}) {
     EXPECT_TRUE(fs::exists(dir_ / "dbg" / png)) << png;
   }
 }
@@ -132,12 +140,18 @@ TEST_F(Cli, PlanWritesTheLeftArmTrajectoryAndAPlotForAFeasibleRod) {
   }
   yaml.replace(yaml.find("length_mm: 280"), 14, "length_mm: 120");
   std::ofstream(s) << yaml;
-  const CliRun r = run("plan --scenario " + s.string() + " --start-y-mm 30 --out " + (dir_ / "p").string());
+  const CliRun r =
+      run("plan --scenario " + s.string() + " --start-y-mm 30 --out " + (dir_ / "p").string());
   ASSERT_EQ(r.code, 0) << r.output;
   std::ifstream in(dir_ / "p" / "left_arm.json");
   const auto j = nlohmann::json::parse(in);
-  const std::vector<std::string> order{"yumi_joint_1_l", "yumi_joint_2_l", "yumi_joint_7_l", "yumi_joint_3_l",
-                                       "yumi_joint_4_l", "yumi_joint_5_l", "yumi_joint_6_l"};
+  const std::vector<std::string> order{"yumi_joint_1_l",
+                                       "yumi_joint_2_l",
+                                       "yumi_joint_7_l",
+                                       "yumi_joint_3_l",
+                                       "yumi_joint_4_l",
+                                       "yumi_joint_5_l",
+                                       "yumi_joint_6_l"};
   EXPECT_EQ(j["joint_names"].get<std::vector<std::string>>(), order);
   ASSERT_EQ(j["segments"].size(), 8u);
   EXPECT_EQ(j["segments"][3]["name"], "spiral");

@@ -39,7 +39,8 @@ std::string paper(const std::string& name) {
 void expect_same(const nlohmann::json& a, const nlohmann::json& b, const std::string& where) {
   if (a.is_number() && b.is_number()) {
     const double x = a.get<double>(), y = b.get<double>();
-    EXPECT_LE(std::abs(x - y), 1e-9 * std::max(1.0, std::abs(x))) << where << ": " << x << " vs " << y;
+    EXPECT_LE(std::abs(x - y), 1e-9 * std::max(1.0, std::abs(x)))
+        << where << ": " << x << " vs " << y;
     return;
   }
   ASSERT_EQ(a.type(), b.type()) << where;
@@ -51,7 +52,8 @@ void expect_same(const nlohmann::json& a, const nlohmann::json& b, const std::st
     }
   } else if (a.is_array()) {
     ASSERT_EQ(a.size(), b.size()) << where;
-    for (std::size_t i = 0; i < a.size(); ++i) expect_same(a[i], b[i], where + "[" + std::to_string(i) + "]");
+    for (std::size_t i = 0; i < a.size(); ++i)
+      expect_same(a[i], b[i], where + "[" + std::to_string(i) + "]");
   } else {
     EXPECT_EQ(a, b) << where;
   }
@@ -64,8 +66,8 @@ class SessionCli : public testing::TempDirTest {
   void run_one_wrap(const std::string& scenario_text) {
     const fs::path scenario = dir_ / "scenario.yaml";
     std::ofstream(scenario) << scenario_text;
-    const auto r = testing::run_cli("sim --quiet --max-wraps 1 --scenario " + scenario.string() + " --out " +
-                                    one_wrap_out().string());
+    const auto r = testing::run_cli("sim --quiet --max-wraps 1 --scenario " + scenario.string() +
+                                    " --out " + one_wrap_out().string());
     ASSERT_TRUE(r.code == 0 || r.code == 1) << r.output;
   }
   fs::path one_wrap_out() const { return dir_ / "one_wrap"; }
@@ -73,11 +75,20 @@ class SessionCli : public testing::TempDirTest {
 
 TEST_F(SessionCli, ASessionWritesTheResultKeysTheReportAndEveryWrapsFrames) {
   const fs::path out = dir_ / "s";
-  const auto r = testing::run_cli("sim --quiet --scenario " + paper("rod1_rope1") + " --max-wraps 2 --out " + out.string());
+  const auto r = testing::run_cli("sim --quiet --scenario " + paper("rod1_rope1") +
+                                  " --max-wraps 2 --out " + out.string());
   ASSERT_TRUE(r.code == 0 || r.code == 1) << r.output;
   const auto j = read_json(out / "result.json");
-  for (const char* k : {"scenario", "seed", "converged", "wraps_to_converge", "stop_reason", "rod_estimate",
-                        "rope_estimate", "wraps", "truth", "timing_ms"}) {
+  for (const char* k : {"scenario",
+                        "seed",
+                        "converged",
+                        "wraps_to_converge",
+                        "stop_reason",
+                        "rod_estimate",
+                        "rope_estimate",
+                        "wraps",
+                        "truth",
+                        "timing_ms"}) {
     EXPECT_TRUE(j.contains(k)) << k;
   }
   EXPECT_EQ(j["scenario"], "rod1_rope1");
@@ -85,17 +96,30 @@ TEST_F(SessionCli, ASessionWritesTheResultKeysTheReportAndEveryWrapsFrames) {
   EXPECT_NEAR(j["rope_estimate"]["diameter_mm"].get<double>(), 7.0, 1.0);
   ASSERT_GE(j["wraps"].size(), 1u);
   const auto& w = j["wraps"][0];
-  for (const char* k :
-       {"index", "advance_mm", "R_mm", "Lprime_mm", "height_px", "q_a", "measured", "truth", "execution_s"}) {
+  for (const char* k : {"index",
+                        "advance_mm",
+                        "R_mm",
+                        "Lprime_mm",
+                        "height_px",
+                        "q_a",
+                        "measured",
+                        "truth",
+                        "execution_s"}) {
     EXPECT_TRUE(w.contains(k)) << k;
   }
-  EXPECT_EQ(w["advance_mm"].get<double>(), 20.0);                  // a0
-  EXPECT_LE(w["R_mm"].get<double>(), 1.5 * 21.0 + 0.5);            // R0 = 1.5 r at most
-  for (const char* k : {"gap_mm", "sag_mm", "pitch_mm", "winding_deg", "crossed"}) EXPECT_TRUE(w["truth"].contains(k)) << k;
+  EXPECT_EQ(w["advance_mm"].get<double>(), 20.0);        // a0
+  EXPECT_LE(w["R_mm"].get<double>(), 1.5 * 21.0 + 0.5);  // R0 = 1.5 r at most
+  for (const char* k : {"gap_mm", "sag_mm", "pitch_mm", "winding_deg", "crossed"})
+    EXPECT_TRUE(w["truth"].contains(k)) << k;
   // the first wrap really wrapped: one more turn on the rod than the drape's half turn
   EXPECT_GT(w["truth"]["winding_deg"].get<double>(), 500.0);
-  for (const char* k : {"rod_estimation", "rope_estimation", "grasp_selection", "motion_generation", "feedback",
-                        "sim_wall_per_wrap", "execution_per_wrap"}) {
+  for (const char* k : {"rod_estimation",
+                        "rope_estimation",
+                        "grasp_selection",
+                        "motion_generation",
+                        "feedback",
+                        "sim_wall_per_wrap",
+                        "execution_per_wrap"}) {
     EXPECT_GT(j["timing_ms"][k].get<double>(), 0.0) << k;
   }
   EXPECT_TRUE(fs::exists(out / "report.html"));
@@ -164,13 +188,14 @@ TEST_F(SessionCli, ACorruptSessionFileIsRefusedAndLeftAsItWas) {
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("parse_error: session file"), std::string::npos) << r.output;
   std::ifstream in(out / "session.json");
-  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "{\"scenario\": \"rod1_rope1\", \"wraps\": [");
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}),
+            "{\"scenario\": \"rod1_rope1\", \"wraps\": [");
 }
 
 // `hold: right_arm`: the session's right arm takes the fixed section 40 mm below the rod and
-// 30 mm along it before the first wrap. The section then hangs behind the rod beside the active one in the image:
-// the rope's width is read below its end (it read 8.8 mm, truth 7.0, across both), and wrap
-// quality leaves it out of the last wrap (its valley read h 26.6 mm, truth 3.6).
+// 30 mm along it before the first wrap. The section then hangs behind the rod beside the active one
+// in the image: the rope's width is read below its end (it read 8.8 mm, truth 7.0, across both),
+// and wrap quality leaves it out of the last wrap (its valley read h 26.6 mm, truth 3.6).
 TEST_F(SessionCli, TheRightArmHoldsTheFixedSectionAndItIsNotTakenForTheLastWrap) {
   const std::string text = with_right_arm_hold("rod1_rope1");
   ASSERT_NE(text.find("hold: right_arm"), std::string::npos);
@@ -183,15 +208,16 @@ TEST_F(SessionCli, TheRightArmHoldsTheFixedSectionAndItIsNotTakenForTheLastWrap)
   ASSERT_EQ(j["wraps"].size(), 1u) << j["stop_reason"];
   const auto& w = j["wraps"][0];
   EXPECT_GT(w["truth"]["winding_deg"].get<double>(), 500.0);
-  EXPECT_NEAR(w["measured"]["sag_mm"].get<double>(), w["truth"]["sag_mm"].get<double>(), 0.5 * 7.0) << w.dump();
+  EXPECT_NEAR(w["measured"]["sag_mm"].get<double>(), w["truth"]["sag_mm"].get<double>(), 0.5 * 7.0)
+      << w.dump();
 }
 
 // The hold's place is the controller's (hold_below_rod_mm, hold_along_rod_mm): a scenario's
 // override reaches the simulator's drape and the right arm's plan alike, or the gripper would
 // close beside the section's end and the session stop `rope_lost` before its wrap.
 TEST_F(SessionCli, TheRightArmHoldsTheSectionWhereTheControllerConfigPutsIt) {
-  const std::string text =
-      with_controller(with_right_arm_hold("rod1_rope1"), "hold_below_rod_mm: 60, hold_along_rod_mm: 10");
+  const std::string text = with_controller(with_right_arm_hold("rod1_rope1"),
+                                           "hold_below_rod_mm: 60, hold_along_rod_mm: 10");
   ASSERT_NE(text.find("hold_along_rod_mm: 10"), std::string::npos);
   ASSERT_NO_FATAL_FAILURE(run_one_wrap(text));
   const fs::path out = one_wrap_out();
@@ -206,7 +232,8 @@ TEST_F(SessionCli, TheRightArmHoldsTheSectionWhereTheControllerConfigPutsIt) {
 // spiral's end for every R and L') is moved toward 0 until it can be, and the wrap records the a
 // it laid; it stopped the session `unreachable` before (a hold-mode session was driven to -30 mm).
 TEST_F(SessionCli, AnAdvanceTheArmCannotLayMovesTowardZeroUntilItCan) {
-  const std::string text = with_controller(file_text(paper("rod1_rope3")), "a0_mm: -40, a_min_mm: -45");
+  const std::string text =
+      with_controller(file_text(paper("rod1_rope3")), "a0_mm: -40, a_min_mm: -45");
   ASSERT_NE(text.find("a0_mm: -40"), std::string::npos);
   ASSERT_NO_FATAL_FAILURE(run_one_wrap(text));
   const fs::path out = one_wrap_out();
@@ -224,8 +251,8 @@ TEST_F(SessionCli, AnAdvanceTheArmCannotLayMovesTowardZeroUntilItCan) {
 // start; the session takes it off before the next wrap.
 TEST_F(SessionCli, ATurnThatWentBackIsUnwrappedBeforeTheNextWrap) {
   const fs::path out = dir_ / "p";
-  const auto r =
-      testing::run_cli("sim --quiet --scenario " + paper("rod2_rope3") + " --max-wraps 4 --out " + out.string());
+  const auto r = testing::run_cli("sim --quiet --scenario " + paper("rod2_rope3") +
+                                  " --max-wraps 4 --out " + out.string());
   ASSERT_TRUE(r.code == 0 || r.code == 1) << r.output;
   const auto wraps = read_json(out / "session.json")["wraps"];
   std::size_t back = 0;
@@ -233,7 +260,9 @@ TEST_F(SessionCli, ATurnThatWentBackIsUnwrappedBeforeTheNextWrap) {
   ASSERT_LT(back + 1, wraps.size()) << "no turn went back before the last wrap: " << wraps.dump();
   EXPECT_TRUE(wraps[back + 1]["unwrapped_before"].get<bool>());
   const std::string log = file_text((out / "session.log").string());
-  EXPECT_NE(log.find("the last turn went back over earlier ones -> unwrapping the rope"), std::string::npos) << log;
+  EXPECT_NE(log.find("the last turn went back over earlier ones -> unwrapping the rope"),
+            std::string::npos)
+      << log;
   EXPECT_TRUE(fs::exists(out / ("wrap_0" + std::to_string(back + 2) + "_unwrapped") / "color.png"));
 }
 
@@ -250,12 +279,14 @@ struct ConvergenceCase {
 
 void PrintTo(const ConvergenceCase& c, std::ostream* os) { *os << c.label; }
 
-class SessionConvergence : public testing::TempDirTest, public ::testing::WithParamInterface<ConvergenceCase> {};
+class SessionConvergence : public testing::TempDirTest,
+                           public ::testing::WithParamInterface<ConvergenceCase> {};
 
 TEST_P(SessionConvergence, ConvergesWithinFiveWrapsToATightWrap) {
   const fs::path scenario = dir_ / "scenario.yaml", out = dir_ / "s";
   std::ofstream(scenario) << GetParam().scenario_yaml;
-  const auto r = testing::run_cli("sim --quiet --max-wraps 5 --scenario " + scenario.string() + " --out " + out.string());
+  const auto r = testing::run_cli("sim --quiet --max-wraps 5 --scenario " + scenario.string() +
+                                  " --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.output;
   const auto j = read_json(out / "result.json");
   ASSERT_TRUE(j["converged"].get<bool>()) << j["stop_reason"];
@@ -269,7 +300,8 @@ TEST_P(SessionConvergence, ConvergesWithinFiveWrapsToATightWrap) {
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    Scenes, SessionConvergence,
+    Scenes,
+    SessionConvergence,
     ::testing::Values(ConvergenceCase{"rod1_rope1", file_text(paper("rod1_rope1"))},
                       ConvergenceCase{"variant_1_0_yarn_light", variant_scenario_yaml(1, 0)},
                       ConvergenceCase{"variant_1_1_yarn_heavy", variant_scenario_yaml(1, 1)},
@@ -289,7 +321,8 @@ INSTANTIATE_TEST_SUITE_P(
 // the machines before 2026-12-21, -6.6 mm on that day's: docs/control.md), so it is not asserted.
 TEST_F(SessionCli, TheParacordOnRod1ConvergesTightAtANegativeAdvanceWithinFiveWraps) {
   const fs::path out = dir_ / "p";
-  const auto r = testing::run_cli("sim --quiet --scenario " + paper("rod1_rope3") + " --out " + out.string());
+  const auto r =
+      testing::run_cli("sim --quiet --scenario " + paper("rod1_rope3") + " --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.output;
   const auto j = read_json(out / "result.json");
   ASSERT_TRUE(j["converged"].get<bool>()) << j["stop_reason"];
@@ -307,7 +340,9 @@ TEST_F(SessionCli, TheParacordOnRod1ConvergesTightAtANegativeAdvanceWithinFiveWr
   EXPECT_TRUE(wraps[0]["sprung"].get<bool>()) << wraps[0].dump();
   EXPECT_TRUE(wraps[1]["unwrapped_before"].get<bool>()) << wraps[1].dump();
   const std::string log = file_text((out / "session.log").string());
-  EXPECT_NE(log.find("the last turn sprang off its helix -> unwrapping the rope"), std::string::npos) << log;
+  EXPECT_NE(log.find("the last turn sprang off its helix -> unwrapping the rope"),
+            std::string::npos)
+      << log;
 }
 
 // The paper's experiment cut to one wrap a session: the six scenes, each into its folder, then
@@ -316,8 +351,8 @@ TEST_F(SessionCli, TheExperimentRunsTheSixPaperScenesAndWritesTheTablesAndTheAcc
   const fs::path out = dir_ / "experiment";
   const auto r = testing::run_cli("experiment --max-wraps 1 --out " + out.string());
   ASSERT_TRUE(r.code == 0 || r.code == 1) << r.output;
-  const std::vector<std::string> names{"rod1_rope1", "rod1_rope2", "rod1_rope3",
-                                       "rod2_rope1", "rod2_rope2", "rod2_rope3"};
+  const std::vector<std::string> names{
+      "rod1_rope1", "rod1_rope2", "rod1_rope3", "rod2_rope1", "rod2_rope2", "rod2_rope3"};
   int converged = 0, wraps = 0, agreeing = 0;
   for (const auto& n : names) {
     const auto j = read_json(out / n / "result.json");
@@ -327,9 +362,10 @@ TEST_F(SessionCli, TheExperimentRunsTheSixPaperScenesAndWritesTheTablesAndTheAcc
     const double d = j["truth"]["rope_diameter_mm"].get<double>();
     for (const auto& w : j["wraps"]) {
       ++wraps;
-      const bool gap = std::abs(w["measured"]["gap_mm"].get<double>() - w["truth"]["gap_at_front_mm"].get<double>()) <=
-                       0.5 * d;
-      const bool sag = std::abs(w["measured"]["sag_mm"].get<double>() - w["truth"]["sag_mm"].get<double>()) <= 0.5 * d;
+      const bool gap = std::abs(w["measured"]["gap_mm"].get<double>() -
+                                w["truth"]["gap_at_front_mm"].get<double>()) <= 0.5 * d;
+      const bool sag = std::abs(w["measured"]["sag_mm"].get<double>() -
+                                w["truth"]["sag_mm"].get<double>()) <= 0.5 * d;
       agreeing += gap && sag ? 1 : 0;
     }
   }
@@ -343,11 +379,13 @@ TEST_F(SessionCli, TheExperimentRunsTheSixPaperScenesAndWritesTheTablesAndTheAcc
   const std::string md = file_text((out / "tables.md").string());
   EXPECT_NE(md.find("## Table III equivalent"), std::string::npos) << md;
   EXPECT_NE(md.find("## Table II equivalent"), std::string::npos) << md;
-  EXPECT_NE(md.find("| sessions converged (both stop rules) | all | " + std::to_string(converged) + " of 6 |"),
+  EXPECT_NE(md.find("| sessions converged (both stop rules) | all | " + std::to_string(converged) +
+                    " of 6 |"),
             std::string::npos)
       << md;
-  EXPECT_NE(md.find("| 90 % of wraps | " + std::to_string(agreeing) + " of " + std::to_string(wraps)),
-            std::string::npos)
+  EXPECT_NE(
+      md.find("| 90 % of wraps | " + std::to_string(agreeing) + " of " + std::to_string(wraps)),
+      std::string::npos)
       << md;
 }
 

@@ -27,12 +27,16 @@ TEST(ControllerConfig, TheDefaultFileHoldsThePapersValues) {
   EXPECT_EQ(c->sprung_gap_excess_rope_diameters, 2.0);  // this project's: a turn that sprang
   EXPECT_NEAR(c->R_sprung_step_m, 0.005, 1e-12);        // the paper's R step
   EXPECT_NEAR(c->a_unreachable_step_m, 0.005, 1e-12);   // this project's: an a the arm cannot lay
-  EXPECT_NEAR(c->hold_below_rod_m, 0.040, 1e-12);       // this project's: the paper's 13 mm meets the left gripper
-  EXPECT_NEAR(c->hold_along_rod_m, 0.030, 1e-12);       // this project's: clear of the left gripper at a < 0
+  EXPECT_NEAR(c->hold_below_rod_m,
+              0.040,
+              1e-12);  // this project's: the paper's 13 mm meets the left gripper
+  EXPECT_NEAR(
+      c->hold_along_rod_m, 0.030, 1e-12);  // this project's: clear of the left gripper at a < 0
 }
 
 TEST(ControllerConfig, ScenarioOverridesReplaceKeys) {
-  auto c = load_controller_config(data_path("config/default.yaml"), {{"a0_mm", "12.5"}, {"max_wraps", "4"}});
+  auto c = load_controller_config(data_path("config/default.yaml"),
+                                  {{"a0_mm", "12.5"}, {"max_wraps", "4"}});
   ASSERT_TRUE(c.ok()) << c.error().brief();
   EXPECT_NEAR(c->a0_m, 0.0125, 1e-12);
   EXPECT_EQ(c->max_wraps, 4);
@@ -57,15 +61,19 @@ TEST(ControllerConfig, OutOfRangeAndNonNumericValuesAreRejected) {
   ASSERT_FALSE(a0.ok());
   EXPECT_NE(a0.error().message.find("a0_mm"), std::string::npos) << a0.error().brief();
   // a steady-gap limit at or below q_a_zero (0.09) would learn nothing the zero rule does not
-  auto steady = load_controller_config(data_path("config/default.yaml"), {{"steady_max_q_a", "0.05"}});
+  auto steady =
+      load_controller_config(data_path("config/default.yaml"), {{"steady_max_q_a", "0.05"}});
   ASSERT_FALSE(steady.ok());
-  EXPECT_NE(steady.error().message.find("steady_max_q_a must lie in (q_a_zero, 1]"), std::string::npos)
+  EXPECT_NE(steady.error().message.find("steady_max_q_a must lie in (q_a_zero, 1]"),
+            std::string::npos)
       << steady.error().brief();
-  auto step = load_controller_config(data_path("config/default.yaml"), {{"R_sprung_step_mm", "-5"}});
+  auto step =
+      load_controller_config(data_path("config/default.yaml"), {{"R_sprung_step_mm", "-5"}});
   ASSERT_FALSE(step.ok());
   EXPECT_NE(step.error().message.find("R_sprung_step_mm must lie in [0, 20]"), std::string::npos)
       << step.error().brief();
-  auto hold = load_controller_config(data_path("config/default.yaml"), {{"hold_below_rod_mm", "5"}});
+  auto hold =
+      load_controller_config(data_path("config/default.yaml"), {{"hold_below_rod_mm", "5"}});
   ASSERT_FALSE(hold.ok());
   EXPECT_NE(hold.error().message.find("hold_below_rod_mm must lie in [10, 200]"), std::string::npos)
       << hold.error().brief();

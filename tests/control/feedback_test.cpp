@@ -290,7 +290,8 @@ TEST(Feedback, TheArmsReachIsDroppedWithTheBracketWhenRMoves) {
   FeedbackState s = initial_feedback_state(c, kRod);
   s.advance_m = -0.025;
   s.advance_reach_m = -0.025;
-  const FeedbackStep moved = feedback_step(c, kRod, kRope, s, {0.020, 0.3, false});  // h 20 mm: R -9.5 mm
+  const FeedbackStep moved =
+      feedback_step(c, kRod, kRope, s, {0.020, 0.3, false});  // h 20 mm: R -9.5 mm
   EXPECT_FALSE(moved.next.advance_reach_m.has_value());
   const FeedbackStep kept = feedback_step(c, kRod, kRope, s, {0.005, 0.3, false});
   ASSERT_TRUE(kept.next.advance_reach_m.has_value());
@@ -304,7 +305,7 @@ TEST(Feedback, AnUnreachableAdvanceTriesTheKnownReachThenStepsTowardZero) {
   EXPECT_NEAR(advance_toward_reach(-0.025, -0.025, 0.005), -0.020, 1e-12);  // the reach failed too
   EXPECT_NEAR(advance_toward_reach(-0.0289, std::nullopt, 0.005), -0.0239, 1e-12);
   EXPECT_NEAR(advance_toward_reach(-0.020, -0.025, 0.005), -0.015, 1e-12);  // the reach lies beyond
-  EXPECT_NEAR(advance_toward_reach(0.030, -0.025, 0.005), 0.025, 1e-12);    // on the other side of 0
+  EXPECT_NEAR(advance_toward_reach(0.030, -0.025, 0.005), 0.025, 1e-12);  // on the other side of 0
   EXPECT_NEAR(advance_toward_reach(-0.003, std::nullopt, 0.005), 0.0, 1e-12);
   // the session drops a reach once an a is laid past it
   EXPECT_TRUE(reach_short_of(-0.0289, -0.025));
@@ -320,21 +321,24 @@ TEST(Feedback, ATurnFartherOutThanTheAdvanceCanLayItLowersRByTheStep) {
   const ControllerConfig c;
   const double paracord = 0.0032;
   const FeedbackState s = initial_feedback_state(c, kRod);
-  const FeedbackStep sprung = feedback_step(c, kRod, paracord, s, {0.004, 0.94, false, false, 0.047});
+  const FeedbackStep sprung =
+      feedback_step(c, kRod, paracord, s, {0.004, 0.94, false, false, 0.047});
   EXPECT_TRUE(sprung.radial_stop);  // h 4 mm is radially tight: the paper's rule keeps R
   EXPECT_NEAR(sprung.next.radius_m, 0.0315 - 0.005, 1e-12);
   EXPECT_NEAR(sprung.next.advance_m, 0.020 - 0.04 * 0.94, 1e-12);  // the gap rule still acts
   EXPECT_NE(sprung.note.find("sprang"), std::string::npos) << sprung.note;
   EXPECT_TRUE(sprung.sprung);  // the session unwraps it before the next wrap
   // 2 d beyond the advance is the limit: 26.3 mm at a = 20 mm is a gap the helix laid
-  const FeedbackStep laid = feedback_step(c, kRod, paracord, s, {0.004, 0.89, false, false, 0.0263});
+  const FeedbackStep laid =
+      feedback_step(c, kRod, paracord, s, {0.004, 0.89, false, false, 0.0263});
   EXPECT_NEAR(laid.next.radius_m, s.radius_m, 1e-12);
   EXPECT_FALSE(laid.sprung);
   // at a negative advance the limit is 2 d itself, and R stops at its lower bound
   FeedbackState low = s;
   low.advance_m = -0.008;
   low.radius_m = kRod + 0.002;
-  const FeedbackStep floor = feedback_step(c, kRod, paracord, low, {0.004, 0.88, false, false, 0.0236});
+  const FeedbackStep floor =
+      feedback_step(c, kRod, paracord, low, {0.004, 0.88, false, false, 0.0236});
   EXPECT_NEAR(floor.next.radius_m, kRod, 1e-12);
   EXPECT_FALSE(floor.converged);
 }

@@ -42,15 +42,22 @@ planning::JointTrajectory spiral_up_to(const planning::JointTrajectory& t, doubl
 // can stops at the middle one of the stops it is given. Records every trajectory.
 class FaultyRobot : public robot::Robot {
  public:
-  FaultyRobot(robot::Robot& inner, int misses, int lost_in_spiral, bool watches = false, int lost_count = 1)
-      : inner_(inner), misses_(misses), lost_in_spiral_(lost_in_spiral), lost_count_(lost_count), watches_(watches) {}
+  FaultyRobot(
+      robot::Robot& inner, int misses, int lost_in_spiral, bool watches = false, int lost_count = 1)
+      : inner_(inner),
+        misses_(misses),
+        lost_in_spiral_(lost_in_spiral),
+        lost_count_(lost_count),
+        watches_(watches) {}
   Status execute(const planning::JointTrajectory& t) override {
     executed.push_back(t);
     moved_since_close_ = true;
     return inner_.execute(t);
   }
-  Result<std::optional<std::size_t>> execute_watching(const planning::JointTrajectory& t, robot::Arm arm,
-                                                      const std::vector<double>& stops_s, double braking_s) override {
+  Result<std::optional<std::size_t>> execute_watching(const planning::JointTrajectory& t,
+                                                      robot::Arm arm,
+                                                      const std::vector<double>& stops_s,
+                                                      double braking_s) override {
     if (!watches_) return Robot::execute_watching(t, arm, stops_s, braking_s);
     watched_stops = stops_s;
     moved_since_close_ = true;
@@ -82,11 +89,13 @@ class FaultyRobot : public robot::Robot {
   double clock_s() const override { return inner_.clock_s(); }
 
   std::vector<planning::JointTrajectory> executed;
-  std::vector<std::size_t> closes;  //!< trajectories run before each close
+  std::vector<std::size_t> closes;    //!< trajectories run before each close
   std::vector<double> watched_stops;  //!< the last watched spiral's
 
  private:
-  bool loses(int spiral) const { return spiral >= lost_in_spiral_ && spiral < lost_in_spiral_ + lost_count_; }
+  bool loses(int spiral) const {
+    return spiral >= lost_in_spiral_ && spiral < lost_in_spiral_ + lost_count_;
+  }
 
   robot::Robot& inner_;
   int misses_;
@@ -109,8 +118,13 @@ struct SessionRun {
 //! rod1_rope1 for up to `max_wraps` wraps on a FaultyRobot(misses, lost_in_spiral, watches,
 //! lost_count), the default controller changed by `configure` when given, into `run` (a fatal
 //! failure, not a crash, when the data files do not load: call it in ASSERT_NO_FATAL_FAILURE).
-void faulty_session(int misses, int lost_in_spiral, int max_wraps, SessionRun& run, bool watches = false,
-                    int lost_count = 1, const std::function<void(ControllerConfig&)>& configure = nullptr) {
+void faulty_session(int misses,
+                    int lost_in_spiral,
+                    int max_wraps,
+                    SessionRun& run,
+                    bool watches = false,
+                    int lost_count = 1,
+                    const std::function<void(ControllerConfig&)>& configure = nullptr) {
   auto sc = load_scenario(data_path("scenarios/paper/rod1_rope1.yaml"));
   ASSERT_TRUE(sc.ok()) << sc.error().brief();
   auto backend = sim::SimBackend::create(sc.value(), sim::SimOptions{});
@@ -159,7 +173,8 @@ TEST(Session, APickThatClosedOnNothingBacksOutLooksAgainAndWraps) {
   ASSERT_EQ(r.record.wraps.size(), 1u) << r.record.stop_reason;
   EXPECT_EQ(r.record.stop_reason.find("rope_lost"), std::string::npos) << r.record.stop_reason;
   EXPECT_TRUE(logged(r, "the pick closed on nothing: backed out, looked again, planned again"));
-  EXPECT_NE(r.record.wraps[0].note.find("the pick closed on nothing"), std::string::npos) << r.record.wraps[0].note;
+  EXPECT_NE(r.record.wraps[0].note.find("the pick closed on nothing"), std::string::npos)
+      << r.record.wraps[0].note;
   EXPECT_EQ(r.frames, (std::vector<std::string>{"initial", "wrap_01_repick", "wrap_01"}));
   // approach and pick, then the two run backwards to where the approach started (home)
   ASSERT_GE(r.closes.size(), 2u);
@@ -180,7 +195,9 @@ TEST(Session, APickThatClosedOnNothingBacksOutLooksAgainAndWraps) {
   double motions_s = 0;
   for (const auto& t : r.executed) motions_s += t.duration_s();
   ASSERT_TRUE(r.record.wraps[0].execution_s.has_value());
-  EXPECT_NEAR(*r.record.wraps[0].execution_s, motions_s + 4 * 0.3, 0.5e-3 * static_cast<double>(r.executed.size()));
+  EXPECT_NEAR(*r.record.wraps[0].execution_s,
+              motions_s + 4 * 0.3,
+              0.5e-3 * static_cast<double>(r.executed.size()));
 }
 
 TEST(Session, APickThatMissesTwiceStopsTheSessionAsRopeLost) {
@@ -189,7 +206,8 @@ TEST(Session, APickThatMissesTwiceStopsTheSessionAsRopeLost) {
   EXPECT_TRUE(r.record.finished);
   EXPECT_TRUE(r.record.wraps.empty());
   EXPECT_EQ(r.record.stop_reason.rfind("rope_lost", 0), 0u) << r.record.stop_reason;
-  EXPECT_NE(r.record.stop_reason.find("closed on nothing at the pick twice"), std::string::npos) << r.record.stop_reason;
+  EXPECT_NE(r.record.stop_reason.find("closed on nothing at the pick twice"), std::string::npos)
+      << r.record.stop_reason;
 }
 
 TEST(Session, ARopeGoneAfterTheSpiralIsUnwrappedAndTheWrapRunAgain) {
@@ -197,9 +215,12 @@ TEST(Session, ARopeGoneAfterTheSpiralIsUnwrappedAndTheWrapRunAgain) {
   ASSERT_NO_FATAL_FAILURE(faulty_session(0, 2, 2, r));  // the second wrap's spiral
   ASSERT_EQ(r.record.wraps.size(), 2u) << r.record.stop_reason;
   EXPECT_EQ(r.record.stop_reason.find("rope_lost"), std::string::npos) << r.record.stop_reason;
-  EXPECT_TRUE(logged(r, "wrap 2: the rope left the left gripper during the spiral (wrap 2) -> unwrapping the rope"));
+  EXPECT_TRUE(logged(
+      r,
+      "wrap 2: the rope left the left gripper during the spiral (wrap 2) -> unwrapping the rope"));
   EXPECT_TRUE(r.record.wraps[1].unwrapped_before);
-  EXPECT_NE(r.record.wraps[1].note.find("the rope left the gripper during the spiral: unwrapped, planned again"),
+  EXPECT_NE(r.record.wraps[1].note.find(
+                "the rope left the gripper during the spiral: unwrapped, planned again"),
             std::string::npos)
       << r.record.wraps[1].note;
   EXPECT_EQ(r.record.unwraps, 1);
@@ -226,7 +247,9 @@ TEST(Session, ARopeGoneInAWatchedSpiralStopsTheArmInItAndGoesHomeFromThere) {
   ASSERT_EQ(r.record.wraps.size(), 2u) << r.record.stop_reason;
   EXPECT_EQ(r.record.stop_reason.find("rope_lost"), std::string::npos) << r.record.stop_reason;
   EXPECT_TRUE(logged(r, "wrap 2: the rope left the gripper in the spiral: the arm stopped at"));
-  EXPECT_TRUE(logged(r, "wrap 2: the rope left the left gripper during the spiral (wrap 2) -> unwrapping the rope"));
+  EXPECT_TRUE(logged(
+      r,
+      "wrap 2: the rope left the left gripper during the spiral (wrap 2) -> unwrapping the rope"));
   EXPECT_TRUE(r.record.wraps[1].unwrapped_before);
   EXPECT_EQ(r.record.unwraps, 1);
   ASSERT_FALSE(r.watched_stops.empty());
@@ -243,11 +266,13 @@ TEST(Session, ARopeGoneInAWatchedSpiralStopsTheArmInItAndGoesHomeFromThere) {
   ASSERT_TRUE(q.ok()) << q.error().brief();
   std::size_t i = part + 1;
   for (; i < r.executed.size(); ++i) {
-    EXPECT_LT((r.executed[i].points.front().q - r.executed[i - 1].points.back().q).norm(), 1e-9) << i;
+    EXPECT_LT((r.executed[i].points.front().q - r.executed[i - 1].points.back().q).norm(), 1e-9)
+        << i;
     if ((r.executed[i].points.back().q - q.value()).norm() < 1e-9) break;
   }
   ASSERT_LT(i + 1, r.executed.size()) << "the arm did not get home after the stop";
-  EXPECT_LE(i, part + 5) << "more than the way back along the spiral, the connection, the pick and the approach";
+  EXPECT_LE(i, part + 5)
+      << "more than the way back along the spiral, the connection, the pick and the approach";
   // and the wrap run again from home: its approach next
   EXPECT_LT((r.executed[i + 1].points.front().q - q.value()).norm(), 1e-9);
 }
@@ -260,12 +285,15 @@ TEST(Session, ARopeGoneInTheFirstSpiralIsRunAgainFromTheDrapeWithASmallerR) {
   ASSERT_EQ(r.record.wraps.size(), 1u) << r.record.stop_reason;
   EXPECT_EQ(r.record.stop_reason.find("rope_lost"), std::string::npos) << r.record.stop_reason;
   // nothing plans at 21.5 mm on this rod (r 21 mm): the search climbs, to 24.5 mm at most
-  EXPECT_TRUE(logged(r, "wrap 1: on the initial drape: R 26.5 -> 23.5 mm, a shorter spiral (nothing at 21.5 mm or "
-                        "below plans)"));
+  EXPECT_TRUE(logged(
+      r,
+      "wrap 1: on the initial drape: R 26.5 -> 23.5 mm, a shorter spiral (nothing at 21.5 mm or "
+      "below plans)"));
   EXPECT_TRUE(r.record.wraps[0].unwrapped_before);
   EXPECT_EQ(r.record.unwraps, 1);
   EXPECT_NEAR(r.record.wraps[0].radius_m, 0.0235, 1e-4);  // 1.5 r (estimated) - 5 - 5 + 2 mm
-  EXPECT_NE(r.record.wraps[0].note.find("on the initial drape: reset, R one step smaller"), std::string::npos)
+  EXPECT_NE(r.record.wraps[0].note.find("on the initial drape: reset, R one step smaller"),
+            std::string::npos)
       << r.record.wraps[0].note;
 }
 
@@ -274,12 +302,14 @@ TEST(Session, ARopeGoneInTheFirstSpiralIsRunAgainFromTheDrapeWithASmallerR) {
 // retry's ceiling, one climb step below 24.9 mm: no spiral, and the session says why.
 TEST(Session, ARetryOnTheDrapeWithNoSpiralBelowTheLostRStopsTheSessionNamingBothBounds) {
   SessionRun r;
-  ASSERT_NO_FATAL_FAILURE(faulty_session(0, 1, 1, r, false, 1, [](ControllerConfig& c) { c.R0_rod_radii = 1.185; }));
+  ASSERT_NO_FATAL_FAILURE(
+      faulty_session(0, 1, 1, r, false, 1, [](ControllerConfig& c) { c.R0_rod_radii = 1.185; }));
   EXPECT_TRUE(r.record.finished);
   EXPECT_TRUE(r.record.wraps.empty());
   EXPECT_EQ(r.record.stop_reason.rfind("unreachable", 0), 0u) << r.record.stop_reason;
-  EXPECT_NE(r.record.stop_reason.find("during the spiral (wrap 1); on the initial drape no spiral with R from 21 mm "
-                                      "down, or up to 22.9 mm, plans: "),
+  EXPECT_NE(r.record.stop_reason.find(
+                "during the spiral (wrap 1); on the initial drape no spiral with R from 21 mm "
+                "down, or up to 22.9 mm, plans: "),
             std::string::npos)
       << r.record.stop_reason;
   EXPECT_TRUE(logged(r, "unwrapping the rope to its initial drape"));
@@ -290,8 +320,9 @@ TEST(Session, ARopeGoneInTheFirstSpiralAgainWithTheSmallerRStopsTheSessionAsRope
   ASSERT_NO_FATAL_FAILURE(faulty_session(0, 1, 1, r, false, 2));
   EXPECT_TRUE(r.record.wraps.empty());
   EXPECT_EQ(r.record.stop_reason.rfind("rope_lost", 0), 0u) << r.record.stop_reason;
-  EXPECT_NE(r.record.stop_reason.find("during the spiral (wrap 1), again after unwrapping the rope"),
-            std::string::npos)
+  EXPECT_NE(
+      r.record.stop_reason.find("during the spiral (wrap 1), again after unwrapping the rope"),
+      std::string::npos)
       << r.record.stop_reason;
 }
 

@@ -6,7 +6,9 @@ namespace ropewrap {
 namespace {
 
 Result<int> half(int v) {
-  if (v % 2) return make_error(ErrorCode::kInvalidArgument, "value " + std::to_string(v) + " is odd, expected even");
+  if (v % 2)
+    return make_error(ErrorCode::kInvalidArgument,
+                      "value " + std::to_string(v) + " is odd, expected even");
   return v / 2;
 }
 
@@ -32,7 +34,8 @@ TEST(Result, StatusDefaultsToSuccess) {
 }
 
 TEST(ResultDeathTest, ValueOfAnErrorAborts) {
-  EXPECT_DEATH((void)half(3).value(), "Result::value\\(\\) on an error: invalid_argument: value 3 is odd");
+  EXPECT_DEATH((void)half(3).value(),
+               "Result::value\\(\\) on an error: invalid_argument: value 3 is odd");
 }
 
 }  // namespace

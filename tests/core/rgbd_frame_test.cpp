@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <opencv2/core.hpp>
 #include <fstream>
+#include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include "testing/temp_dir.hpp"
@@ -74,13 +74,15 @@ TEST_F(RgbdFrameTest, ColourDepthSizeMismatchIsRejected) {
   const auto r = load_frame(dir_);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().code, ErrorCode::kInvalidArgument);
-  EXPECT_NE(r.error().message.find("depth image is 320x240"), std::string::npos) << r.error().message;
+  EXPECT_NE(r.error().message.find("depth image is 320x240"), std::string::npos)
+      << r.error().message;
 }
 
 TEST_F(RgbdFrameTest, NanInCameraYamlIsAParseErrorNamingTheKey) {
   ASSERT_TRUE(save_frame(make_frame(), dir_).ok());
-  std::ofstream(dir_ / "camera.yaml") << "width: 640\nheight: 480\nfx: .nan\nfy: 613\ncx: 319.5\ncy: 239.5\n"
-                                         "depth_scale_m: 0.001\n";
+  std::ofstream(dir_ / "camera.yaml")
+      << "width: 640\nheight: 480\nfx: .nan\nfy: 613\ncx: 319.5\ncy: 239.5\n"
+         "depth_scale_m: 0.001\n";
   const auto r = load_frame(dir_);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().code, ErrorCode::kParseError);

@@ -63,17 +63,20 @@ TEST(Scenario, TheFixedSectionIsClampedUnlessTheRightArmIsToHoldIt) {
 }
 
 TEST(Scenario, ExplicitRopeKeysOverrideThePreset) {
-  const auto r = parse_scenario(with("rope", "rope: {preset: yarn_light, diameter_mm: 8.5, friction: 0.9}"));
+  const auto r =
+      parse_scenario(with("rope", "rope: {preset: yarn_light, diameter_mm: 8.5, friction: 0.9}"));
   ASSERT_TRUE(r.ok()) << r.error().brief();
   EXPECT_DOUBLE_EQ(r->rope.properties.diameter_m, 0.0085);
   EXPECT_DOUBLE_EQ(r->rope.properties.friction, 0.9);
-  EXPECT_DOUBLE_EQ(r->rope.properties.bending_stiffness_Nm2, rope_preset("yarn_light")->bending_stiffness_Nm2);
+  EXPECT_DOUBLE_EQ(r->rope.properties.bending_stiffness_Nm2,
+                   rope_preset("yarn_light")->bending_stiffness_Nm2);
 }
 
 TEST(Scenario, AllPaperScenariosParse) {
   for (const char* rod : {"1", "2"}) {
     for (const char* rope : {"1", "2", "3"}) {
-      const auto path = data_path(std::string("scenarios/paper/rod") + rod + "_rope" + rope + ".yaml");
+      const auto path =
+          data_path(std::string("scenarios/paper/rod") + rod + "_rope" + rope + ".yaml");
       const auto r = load_scenario(path);
       ASSERT_TRUE(r.ok()) << path << ": " << r.error().brief();
       EXPECT_DOUBLE_EQ(r->rod.radius_m, rod[0] == '1' ? 0.021 : 0.017);
@@ -86,51 +89,68 @@ TEST(Scenario, UnknownTopLevelKeyIsNamed) {
 }
 
 TEST(Scenario, UnknownNestedKeyIsNamedWithItsPath) {
-  expect_error(with("rod", "rod: {radius_mm: 21, length_mm: 280, center_m: [0.45, 0.02, 0.40], colour: red}"),
-               ErrorCode::kUnknownKey, "rod.colour: unknown key");
+  expect_error(
+      with("rod",
+           "rod: {radius_mm: 21, length_mm: 280, center_m: [0.45, 0.02, 0.40], colour: red}"),
+      ErrorCode::kUnknownKey,
+      "rod.colour: unknown key");
 }
 
 TEST(Scenario, MissingRequiredKeyIsNamed) {
-  expect_error(with("rod", "rod: {length_mm: 280, center_m: [0.45, 0.02, 0.40]}"), ErrorCode::kMissingKey,
+  expect_error(with("rod", "rod: {length_mm: 280, center_m: [0.45, 0.02, 0.40]}"),
+               ErrorCode::kMissingKey,
                "rod.radius_mm: missing, expected rod radius in mm");
 }
 
 TEST(Scenario, NegativeRadiusIsOutOfRange) {
   expect_error(with("rod", "rod: {radius_mm: -3, length_mm: 280, center_m: [0.45, 0.02, 0.40]}"),
-               ErrorCode::kInvalidArgument, "rod.radius_mm: -3 is out of range");
+               ErrorCode::kInvalidArgument,
+               "rod.radius_mm: -3 is out of range");
 }
 
 TEST(Scenario, WrongTypeIsReportedWithTheValueSeen) {
   expect_error(with("rod", "rod: {radius_mm: thick, length_mm: 280, center_m: [0.45, 0.02, 0.40]}"),
-               ErrorCode::kInvalidArgument, "rod.radius_mm: expected rod radius in mm, got 'thick'");
+               ErrorCode::kInvalidArgument,
+               "rod.radius_mm: expected rod radius in mm, got 'thick'");
   expect_error(with("rod", "rod: {radius_mm: 21, length_mm: 280, center_m: [0.45, 0.02]}"),
-               ErrorCode::kInvalidArgument, "a list of 3 numbers");
+               ErrorCode::kInvalidArgument,
+               "a list of 3 numbers");
 }
 
 TEST(Scenario, UnknownPresetListsTheKnownOnes) {
-  expect_error(with("rope", "rope: {preset: silk}"), ErrorCode::kInvalidArgument,
+  expect_error(with("rope", "rope: {preset: silk}"),
+               ErrorCode::kInvalidArgument,
                "rope.preset: unknown value 'silk', expected yarn_light | yarn_heavy | paracord");
 }
 
 TEST(Scenario, RodTheLeftArmCannotReachIsUnreachable) {
   expect_error(with("rod", "rod: {radius_mm: 21, length_mm: 280, center_m: [0.80, 0.02, 0.40]}"),
-               ErrorCode::kUnreachable, "outside the YuMi left arm's wrapping region");
+               ErrorCode::kUnreachable,
+               "outside the YuMi left arm's wrapping region");
   expect_error(with("rod", "rod: {radius_mm: 21, length_mm: 280, center_m: [0.45, 0.02, 0.10]}"),
-               ErrorCode::kUnreachable, "z is outside");
+               ErrorCode::kUnreachable,
+               "z is outside");
 }
 
 TEST(Scenario, CameraThatCannotSeeTheRodIsNotVisible) {
   // looking up, over the rod
-  expect_error(with("camera", "camera: {position_m: [1.05, 0.02, 0.48], look_at_m: [0.45, 0.02, 0.80]}"),
-               ErrorCode::kNotVisible, "outside the 1280x720 image");
+  expect_error(
+      with("camera", "camera: {position_m: [1.05, 0.02, 0.48], look_at_m: [0.45, 0.02, 0.80]}"),
+      ErrorCode::kNotVisible,
+      "outside the 1280x720 image");
   // too close: inside the D415's Min-Z
-  expect_error(with("camera", "camera: {position_m: [0.70, 0.02, 0.42], look_at_m: [0.45, 0.02, 0.40]}"),
-               ErrorCode::kNotVisible, "Min-Z");
+  expect_error(
+      with("camera", "camera: {position_m: [0.70, 0.02, 0.42], look_at_m: [0.45, 0.02, 0.40]}"),
+      ErrorCode::kNotVisible,
+      "Min-Z");
 }
 
 TEST(Scenario, NonD415ResolutionIsRejected) {
-  expect_error(with("camera", "camera: {width: 800, height: 600, position_m: [1.05, 0.02, 0.48], look_at_m: [0.45, 0.02, 0.40]}"),
-               ErrorCode::kInvalidArgument, "not a D415 colour mode");
+  expect_error(with("camera",
+                    "camera: {width: 800, height: 600, position_m: [1.05, 0.02, 0.48], look_at_m: "
+                    "[0.45, 0.02, 0.40]}"),
+               ErrorCode::kInvalidArgument,
+               "not a D415 colour mode");
 }
 
 TEST(Scenario, NotYamlIsAParseError) {

@@ -43,7 +43,8 @@ TEST(ScenarioVariants, VariantsParseAndStayWithinTheirRanges) {
     EXPECT_LE(std::abs(sc->rod.rpy_rad.z()), ranges.rod_yaw_deg_max * M_PI / 180 + 1e-9);
     EXPECT_LE((sc->camera.position_m - Eigen::Vector3d(1.05, -0.03, 0.46)).cwiseAbs().maxCoeff(),
               ranges.camera_shift_m_max + 5e-4);
-    EXPECT_GE(sc->camera.position_m.z(), 0.46 - 5e-4) << "a lower camera sees the marker behind the rod";
+    EXPECT_GE(sc->camera.position_m.z(), 0.46 - 5e-4)
+        << "a lower camera sees the marker behind the rod";
     EXPECT_LE((sc->camera.look_at_m - Eigen::Vector3d(0.45, -0.03, 0.34)).cwiseAbs().maxCoeff(),
               ranges.aim_shift_m_max + 5e-4);
     double dh = std::abs(hue_deg(sc->rod.color_rgb) - hue_deg(sc->rope.properties.color_rgb));

@@ -44,7 +44,8 @@ TEST(Dbscan, ChainBelowMinPointsIsNoise) {
 }
 
 TEST(VoxelDownsample, OneCentroidPerOccupiedCube) {
-  const std::vector<Eigen::Vector3f> pts{{0.001f, 0.001f, 0.001f}, {0.003f, 0.003f, 0.003f}, {0.011f, 0.f, 0.f}};
+  const std::vector<Eigen::Vector3f> pts{
+      {0.001f, 0.001f, 0.001f}, {0.003f, 0.003f, 0.003f}, {0.011f, 0.f, 0.f}};
   const auto v = voxel_downsample(pts, 0.004);
   ASSERT_EQ(v.size(), 2u);
   EXPECT_NEAR(v[0].x(), 0.002f, 1e-6f);
@@ -73,7 +74,10 @@ TEST(InscribedRectangle, RotatedRectangleIsRecoveredAlongItsDirection) {
   EXPECT_NEAR(centre.y, 150, 2);
 }
 
-std::vector<Eigen::Vector3d> half_cylinder(const Cylinder& c, const Eigen::Vector3d& viewer, double sigma, int seed,
+std::vector<Eigen::Vector3d> half_cylinder(const Cylinder& c,
+                                           const Eigen::Vector3d& viewer,
+                                           double sigma,
+                                           int seed,
                                            double half_angle = 1.3) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> noise(0, sigma);
@@ -122,7 +126,8 @@ TEST(CylinderFit, IcpBringsTheTemplateOntoTheSurface) {
 }
 
 TEST(CylinderFit, TooFewPointsIsAnError) {
-  auto fit = fit_cylinder(std::vector<Eigen::Vector3d>(5, Eigen::Vector3d::Zero()), Cylinder{}, 0.001, 100);
+  auto fit = fit_cylinder(
+      std::vector<Eigen::Vector3d>(5, Eigen::Vector3d::Zero()), Cylinder{}, 0.001, 100);
   ASSERT_FALSE(fit.ok());
   EXPECT_EQ(fit.error().code, ErrorCode::kInvalidArgument);
 }
@@ -130,7 +135,7 @@ TEST(CylinderFit, TooFewPointsIsAnError) {
 TEST(Hue, RedRopeWrappingThroughZeroSplitsFromABlueRod) {
   HueHistogram h{};
   for (int k = -3; k <= 3; ++k) h[(180 + k) % 180] += 100 - 20 * std::abs(k);  // red around 0
-  for (int k = -4; k <= 4; ++k) h[114 + k] += 1000 - 100 * std::abs(k);       // blue rod
+  for (int k = -4; k <= 4; ++k) h[114 + k] += 1000 - 100 * std::abs(k);        // blue rod
   const int offset = rotation_offset(h);
   const HueHistogram r = rotate(h, offset);
   const int t = otsu_threshold(r);

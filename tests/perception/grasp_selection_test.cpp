@@ -31,10 +31,11 @@ TEST_P(GraspAccuracy, ActivePointWithinFiveMillimetresOfTheTrueRopeAtLgp) {
     request.l_gp_active_m = l;
     auto g = select_grasp(f, rod, rope, request, GraspSelectionConfig{}, segmenter);
     ASSERT_TRUE(g.ok()) << g.error().brief();
-    const Eigen::Vector3d truth = testing::true_point_below_rod(drape_.world->rope_centreline(), sc.rod, l);
+    const Eigen::Vector3d truth =
+        testing::true_point_below_rod(drape_.world->rope_centreline(), sc.rod, l);
     EXPECT_LT((g->active.point_world - truth).norm(), 0.005)
-        << "l_gp " << m_to_mm(l) << " mm: " << g->active.point_world.transpose() << " vs " << truth.transpose()
-        << (g->active.extrapolated ? " (extrapolated)" : "");
+        << "l_gp " << m_to_mm(l) << " mm: " << g->active.point_world.transpose() << " vs "
+        << truth.transpose() << (g->active.extrapolated ? " (extrapolated)" : "");
     const Eigen::Vector2d truth_px = f.intrinsics.project(f.T_world_camera->inverse() * truth);
     EXPECT_EQ(g->active.extrapolated, truth_px.y() > f.intrinsics.height - 10) << m_to_mm(l);
     // the fixed section hangs behind the rod in this setup, and the result says so
@@ -43,7 +44,9 @@ TEST_P(GraspAccuracy, ActivePointWithinFiveMillimetresOfTheTrueRopeAtLgp) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Presets, GraspAccuracy, ::testing::Values("rod1_rope1", "rod1_rope2", "rod2_rope3"));
+INSTANTIATE_TEST_SUITE_P(Presets,
+                         GraspAccuracy,
+                         ::testing::Values("rod1_rope1", "rod1_rope2", "rod2_rope3"));
 
 // The paracord's drape (rod1_rope3, noise seed 3) and its estimates, settled once for the tests
 // that edit a copy of its frame.
@@ -61,8 +64,9 @@ class StiffCordDrape : public ::testing::Test {
 // A stiff cord's hanging section does not stay in the plane tangent to the rod: after a wrap the
 // paracord hung ~30 mm toward the camera and a pick placed on that plane closed on nothing. Here
 // the drape's hanging section is tilted 17 degrees toward the camera about the rod's lower edge:
-// each true centreline point and each rope pixel (and its edge pixels) comes nearer along its camera ray
-// by 0.3 x its height below the edge, capped at 45 mm (what a pendulum swing does to the depth).
+// each true centreline point and each rope pixel (and its edge pixels) comes nearer along its
+// camera ray by 0.3 x its height below the edge, capped at 45 mm (what a pendulum swing does to the
+// depth).
 TEST_F(StiffCordDrape, HangingSectionSwungTowardTheCameraIsPlacedFromDepth) {
   ASSERT_TRUE(drape_);
   const auto& [drape, rod, rope] = *drape_;
@@ -70,7 +74,9 @@ TEST_F(StiffCordDrape, HangingSectionSwungTowardTheCameraIsPlacedFromDepth) {
   const Pose& T_wc = *f.T_world_camera;
   const Eigen::Vector3d o = T_wc.translation();
   const double edge_z = sc_.rod.center_m.z() - sc_.rod.radius_m;
-  const auto nearer_m = [&](const Eigen::Vector3d& p) { return std::clamp(0.3 * (edge_z - p.z()), 0.0, 0.045); };
+  const auto nearer_m = [&](const Eigen::Vector3d& p) {
+    return std::clamp(0.3 * (edge_z - p.z()), 0.0, 0.045);
+  };
   const auto swung = [&](const Eigen::Vector3d& p) {
     const double z = (T_wc.inverse() * p).z();
     return Eigen::Vector3d(o + (1.0 - nearer_m(p) / z) * (p - o));
@@ -85,7 +91,8 @@ TEST_F(StiffCordDrape, HangingSectionSwungTowardTheCameraIsPlacedFromDepth) {
       const double z = f.depth_m(u, v);
       if (!rope_px.at<std::uint8_t>(v, u) || z <= 0) continue;
       const Eigen::Vector3d p = T_wc * f.intrinsics.unproject(u, v, z);
-      f.depth.at<std::uint16_t>(v, u) = static_cast<std::uint16_t>(std::lround((z - nearer_m(p)) / f.depth_scale_m));
+      f.depth.at<std::uint16_t>(v, u) =
+          static_cast<std::uint16_t>(std::lround((z - nearer_m(p)) / f.depth_scale_m));
     }
   }
   std::vector<Eigen::Vector3d> swung_centreline;
@@ -100,7 +107,8 @@ TEST_F(StiffCordDrape, HangingSectionSwungTowardTheCameraIsPlacedFromDepth) {
     const Eigen::Vector3d truth = testing::true_point_below_rod(swung_centreline, sc_.rod, l);
     EXPECT_TRUE(g->active.from_depth) << m_to_mm(l);
     EXPECT_LT((g->active.point_world - truth).norm(), 0.005)
-        << "l_gp " << m_to_mm(l) << " mm: " << g->active.point_world.transpose() << " vs " << truth.transpose();
+        << "l_gp " << m_to_mm(l) << " mm: " << g->active.point_world.transpose() << " vs "
+        << truth.transpose();
   }
 }
 
@@ -114,17 +122,24 @@ TEST_F(StiffCordDrape, ALooseHueRegionWiderThanTheRopeDoesNotCarryTheLineOffIt) 
   ASSERT_TRUE(drape_);
   const auto& [drape, rod, rope] = *drape_;
   RgbdFrame f = drape.frame;
-  const Eigen::Vector3d top = testing::true_point_below_rod(drape.world->rope_centreline(), sc_.rod, 0.10);
+  const Eigen::Vector3d top =
+      testing::true_point_below_rod(drape.world->rope_centreline(), sc_.rod, 0.10);
   const Eigen::Vector2d t = f.intrinsics.project(f.T_world_camera->inverse() * top);
   const cv::Point a(static_cast<int>(t.x()), static_cast<int>(t.y())), b = a + cv::Point(60, 80);
   const cv::Vec3b cord = f.color.at<cv::Vec3b>(a.y - 4, a.x);
   ASSERT_TRUE(cv::Rect(0, 0, f.color.cols, f.color.rows).contains(b + cv::Point(20, 10)));
   // the section ends on the slant: below the patch its pixels take the colour beside them
   for (int v = b.y + 10; v < f.color.rows; ++v) {
-    for (int u = a.x - 15; u <= a.x + 15; ++u) f.color.at<cv::Vec3b>(v, u) = f.color.at<cv::Vec3b>(v, a.x - 25);
+    for (int u = a.x - 15; u <= a.x + 15; ++u)
+      f.color.at<cv::Vec3b>(v, u) = f.color.at<cv::Vec3b>(v, a.x - 25);
   }
-  f.color(cv::Rect(a + cv::Point(-15, 0), b + cv::Point(15, 10))).setTo(cv::Scalar(146, 152, 167));  // hsv (9, 32, 167)
-  cv::line(f.color, a, b, cv::Scalar(cord[0], cord[1], cord[2]), std::max(3, static_cast<int>(rope.diameter_px)));
+  f.color(cv::Rect(a + cv::Point(-15, 0), b + cv::Point(15, 10)))
+      .setTo(cv::Scalar(146, 152, 167));  // hsv (9, 32, 167)
+  cv::line(f.color,
+           a,
+           b,
+           cv::Scalar(cord[0], cord[1], cord[2]),
+           std::max(3, static_cast<int>(rope.diameter_px)));
 
   const HueSegmenter segmenter(rope.hue, RopeEstimationConfig{}.gate);
   auto sections = find_rope_sections(f, rod, rope, GraspSelectionConfig{}, segmenter);

@@ -23,8 +23,10 @@ struct RodErrors {
 RodErrors errors(const RodEstimate& e, const RodSpec& truth, double length_m) {
   const Eigen::Vector3d u = truth.axis();
   const Eigen::Vector3d d = e.center_world - truth.center_m;
-  return {e.radius_m - truth.radius_m, (d - d.dot(u) * u).norm(),
-          std::acos(std::min(1.0, std::abs(e.axis_world.dot(u)))), e.length_m - length_m};
+  return {e.radius_m - truth.radius_m,
+          (d - d.dot(u) * u).norm(),
+          std::acos(std::min(1.0, std::abs(e.axis_world.dot(u)))),
+          e.length_m - length_m};
 }
 
 class RodAccuracy : public ::testing::TestWithParam<std::string> {};
@@ -55,7 +57,8 @@ TEST_P(RodAccuracy, RadiusUnbiasedAndPoseWithinTolerancesOverTenSeeds) {
       EXPECT_LT(e.position_m, 0.002) << source << " seed " << seed;
       EXPECT_LT(e.direction_rad, deg_to_rad(1.0)) << source << " seed " << seed;
       EXPECT_LT(std::abs(e.length_m), 0.005) << source << " seed " << seed;
-      EXPECT_LT(std::abs((rod->center_world - sc.rod.center_m).dot(sc.rod.axis())), 0.0025) << source << " seed " << seed;
+      EXPECT_LT(std::abs((rod->center_world - sc.rod.center_m).dot(sc.rod.axis())), 0.0025)
+          << source << " seed " << seed;
     }
   }
   for (const auto& errs : radius_err) {
@@ -93,8 +96,10 @@ TEST_P(RodTilted, AxisFollowsARodNotParallelToTheImage) {
   EXPECT_LT(std::abs(e.length_m), 0.005);
 }
 
-INSTANTIATE_TEST_SUITE_P(Poses, RodTilted,
-                         ::testing::Values(Tilted{"yawed10", {0, 0, 10}}, Tilted{"pitched5", {5, 0, 0}}),
+INSTANTIATE_TEST_SUITE_P(Poses,
+                         RodTilted,
+                         ::testing::Values(Tilted{"yawed10", {0, 0, 10}},
+                                           Tilted{"pitched5", {5, 0, 0}}),
                          [](const auto& info) { return info.param.name; });
 
 TEST(CameraLocalisation, MarkerAndDepthPlaceTheCameraWithinTwoMillimetres) {

@@ -35,7 +35,8 @@ TEST_P(RopeAccuracy, DiameterWithinOneMillimetreAndHueRangeSeparatesRopeFromRod)
 
   cv::Mat hsv;
   cv::cvtColor(f.color, hsv, cv::COLOR_BGR2HSV);
-  const cv::Mat rope_px = testing::true_rope_pixels(drape_.world->rope_centreline(), d, f, *f.T_world_camera);
+  const cv::Mat rope_px =
+      testing::true_rope_pixels(drape_.world->rope_centreline(), d, f, *f.T_world_camera);
   ASSERT_GT(cv::countNonZero(rope_px), 500);
   EXPECT_GE(fraction_in_range(hsv, rope_px, rope.hue), 0.95);
   // rod pixels: where the frame's depth is the true rod surface's, away from the rope
@@ -47,7 +48,9 @@ TEST_P(RopeAccuracy, DiameterWithinOneMillimetreAndHueRangeSeparatesRopeFromRod)
   EXPECT_LE(fraction_in_range(hsv, rod_px, rope.hue), 0.01);
 }
 
-INSTANTIATE_TEST_SUITE_P(Presets, RopeAccuracy, ::testing::Values("rod1_rope1", "rod1_rope2", "rod2_rope3"));
+INSTANTIATE_TEST_SUITE_P(Presets,
+                         RopeAccuracy,
+                         ::testing::Values("rod1_rope1", "rod1_rope2", "rod2_rope3"));
 
 TEST(RopeEstimation, RopeOfTheRodsColourIsReportedAsNoSecondColour) {
   Scenario sc = testing::paper_scenario("rod1_rope1");
@@ -64,7 +67,8 @@ TEST(RopeEstimation, RopeOfTheRodsColourIsReportedAsNoSecondColour) {
   auto rope = estimate_rope(f, rod.value(), RopeEstimationConfig{});
   ASSERT_FALSE(rope.ok());
   EXPECT_EQ(rope.error().code, ErrorCode::kNotVisible) << rope.error().brief();
-  EXPECT_NE(rope.error().message.find("another colour than the rod"), std::string::npos) << rope.error().brief();
+  EXPECT_NE(rope.error().message.find("another colour than the rod"), std::string::npos)
+      << rope.error().brief();
 }
 
 TEST(RopeEstimation, NoRopeOnTheRodIsNotVisible) {
@@ -84,7 +88,8 @@ TEST(RopeEstimation, NoRopeOnTheRodIsNotVisible) {
   auto rope = estimate_rope(f, rod.value(), RopeEstimationConfig{});
   ASSERT_FALSE(rope.ok());
   EXPECT_EQ(rope.error().code, ErrorCode::kNotVisible);
-  EXPECT_NE(rope.error().message.find("no rope on the rod"), std::string::npos) << rope.error().brief();
+  EXPECT_NE(rope.error().message.find("no rope on the rod"), std::string::npos)
+      << rope.error().brief();
 }
 
 }  // namespace

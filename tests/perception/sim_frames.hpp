@@ -7,10 +7,10 @@
 
 #include <cmath>
 #include <memory>
-#include <optional>
-#include <utility>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <string>
+#include <utility>
 
 #include "core/data_paths.hpp"
 #include "core/fiducial_marker.hpp"
@@ -64,24 +64,28 @@ inline DrapeFrame drape_frame(const Scenario& sc, std::uint64_t seed) {
 
 //! Rod estimation with the frame's true extrinsics and default configuration.
 inline Result<perception::RodEstimate> estimate_rod_default(const RgbdFrame& f) {
-  return perception::estimate_rod(f, *f.T_world_camera, world_marker_pose().translation(),
-                                  perception::RodEstimationConfig{});
+  return perception::estimate_rod(
+      f, *f.T_world_camera, world_marker_pose().translation(), perception::RodEstimationConfig{});
 }
 
 //! Pixels inside the visible rope, from the true centreline: discs of radius (d/2 - 1.5 px)
 //! around centreline samples whose depth matches what the frame shows there.
-inline cv::Mat true_rope_pixels(const std::vector<Eigen::Vector3d>& centreline, double diameter_m,
-                                const RgbdFrame& frame, const Pose& T_world_camera) {
+inline cv::Mat true_rope_pixels(const std::vector<Eigen::Vector3d>& centreline,
+                                double diameter_m,
+                                const RgbdFrame& frame,
+                                const Pose& T_world_camera) {
   cv::Mat mask = cv::Mat::zeros(frame.color.size(), CV_8UC1);
   const Pose T_camera_world = T_world_camera.inverse();
   for (std::size_t i = 0; i + 1 < centreline.size(); ++i) {
     for (int k = 0; k < 8; ++k) {
-      const Eigen::Vector3d p = T_camera_world * (centreline[i] + (k / 8.0) * (centreline[i + 1] - centreline[i]));
+      const Eigen::Vector3d p =
+          T_camera_world * (centreline[i] + (k / 8.0) * (centreline[i + 1] - centreline[i]));
       const Eigen::Vector2d q = frame.intrinsics.project(p);
       const int u = static_cast<int>(std::lround(q.x())), v = static_cast<int>(std::lround(q.y()));
       if (u < 0 || v < 0 || u >= frame.color.cols || v >= frame.color.rows) continue;
       const double z = frame.depth_m(u, v);
-      if (z <= 0 || std::abs(z - (p.z() - 0.5 * diameter_m)) > std::max(0.004, diameter_m)) continue;
+      if (z <= 0 || std::abs(z - (p.z() - 0.5 * diameter_m)) > std::max(0.004, diameter_m))
+        continue;
       const double r_px = 0.5 * diameter_m * frame.intrinsics.fx / p.z() - 1.5;
       cv::circle(mask, {u, v}, std::max(0, static_cast<int>(r_px)), 255, cv::FILLED);
     }
@@ -91,7 +95,9 @@ inline cv::Mat true_rope_pixels(const std::vector<Eigen::Vector3d>& centreline, 
 
 //! Pixels that see the true rod: the ray meets the rod's cylinder within its length and the
 //! frame's depth there is the surface's (within 4 mm), so occluders are left out.
-inline cv::Mat true_rod_pixels(const RodSpec& rod, const RgbdFrame& frame, const Pose& T_world_camera) {
+inline cv::Mat true_rod_pixels(const RodSpec& rod,
+                               const RgbdFrame& frame,
+                               const Pose& T_world_camera) {
   cv::Mat mask = cv::Mat::zeros(frame.color.size(), CV_8UC1);
   const Eigen::Vector3d o = T_world_camera.translation(), u = rod.axis();
   for (int v = 0; v < mask.rows; ++v) {
@@ -102,10 +108,12 @@ inline cv::Mat true_rod_pixels(const RodSpec& rod, const RgbdFrame& frame, const
       const Eigen::Vector3d d = T_world_camera.linear() * ray_c;  // z-normalised ray in world
       const Eigen::Vector3d w = o - rod.center_m;
       const Eigen::Vector3d wp = w - w.dot(u) * u, dp = d - d.dot(u) * u;
-      const double a = dp.squaredNorm(), b = 2 * wp.dot(dp), c = wp.squaredNorm() - rod.radius_m * rod.radius_m;
+      const double a = dp.squaredNorm(), b = 2 * wp.dot(dp),
+                   c = wp.squaredNorm() - rod.radius_m * rod.radius_m;
       const double disc = b * b - 4 * a * c;
       if (disc < 0) continue;
-      const double t = (-b - std::sqrt(disc)) / (2 * a);  // optical depth of the hit (ray has z = 1)
+      const double t =
+          (-b - std::sqrt(disc)) / (2 * a);  // optical depth of the hit (ray has z = 1)
       const Eigen::Vector3d hit = o + t * d;
       if (std::abs((hit - rod.center_m).dot(u)) > 0.5 * rod.length_m - 0.003) continue;
       if (std::abs(z - t) < 0.004) mask.at<std::uint8_t>(v, x) = 255;
@@ -116,7 +124,9 @@ inline cv::Mat true_rod_pixels(const RodSpec& rod, const RgbdFrame& frame, const
 
 //! The true centreline point at arc length `l` below the rod's lower edge along the hanging
 //! (active) section: from where the rope last passes the height of the rod's underside.
-inline Eigen::Vector3d true_point_below_rod(const std::vector<Eigen::Vector3d>& c, const RodSpec& rod, double l) {
+inline Eigen::Vector3d true_point_below_rod(const std::vector<Eigen::Vector3d>& c,
+                                            const RodSpec& rod,
+                                            double l) {
   const Pose T_rod_world = rod.T_world_rod().inverse();
   std::size_t start = 0;
   for (std::size_t i = 0; i < c.size(); ++i) {
@@ -137,7 +147,8 @@ inline Eigen::Vector3d true_point_below_rod(const std::vector<Eigen::Vector3d>& 
 
 //! Rod and rope estimated with defaults; empty (and a failed expectation naming the error)
 //! when either stage fails.
-inline std::optional<std::pair<perception::RodEstimate, perception::RopeEstimate>> rod_and_rope(const RgbdFrame& f) {
+inline std::optional<std::pair<perception::RodEstimate, perception::RopeEstimate>> rod_and_rope(
+    const RgbdFrame& f) {
   auto rod = estimate_rod_default(f);
   EXPECT_TRUE(rod.ok()) << rod.error().brief();
   if (!rod.ok()) return std::nullopt;

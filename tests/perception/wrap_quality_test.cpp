@@ -35,7 +35,8 @@ TEST_P(WrapQualityAccuracy, HeightGapAndCrossingMatchTheTruth) {
   spiral.radius_m = sc.rod.radius_m;
   spiral.lprime_m = 0.06;
   spiral.advance_m = mm_to_m(c.advance_mm);
-  auto world = sim::SimWorld::create(sc, {}, sim::InitialGrasp{true, spiral.radius_m, spiral.lprime_m});
+  auto world =
+      sim::SimWorld::create(sc, {}, sim::InitialGrasp{true, spiral.radius_m, spiral.lprime_m});
   ASSERT_TRUE(world.ok()) << world.error().brief();
   sim::SimWorld& w = *world.value();
   auto before = w.capture(sc.seed);
@@ -65,24 +66,29 @@ TEST_P(WrapQualityAccuracy, HeightGapAndCrossingMatchTheTruth) {
     // here 18.7 against 16.8 mm, the hanging section standing for the last turn's front pass
     // (the sessions' turns that went back 17-33 mm: within 2.4 mm), so 0.75 d, not 0.5 d
     EXPECT_LT(q->gap_m, 0.0);
-    EXPECT_NEAR(q->gap_m, *truth.gap_at_front_m, 0.75 * d) << "true front gap " << m_to_mm(*truth.gap_at_front_m);
+    EXPECT_NEAR(q->gap_m, *truth.gap_at_front_m, 0.75 * d)
+        << "true front gap " << m_to_mm(*truth.gap_at_front_m);
   }
   if (!truth.crossed) {
     ASSERT_TRUE(truth.gap_at_front_m.has_value());
     EXPECT_NEAR(q->gap_m, std::max(0.0, *truth.gap_at_front_m), 0.5 * d)
-        << "true front gap " << m_to_mm(*truth.gap_at_front_m) << " mm, turn average " << m_to_mm(*truth.gap_m);
+        << "true front gap " << m_to_mm(*truth.gap_at_front_m) << " mm, turn average "
+        << m_to_mm(*truth.gap_m);
     EXPECT_GE(q->q_a, 0.0);
     EXPECT_LT(q->q_a, 1.0);
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Wraps, WrapQualityAccuracy,
-    ::testing::Values(WrapCase{"paracord_tight", "rod1_rope3", 0}, WrapCase{"paracord_gap", "rod1_rope3", 40},
-                      WrapCase{"paracord_crossed", "rod1_rope3", -40}, WrapCase{"yarn_light_a20", "rod1_rope1", 20},
-                      WrapCase{"chenille_a10", "rod2_rope2", 10}, WrapCase{"yarn_light_tight", "rod1_rope1", -10},
-                      WrapCase{"chenille_tight", "rod2_rope2", -10}),
-    [](const auto& info) { return info.param.label; });
+INSTANTIATE_TEST_SUITE_P(Wraps,
+                         WrapQualityAccuracy,
+                         ::testing::Values(WrapCase{"paracord_tight", "rod1_rope3", 0},
+                                           WrapCase{"paracord_gap", "rod1_rope3", 40},
+                                           WrapCase{"paracord_crossed", "rod1_rope3", -40},
+                                           WrapCase{"yarn_light_a20", "rod1_rope1", 20},
+                                           WrapCase{"chenille_a10", "rod2_rope2", 10},
+                                           WrapCase{"yarn_light_tight", "rod1_rope1", -10},
+                                           WrapCase{"chenille_tight", "rod2_rope2", -10}),
+                         [](const auto& info) { return info.param.label; });
 
 // A tight light-yarn wrap (a = -10 mm on the 21 mm rod), simulated once for the tests that
 // edit its frame.
@@ -100,7 +106,8 @@ class TightYarnWrap : public ::testing::Test {
     spiral.radius_m = sc.rod.radius_m;
     spiral.lprime_m = 0.06;
     spiral.advance_m = -0.010;
-    auto world = sim::SimWorld::create(sc, {}, sim::InitialGrasp{true, spiral.radius_m, spiral.lprime_m});
+    auto world =
+        sim::SimWorld::create(sc, {}, sim::InitialGrasp{true, spiral.radius_m, spiral.lprime_m});
     if (!world || !sim::run_scripted_wrap(*world.value(), spiral).ok()) return;
     auto after = world.value()->capture(sc.seed + 1);
     const auto e = testing::estimated_drape(sc, sc.seed);
@@ -114,7 +121,9 @@ class TightYarnWrap : public ::testing::Test {
     delete shared_;
     shared_ = nullptr;
   }
-  void SetUp() override { ASSERT_NE(shared_, nullptr) << "the tight wrap could not be simulated and checked"; }
+  void SetUp() override {
+    ASSERT_NE(shared_, nullptr) << "the tight wrap could not be simulated and checked";
+  }
   // The tight wrap's frame to paint strands on: a copy with its own image, the rope's colour
   // (at the valley), d rounded to a pixel, the rod face's first row and its right end.
   struct Canvas {
@@ -124,7 +133,9 @@ class TightYarnWrap : public ::testing::Test {
   };
   static Canvas canvas() {
     const auto& [after, rod, rope, tight] = *shared_;
-    Canvas c{after, {}, static_cast<int>(std::lround(rope.diameter_px)),
+    Canvas c{after,
+             {},
+             static_cast<int>(std::lround(rope.diameter_px)),
              static_cast<int>(std::ceil(std::max(rod.outline_px[0].y, rod.outline_px[1].y))) + 2,
              static_cast<int>(std::min(rod.outline_px[1].x, rod.outline_px[2].x))};
     c.frame.color = after.color.clone();
@@ -150,8 +161,10 @@ TEST_F(TightYarnWrap, ALoopHangingUnderTheRodIsTheValley) {
   const cv::Point centre(static_cast<int>(tight.valley_px.x - 4 * rope.diameter_px),
                          static_cast<int>(edge + 0.016 * px_per_m));
   // the loop's lowest part, where it comes apart from the turn above it: a blob of ~2 d²
-  const cv::Size axes(static_cast<int>(0.8 * rope.diameter_px), static_cast<int>(0.8 * rope.diameter_px));
-  cv::ellipse(looped.color, centre, axes, 0, 0, 360, cv::Scalar(red[0], red[1], red[2]), cv::FILLED);
+  const cv::Size axes(static_cast<int>(0.8 * rope.diameter_px),
+                      static_cast<int>(0.8 * rope.diameter_px));
+  cv::ellipse(
+      looped.color, centre, axes, 0, 0, 360, cv::Scalar(red[0], red[1], red[2]), cv::FILLED);
   auto loop = check_wrap(looped, rod, rope, WrapQualityConfig{});
   ASSERT_TRUE(loop.ok()) << loop.error().brief();
   EXPECT_GT(loop->height_m, 0.014) << "tight turn " << m_to_mm(tight.height_m) << " mm";
@@ -165,12 +178,15 @@ TEST_F(TightYarnWrap, ALastTurnHiddenBelowTheRodReadsARopeRadius) {
   const auto& [after, rod, rope, tight] = *shared_;
   RgbdFrame hidden = after;
   hidden.color = after.color.clone();
-  const int edge = static_cast<int>(std::ceil(std::max(rod.outline_px[2].y, rod.outline_px[3].y))) + 1;
-  const cv::Vec3b wall = after.color.at<cv::Vec3b>(edge + 5, static_cast<int>(rod.outline_px[3].x) + 2);
+  const int edge =
+      static_cast<int>(std::ceil(std::max(rod.outline_px[2].y, rod.outline_px[3].y))) + 1;
+  const cv::Vec3b wall =
+      after.color.at<cv::Vec3b>(edge + 5, static_cast<int>(rod.outline_px[3].x) + 2);
   hidden.color.rowRange(edge, hidden.color.rows).setTo(cv::Scalar(wall[0], wall[1], wall[2]));
   auto q = check_wrap(hidden, rod, rope, WrapQualityConfig{});
   ASSERT_TRUE(q.ok()) << q.error().brief();
-  EXPECT_NEAR(q->height_m, 0.5 * rope.diameter_m, 1e-4) << "tight turn " << m_to_mm(tight.height_m) << " mm";
+  EXPECT_NEAR(q->height_m, 0.5 * rope.diameter_m, 1e-4)
+      << "tight turn " << m_to_mm(tight.height_m) << " mm";
 }
 
 // A turn beside a previous turn that touches the one before it: the previous turn's run is
@@ -183,17 +199,22 @@ TEST_F(TightYarnWrap, AGapIsMeasuredFromTheRightStrandOfTwoTouchingTurns) {
   auto [painted, rope_colour, w, top, right] = canvas();
   const int gap_px = 2 * w;
   const int x0 = static_cast<int>(tight.valley_px.x + 2.5 * w);
-  const int bottom = static_cast<int>(std::floor(std::min(rod.outline_px[2].y, rod.outline_px[3].y))) - 2;
+  const int bottom =
+      static_cast<int>(std::floor(std::min(rod.outline_px[2].y, rod.outline_px[3].y))) - 2;
   ASSERT_LT(x0 + 3 * w + gap_px, right);
-  cv::rectangle(painted.color, cv::Rect(x0, top, 2 * w, bottom - top), rope_colour, cv::FILLED);  // the pair
+  cv::rectangle(
+      painted.color, cv::Rect(x0, top, 2 * w, bottom - top), rope_colour, cv::FILLED);  // the pair
   const int last = x0 + 2 * w + gap_px;
-  cv::rectangle(painted.color, cv::Rect(last, top, w, painted.color.rows - top), rope_colour, cv::FILLED);
+  cv::rectangle(
+      painted.color, cv::Rect(last, top, w, painted.color.rows - top), rope_colour, cv::FILLED);
   auto q = check_wrap(painted, rod, rope, WrapQualityConfig{});
   ASSERT_TRUE(q.ok()) << q.error().brief();
   EXPECT_FALSE(q->went_back) << q->crossing_note;
   // centre spacing gap_px + w, minus d (w is d rounded to a pixel)
-  const double expected = (gap_px + w - rope.diameter_px) * rod.front_scale_m_per_px(painted.intrinsics.fx);
-  EXPECT_NEAR(q->gap_m, expected, 0.1 * rope.diameter_m) << "expected " << m_to_mm(expected) << " mm";
+  const double expected =
+      (gap_px + w - rope.diameter_px) * rod.front_scale_m_per_px(painted.intrinsics.fx);
+  EXPECT_NEAR(q->gap_m, expected, 0.1 * rope.diameter_m)
+      << "expected " << m_to_mm(expected) << " mm";
 }
 
 // A last turn laid partly onto the previous one: the two make a run no wider than 1.5 d but
@@ -208,14 +229,19 @@ TEST_F(TightYarnWrap, ALastTurnLaidOntoThePreviousOneLeavesNoGap) {
   const int pair = static_cast<int>(std::lround(1.6 * rope.diameter_px)) - 2;
   ASSERT_LE(pair, 1.5 * rope.diameter_px) << "the paper's rule would read the pair as touching";
   const int x0 = static_cast<int>(tight.valley_px.x + 2.5 * w);
-  const int bottom = static_cast<int>(std::floor(std::min(rod.outline_px[2].y, rod.outline_px[3].y))) - 2;
+  const int bottom =
+      static_cast<int>(std::floor(std::min(rod.outline_px[2].y, rod.outline_px[3].y))) - 2;
   ASSERT_LT(x0 + 3 * w + pair, right);
   cv::rectangle(painted.color, cv::Rect(x0, top, w - 2, bottom - top), rope_colour, cv::FILLED);
-  cv::rectangle(painted.color, cv::Rect(x0 + 3 * w, top, pair, painted.color.rows - top), rope_colour, cv::FILLED);
+  cv::rectangle(painted.color,
+                cv::Rect(x0 + 3 * w, top, pair, painted.color.rows - top),
+                rope_colour,
+                cv::FILLED);
   auto q = check_wrap(painted, rod, rope, WrapQualityConfig{});
   ASSERT_TRUE(q.ok()) << q.error().brief();
   EXPECT_FALSE(q->went_back) << q->crossing_note;
-  EXPECT_LT(q->gap_m, 0.1 * rope.diameter_m) << "a pair " << pair << " px wide, d " << rope.diameter_px << " px, read as one strand";
+  EXPECT_LT(q->gap_m, 0.1 * rope.diameter_m)
+      << "a pair " << pair << " px wide, d " << rope.diameter_px << " px, read as one strand";
 }
 
 // A turn that sprang forward: its hanging section slants back under the rod, so below the rod
@@ -231,19 +257,24 @@ TEST_F(TightYarnWrap, AHangingSectionSlantingBackUnderTheRodIsNotATurnThatWentBa
   const int edge = static_cast<int>(std::lround(0.5 * (rod.outline_px[2].y + rod.outline_px[3].y)));
   ASSERT_LT(x + w, right);
   cv::line(painted.color, {x, top}, {x, edge}, rope_colour, w - 2);
-  cv::line(painted.color, {x, edge}, {static_cast<int>(x - 3 * d), static_cast<int>(edge + 8 * d)}, rope_colour, w - 2);
+  cv::line(painted.color,
+           {x, edge},
+           {static_cast<int>(x - 3 * d), static_cast<int>(edge + 8 * d)},
+           rope_colour,
+           w - 2);
   auto q = check_wrap(painted, rod, rope, WrapQualityConfig{});
   ASSERT_TRUE(q.ok()) << q.error().brief();
   EXPECT_FALSE(q->went_back) << q->crossing_note;
-  EXPECT_GT(q->gap_m, 2 * rope.diameter_m) << "the painted strand lies ~5 d right of the tight wrap's last turn";
+  EXPECT_GT(q->gap_m, 2 * rope.diameter_m)
+      << "the painted strand lies ~5 d right of the tight wrap's last turn";
 }
 
 // A last turn that went back between earlier turns (a generated light-yarn variant at a = -12
 // mm: its front pass 15 mm on the fixed section's side of the previous turn, whose end hung as
 // a loop under the rod). Below the rod the previous turn's end meets the hanging section, and
-// followed up through the junction the section led to it, the face's rightmost strand: read as a turn
-// that sprang forward, "converged" on a crossed turn. Painted right of the tight wrap: the last
-// turn's front pass and, 1.5 d beyond it, the previous turn, both running down the face and
+// followed up through the junction the section led to it, the face's rightmost strand: read as a
+// turn that sprang forward, "converged" on a crossed turn. Painted right of the tight wrap: the
+// last turn's front pass and, 1.5 d beyond it, the previous turn, both running down the face and
 // joining 2.5 d below the rod, the hanging section slanting on from the junction as a sprung
 // turn's does.
 TEST_F(TightYarnWrap, AHangingSectionThatJoinsAnotherStrandBelowTheRodIsATurnThatWentBack) {
@@ -268,7 +299,8 @@ TEST_F(TightYarnWrap, AHangingSectionThatJoinsAnotherStrandBelowTheRodIsATurnTha
   EXPECT_TRUE(q->crossed);
   // the last turn's front pass 1.5 w on the fixed section's side of the previous turn: -(1.5 w + d)
   const double scale = rod.front_scale_m_per_px(painted.intrinsics.fx);
-  EXPECT_NEAR(q->gap_m, -((previous - last) + d) * scale, 0.5 * rope.diameter_m) << q->crossing_note;
+  EXPECT_NEAR(q->gap_m, -((previous - last) + d) * scale, 0.5 * rope.diameter_m)
+      << q->crossing_note;
 }
 
 // The arm went round but the rope stayed draped (a generated variant, r = 20.5 mm): one strand

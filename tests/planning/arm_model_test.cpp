@@ -22,11 +22,16 @@ ArmModel arm(const std::string& tip) {
 TEST(ArmModel, LeftChainHasTheDriversJointOrderAndAbbLimits) {
   const ArmModel a = arm("gripper_l_base");
   ASSERT_EQ(a.dof(), 7);
-  const std::vector<std::string> order{"yumi_joint_1_l", "yumi_joint_2_l", "yumi_joint_7_l", "yumi_joint_3_l",
-                                       "yumi_joint_4_l", "yumi_joint_5_l", "yumi_joint_6_l"};
+  const std::vector<std::string> order{"yumi_joint_1_l",
+                                       "yumi_joint_2_l",
+                                       "yumi_joint_7_l",
+                                       "yumi_joint_3_l",
+                                       "yumi_joint_4_l",
+                                       "yumi_joint_5_l",
+                                       "yumi_joint_6_l"};
   EXPECT_EQ(a.joint_names(), order);
-  EXPECT_NEAR(a.lower()[6], -3.996803987, 1e-9);   // axis 6: ±229°
-  EXPECT_NEAR(a.upper()[4], 5.061454831, 1e-9);    // axis 4: ±290°
+  EXPECT_NEAR(a.lower()[6], -3.996803987, 1e-9);  // axis 6: ±229°
+  EXPECT_NEAR(a.upper()[4], 5.061454831, 1e-9);   // axis 4: ±290°
   EXPECT_NEAR(a.max_velocity()[0], 3.141592654, 1e-9);
 }
 
@@ -40,7 +45,9 @@ TEST(ArmModel, ForwardKinematicsMatchesTheKdlTestVectors) {
   const std::vector<Vector> vectors{
       {"gripper_l_base", {0, 0, 0, 0, 0, 0, 0}, {0.5686, -0.0050, 0.5136}},
       {"gripper_l_base", {-1.4069, -2.0969, 0.7069, 0.2969, 0, 0, 0}, {0.3886, 0.3286, 0.2780}},
-      {"gripper_l_base", {-1.1694, -2.3213, 1.1694, -0.3665, 0.2792, 1.2392, -0.3491}, {0.1517, 0.3159, 0.0966}},
+      {"gripper_l_base",
+       {-1.1694, -2.3213, 1.1694, -0.3665, 0.2792, 1.2392, -0.3491},
+       {0.1517, 0.3159, 0.0966}},
       {"gripper_r_base", {0, 0, 0, 0, 0, 0, 0}, {0.5685, 0.0059, 0.5146}},
       {"gripper_r_base", {1.4069, -2.0969, -0.7069, 0.2969, 0, 0, 0}, {0.3894, -0.3272, 0.2777}},
   };
@@ -80,8 +87,10 @@ TEST_F(ArmModelErrors, TipNotBelowTheBaseIsRejected) {
 }
 
 TEST_F(ArmModelErrors, MissingAndBrokenFiles) {
-  EXPECT_EQ(ArmModel::load(dir_ / "none.urdf", {"world", "x"}).error().code, ErrorCode::kFileNotFound);
-  std::ofstream(dir_ / "bad.urdf") << "<robot name='x'><link name='a'/><joint name='j' type='revolute'>";
+  EXPECT_EQ(ArmModel::load(dir_ / "none.urdf", {"world", "x"}).error().code,
+            ErrorCode::kFileNotFound);
+  std::ofstream(dir_ / "bad.urdf")
+      << "<robot name='x'><link name='a'/><joint name='j' type='revolute'>";
   EXPECT_EQ(ArmModel::load(dir_ / "bad.urdf", {"world", "x"}).error().code, ErrorCode::kParseError);
 }
 

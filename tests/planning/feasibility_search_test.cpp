@@ -30,7 +30,8 @@ TEST(FeasibilitySearch, FindsACollisionFreeTimedSpiralWhenTheWristClearsTheRodsE
   LeftArmScene s;
   // a 120 mm rod whose +y end lies 10 mm beyond the wrap: the wrist passes beyond it
   const Pose rod = rod_frame({0.45, -0.04, 0.40}, Eigen::Vector3d::UnitY());
-  auto cc = CollisionChecker::create(s.tree, s.arm, s.right_arm_home(), {rod_body(rod, 0.021, 0.12), table_body()});
+  auto cc = CollisionChecker::create(
+      s.tree, s.arm, s.right_arm_home(), {rod_body(rod, 0.021, 0.12), table_body()});
   ASSERT_TRUE(cc.ok()) << cc.error().brief();
   auto f = find_feasible_spiral(s.ik, cc.value(), rod, 0.021, paper_start(0.03), s.home);
   ASSERT_TRUE(f.ok()) << f.error().brief();
@@ -50,14 +51,16 @@ TEST(FeasibilitySearch, FindsACollisionFreeTimedSpiralWhenTheWristClearsTheRodsE
 TEST(FeasibilitySearch, ClimbsBackAboveTheRequestedRadiusWhenNothingBelowIsFeasible) {
   LeftArmScene s;
   const Pose rod = rod_frame({0.45, -0.04, 0.40}, Eigen::Vector3d::UnitY());
-  auto cc = CollisionChecker::create(s.tree, s.arm, s.right_arm_home(), {rod_body(rod, 0.021, 0.12), table_body()});
+  auto cc = CollisionChecker::create(
+      s.tree, s.arm, s.right_arm_home(), {rod_body(rod, 0.021, 0.12), table_body()});
   ASSERT_TRUE(cc.ok()) << cc.error().brief();
   SpiralParams at_r = paper_start(0.03);
   at_r.radius_m = 0.021;
   auto none = find_feasible_spiral(s.ik, cc.value(), rod, 0.021, at_r, s.home);
   ASSERT_FALSE(none.ok());
   EXPECT_EQ(none.error().code, ErrorCode::kUnreachable);
-  EXPECT_NE(none.error().message.find("R from 21 mm down to r):"), std::string::npos) << none.error().message;
+  EXPECT_NE(none.error().message.find("R from 21 mm down to r):"), std::string::npos)
+      << none.error().message;
 
   FeasibilityOptions climb;
   climb.radius_ceiling_m = 1.5 * 0.021;
@@ -67,7 +70,8 @@ TEST(FeasibilitySearch, ClimbsBackAboveTheRequestedRadiusWhenNothingBelowIsFeasi
   EXPECT_LE(f->spiral.radius_m, 0.021 + 0.005 + 1e-9);  // the nearest feasible R, a few mm above r
   ASSERT_FALSE(f->rejected.empty());
   EXPECT_EQ(f->rejected.front().rfind("R 21 mm, L' 60 mm: ", 0), 0u) << f->rejected.front();
-  for (const auto& p : f->trajectory.points) EXPECT_FALSE(cc->first_contact(p.q).has_value()) << p.time_s;
+  for (const auto& p : f->trajectory.points)
+    EXPECT_FALSE(cc->first_contact(p.q).has_value()) << p.time_s;
 }
 
 // On a rod that extends under the wrist (280 mm centred at y = 0.02 m, the first scenario
@@ -76,12 +80,14 @@ TEST(FeasibilitySearch, ClimbsBackAboveTheRequestedRadiusWhenNothingBelowIsFeasi
 TEST(FeasibilitySearch, ReportsEveryRejectedPairWithItsContact) {
   LeftArmScene s;
   const Pose rod = rod_frame({0.45, 0.02, 0.40}, Eigen::Vector3d::UnitY());
-  auto cc = CollisionChecker::create(s.tree, s.arm, s.right_arm_home(), {rod_body(rod, 0.021, 0.28), table_body()});
+  auto cc = CollisionChecker::create(
+      s.tree, s.arm, s.right_arm_home(), {rod_body(rod, 0.021, 0.28), table_body()});
   ASSERT_TRUE(cc.ok());
   auto f = find_feasible_spiral(s.ik, cc.value(), rod, 0.021, paper_start(-0.02), s.home);
   ASSERT_FALSE(f.ok());
   EXPECT_EQ(f.error().code, ErrorCode::kUnreachable);
-  EXPECT_NE(f.error().message.find("R 31.5 mm, L' 60 mm: yumi_link_4_l touches rod"), std::string::npos)
+  EXPECT_NE(f.error().message.find("R 31.5 mm, L' 60 mm: yumi_link_4_l touches rod"),
+            std::string::npos)
       << f.error().message;
   EXPECT_NE(f.error().message.find("R 21.5 mm, L' 20 mm:"), std::string::npos) << f.error().message;
 }
@@ -92,7 +98,9 @@ TEST(CollisionChecker, HomeIsFreeAndTheShoulderMountIsAllowed) {
   ASSERT_TRUE(cc.ok());
   EXPECT_FALSE(cc->first_contact(s.home).has_value());
   const auto allowed = cc->allowed_pairs();
-  EXPECT_NE(std::find(allowed.begin(), allowed.end(), std::make_pair(std::string("yumi_link_1_l"), std::string("yumi_body"))),
+  EXPECT_NE(std::find(allowed.begin(),
+                      allowed.end(),
+                      std::make_pair(std::string("yumi_link_1_l"), std::string("yumi_body"))),
             allowed.end());
 }
 
@@ -121,7 +129,8 @@ TEST(CollisionChecker, TipPoseCheckLeavesOutTheForearm) {
   for (int i = 0; i < s.arm.dof(); ++i) q[s.arm.joint_names()[i]] = s.home[i];
   const Pose T_forearm = s.tree.link_poses(q).at("yumi_link_4_l");
   const Pose at_forearm = rod_frame(T_forearm.translation(), Eigen::Vector3d::UnitY());
-  auto cc = CollisionChecker::create(s.tree, s.arm, s.right_arm_home(), {rod_body(at_forearm, 0.02, 0.05)});
+  auto cc = CollisionChecker::create(
+      s.tree, s.arm, s.right_arm_home(), {rod_body(at_forearm, 0.02, 0.05)});
   ASSERT_TRUE(cc.ok());
   const auto joint_check = cc->first_contact(s.home);
   ASSERT_TRUE(joint_check.has_value());

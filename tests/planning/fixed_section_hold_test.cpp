@@ -13,7 +13,8 @@
 namespace ropewrap::planning {
 namespace {
 
-// the paper scenarios' rod: 120 mm, centre (0.45, -0.04, 0.40); the fixed section 65 mm from its free end
+// the paper scenarios' rod: 120 mm, centre (0.45, -0.04, 0.40); the fixed section 65 mm from its
+// free end
 const Pose kRod = rod_frame({0.45, -0.04, 0.40}, Eigen::Vector3d::UnitY());
 constexpr double kAxial = -0.005;
 
@@ -38,7 +39,8 @@ TEST(FixedSectionHold, TheRightArmReachesTheSectionBehindTheRodWithoutContact) {
   auto h = s.plan();
   ASSERT_TRUE(h.ok()) << h.error().brief();
   // the finger tips at the section: behind the rod, tangent, l_gp below its lower edge
-  const Eigen::Vector3d want = kRod * Eigen::Vector3d(-(0.021 + 0.0035), kAxial, -(0.021 + HoldOptions{}.below_rod_m));
+  const Eigen::Vector3d want =
+      kRod * Eigen::Vector3d(-(0.021 + 0.0035), kAxial, -(0.021 + HoldOptions{}.below_rod_m));
   EXPECT_LT((s.arm.fk(h->pick.points.back().q).translation() - want).norm(), 1e-4);
   // the rope runs vertically between the fingers
   EXPECT_GT(std::abs(s.arm.fk(h->pick.points.back().q).linear().col(1).z()), 0.999);
@@ -71,7 +73,8 @@ TEST(FixedSectionHold, TheGraspMovesAlongTheRodAwayFromTheWrapZone) {
   o.along_rod_m = 0.03;
   auto h = s.plan(o);
   ASSERT_TRUE(h.ok()) << h.error().brief();
-  const Eigen::Vector3d want = kRod * Eigen::Vector3d(-(0.021 + 0.0035), kAxial - 0.03, -(0.021 + o.below_rod_m));
+  const Eigen::Vector3d want =
+      kRod * Eigen::Vector3d(-(0.021 + 0.0035), kAxial - 0.03, -(0.021 + o.below_rod_m));
   EXPECT_LT((s.arm.fk(h->pick.points.back().q).translation() - want).norm(), 1e-4);
 }
 
@@ -85,8 +88,10 @@ TEST(FixedSectionHold, HeldAlongTheRodTheLeftArmsSpiralPlansAtANegativeAdvance) 
     WrapPlannerOptions o;
     o.hold.along_rod_m = along_rod_m;
     o.feasibility.radius_ceiling_m = 1.5 * r;
-    auto planner = WrapPlanner::create(data_path("robots/yumi/yumi.urdf"), data_path("robots/yumi/home.yaml"),
-                                       {{0.45, -0.04, 0.40}, Eigen::Vector3d::UnitY(), r, 0.12}, o);
+    auto planner = WrapPlanner::create(data_path("robots/yumi/yumi.urdf"),
+                                       data_path("robots/yumi/home.yaml"),
+                                       {{0.45, -0.04, 0.40}, Eigen::Vector3d::UnitY(), r, 0.12},
+                                       o);
     if (!planner) return planner.error();
     auto hold = planner->hold_fixed_section(d, fixed_section_axial_m(b, d, 1));
     if (!hold) return hold.error();
@@ -112,14 +117,18 @@ TEST(FixedSectionHold, HeldAlongTheRodTheLeftArmsSpiralPlansAtANegativeAdvance) 
 TEST(FixedSectionHold, ASectionInsideTheTableIsRefusedWithEveryDirectionsReason) {
   RightArmScene s;
   const Pose low = rod_frame({0.45, -0.04, 0.03}, Eigen::Vector3d::UnitY());
-  auto cc = CollisionChecker::create(s.tree, s.arm, s.home_joints, {rod_body(low, 0.021, 0.12), table_body()});
+  auto cc = CollisionChecker::create(
+      s.tree, s.arm, s.home_joints, {rod_body(low, 0.021, 0.12), table_body()});
   ASSERT_TRUE(cc.ok());
   HoldOptions o;
   o.yaw_deg = {0, 20};
   auto h = plan_fixed_section_hold(s.ik, cc.value(), low, 0.021, 0.007, kAxial, s.home, o);
   ASSERT_FALSE(h.ok());
   EXPECT_EQ(h.error().code, ErrorCode::kUnreachable);
-  for (const char* dir : {"yaw 0 deg, rope up", "yaw 0 deg, rope down", "yaw 20 deg, rope up", "yaw 20 deg, rope down"}) {
+  for (const char* dir : {"yaw 0 deg, rope up",
+                          "yaw 0 deg, rope down",
+                          "yaw 20 deg, rope up",
+                          "yaw 20 deg, rope down"}) {
     EXPECT_NE(h.error().message.find(dir), std::string::npos) << h.error().message;
   }
 }

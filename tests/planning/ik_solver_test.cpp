@@ -13,11 +13,14 @@
 namespace ropewrap::planning {
 namespace {
 
-ArmModel left_arm() { return ArmModel::load(data_path("robots/yumi/yumi.urdf"), {"world", "yumi_link_7_l"}).value(); }
+ArmModel left_arm() {
+  return ArmModel::load(data_path("robots/yumi/yumi.urdf"), {"world", "yumi_link_7_l"}).value();
+}
 
 Eigen::VectorXd random_q(const ArmModel& a, std::mt19937_64& rng) {
   Eigen::VectorXd q(a.dof());
-  for (int i = 0; i < a.dof(); ++i) q[i] = std::uniform_real_distribution<double>(a.lower()[i], a.upper()[i])(rng);
+  for (int i = 0; i < a.dof(); ++i)
+    q[i] = std::uniform_real_distribution<double>(a.lower()[i], a.upper()[i])(rng);
   return q;
 }
 
@@ -82,7 +85,8 @@ TEST(IkSolver, DistanceModeReturnsTheSolutionNearestTheSeed) {
     seed = seed.cwiseMax(arm.lower()).cwiseMin(arm.upper());
     auto s = ik.solve(arm.fk(truth), seed);
     ASSERT_TRUE(s.ok()) << s.error().brief();
-    EXPECT_LE((s->q - seed).norm(), (truth - seed).norm() + 1e-3) << "a farther branch was returned";
+    EXPECT_LE((s->q - seed).norm(), (truth - seed).norm() + 1e-3)
+        << "a farther branch was returned";
   }
 }
 
@@ -97,7 +101,8 @@ TEST(IkSolver, SameQueryGivesTheSameAnswer) {
 
 //! The left arm asked for a pose 2 m in front of the robot, out of its reach.
 Result<IkSolution> solve_out_of_reach(const IkOptions& o) {
-  return IkSolver(left_arm(), o).solve(pose_from_xyz_rpy({2.0, 0, 0.4}, {0, 0, 0}), Eigen::VectorXd::Zero(7));
+  return IkSolver(left_arm(), o)
+      .solve(pose_from_xyz_rpy({2.0, 0, 0.4}, {0, 0, 0}), Eigen::VectorXd::Zero(7));
 }
 
 TEST(IkSolver, UnreachableTargetNamesTheBestError) {
@@ -144,7 +149,8 @@ TEST(IkSolver, NonFiniteTargetAndBadSeedOrFixedJointAreInvalid) {
   Pose nan_pose = Pose::Identity();
   nan_pose.translation().x() = std::nan("");
   EXPECT_EQ(ik.solve(nan_pose, Eigen::VectorXd::Zero(7)).error().code, ErrorCode::kInvalidArgument);
-  EXPECT_EQ(ik.solve(Pose::Identity(), Eigen::VectorXd::Zero(6)).error().code, ErrorCode::kInvalidArgument);
+  EXPECT_EQ(ik.solve(Pose::Identity(), Eigen::VectorXd::Zero(6)).error().code,
+            ErrorCode::kInvalidArgument);
   EXPECT_EQ(ik.solve(Pose::Identity(), Eigen::VectorXd::Zero(7), FixedJoint{6, 9.0}).error().code,
             ErrorCode::kInvalidArgument);
 }

@@ -17,7 +17,9 @@ TEST(RobotTree, LeftArmJointsMoveTheLeftArmAndGripperOnly) {
   auto tree = RobotTree::load(data_path("robots/yumi/yumi.urdf").string());
   ASSERT_TRUE(tree.ok()) << tree.error().brief();
   const auto moved = tree->links_moved_by({"yumi_joint_1_l"});
-  const auto has = [&](const std::string& l) { return std::find(moved.begin(), moved.end(), l) != moved.end(); };
+  const auto has = [&](const std::string& l) {
+    return std::find(moved.begin(), moved.end(), l) != moved.end();
+  };
   EXPECT_TRUE(has("yumi_link_1_l"));
   EXPECT_TRUE(has("yumi_link_7_l"));
   EXPECT_TRUE(has("gripper_l_finger_r"));
@@ -33,14 +35,18 @@ TEST(RobotTree, LinkPosesFollowTheJointValues) {
   ASSERT_TRUE(tree.ok());
   // notes/yumi-model.md §8: left gripper_base at q = 0
   const auto poses = tree->link_poses({});
-  EXPECT_LT((poses.at("gripper_l_base").translation() - Eigen::Vector3d(0.5686, -0.0050, 0.5136)).norm(), 2e-4);
+  EXPECT_LT(
+      (poses.at("gripper_l_base").translation() - Eigen::Vector3d(0.5686, -0.0050, 0.5136)).norm(),
+      2e-4);
 }
 
 TEST(RobotTree, PosingByIndexGivesThePosesPosingByNameDoes) {
   auto tree = RobotTree::load(data_path("robots/yumi/yumi.urdf").string());
   ASSERT_TRUE(tree.ok());
-  const std::map<std::string, double> q{{"yumi_joint_1_l", 0.3}, {"yumi_joint_4_l", -0.7},
-                                        {"yumi_joint_2_r", 0.5}, {"gripper_l_joint", 0.01}};
+  const std::map<std::string, double> q{{"yumi_joint_1_l", 0.3},
+                                        {"yumi_joint_4_l", -0.7},
+                                        {"yumi_joint_2_r", 0.5},
+                                        {"gripper_l_joint", 0.01}};
   std::vector<double> values(tree->joint_count(), 0.0);
   for (const auto& [name, value] : q) {
     const int j = tree->joint_index(name);

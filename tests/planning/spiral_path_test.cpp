@@ -52,7 +52,8 @@ TEST(SpiralPath, GripperTurnsByTheWrapAngleAboutTheRodAxis) {
   for (double th : {0.5, 2.0, 4.0, 6.0}) {
     const Eigen::Matrix3d R = spiral_pose_in_rod(p, th).linear();
     // R = Ry(θ) R0: the start orientation turned by exactly θ about the rod axis
-    const Eigen::Matrix3d expected = Eigen::AngleAxisd(th, Eigen::Vector3d::UnitY()).toRotationMatrix() * R0;
+    const Eigen::Matrix3d expected =
+        Eigen::AngleAxisd(th, Eigen::Vector3d::UnitY()).toRotationMatrix() * R0;
     EXPECT_TRUE(R.isApprox(expected, 1e-12)) << th;
   }
 }
@@ -62,7 +63,8 @@ TEST(SpiralPath, RopeLeavesTheRodTangentially) {
   const auto p = params();
   for (double th : {0.3, 1.7, 3.1, 5.2}) {
     const Pose T = spiral_pose_in_rod(p, th);
-    const Eigen::Vector3d b(p.radius_m * std::cos(th), T.translation().y(), -p.radius_m * std::sin(th));
+    const Eigen::Vector3d b(
+        p.radius_m * std::cos(th), T.translation().y(), -p.radius_m * std::sin(th));
     const Eigen::Vector3d dir = (T.translation() - b).normalized();
     EXPECT_NEAR(dir.dot(T.linear().col(0)), 1.0, 1e-9);
     EXPECT_NEAR(dir.dot(Eigen::Vector3d(b.x(), 0, b.z()).normalized()), 0.0, 1e-9);

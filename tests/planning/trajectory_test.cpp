@@ -50,7 +50,8 @@ TEST(Trajectory, StartsAndEndsAtRestOnTheKnotsWithIncreasingTimes) {
   EXPECT_EQ(t->points.back().q, knots.back());
   EXPECT_LT(t->points.front().qd.norm(), 1e-12);  // no step at the start
   EXPECT_LT(t->points.back().qd.norm(), 1e-9);
-  for (std::size_t i = 1; i < t->points.size(); ++i) EXPECT_GT(t->points[i].time_s, t->points[i - 1].time_s);
+  for (std::size_t i = 1; i < t->points.size(); ++i)
+    EXPECT_GT(t->points[i].time_s, t->points[i - 1].time_s);
   // every knot lies on the trajectory (within the spacing of its points)
   for (const auto& k : knots) {
     double nearest = 1e9;
@@ -97,10 +98,12 @@ TEST(Trajectory, PositionAtMeetsThePointsAndFollowsTheMotionBetweenThem) {
   auto b = time_parameterise(kNames, wiggly_knots(), vmax, fine);
   ASSERT_TRUE(a.ok() && b.ok());
   ASSERT_NEAR(a->duration_s(), b->duration_s(), 1e-9);
-  for (const auto& p : a->points) EXPECT_LT((position_at(a.value(), p.time_s) - p.q).norm(), 1e-12) << p.time_s;
+  for (const auto& p : a->points)
+    EXPECT_LT((position_at(a.value(), p.time_s) - p.q).norm(), 1e-12) << p.time_s;
   // between the coarse points, the Hermite curve stays on the finely sampled trajectory
   double worst = 0;
-  for (const auto& p : b->points) worst = std::max(worst, (position_at(a.value(), p.time_s) - p.q).cwiseAbs().maxCoeff());
+  for (const auto& p : b->points)
+    worst = std::max(worst, (position_at(a.value(), p.time_s) - p.q).cwiseAbs().maxCoeff());
   EXPECT_LT(worst, 2e-4);
   // outside the span it holds the end points
   EXPECT_EQ(position_at(a.value(), -1.0), a->points.front().q);
@@ -120,7 +123,8 @@ TEST(Trajectory, ReversedRunsThePathBackwardsInTheSameTime) {
   EXPECT_EQ(r.points.back().q, t->points.front().q);
   for (double s : {0.1, 0.37, 0.5, 0.81}) {
     const double at = s * t->duration_s();
-    EXPECT_LT((position_at(r, at) - position_at(t.value(), t->duration_s() - at)).norm(), 1e-9) << s;
+    EXPECT_LT((position_at(r, at) - position_at(t.value(), t->duration_s() - at)).norm(), 1e-9)
+        << s;
   }
   const std::size_t mid = t->points.size() / 3;
   const TrajectoryPoint& f = t->points[mid];

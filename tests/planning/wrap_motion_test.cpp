@@ -19,19 +19,26 @@ namespace {
 // place: the collision checker refers to the tree and the arm).
 struct PlannedWrap {
   explicit PlannedWrap(double radius_m = 0.0315, double advance_m = 0.02)
-      : arm(ArmModel::load(data_path("robots/yumi/yumi.urdf"), {"world", "gripper_l_rope"}).value()),
+      : arm(ArmModel::load(data_path("robots/yumi/yumi.urdf"), {"world", "gripper_l_rope"})
+                .value()),
         tree(RobotTree::load(data_path("robots/yumi/yumi.urdf").string()).value()) {
     ik.emplace(arm, WrapPlannerOptions{}.ik);  // the planner's IK budget
-    const auto home_joints = load_joint_values(data_path("robots/yumi/home.yaml")).value();  // right arm stays
-    cc = CollisionChecker::create(tree, arm, home_joints, {rod_body(rod, 0.021, 0.12), table_body()}).value();
+    const auto home_joints =
+        load_joint_values(data_path("robots/yumi/home.yaml")).value();  // right arm stays
+    cc =
+        CollisionChecker::create(tree, arm, home_joints, {rod_body(rod, 0.021, 0.12), table_body()})
+            .value();
     home = select_joints(home_joints, arm.joint_names()).value();
     SpiralParams start;
     start.radius_m = radius_m;
     start.advance_m = advance_m;
     start.axial_origin_m = 0.03;
-    motion = plan_wrap_motion(*ik, *cc, rod, 0.021, start, home, [this](const SpiralParams& s) { return grasp_at(s); });
+    motion = plan_wrap_motion(
+        *ik, *cc, rod, 0.021, start, home, [this](const SpiralParams& s) { return grasp_at(s); });
   }
-  Eigen::Vector3d grasp_at(const SpiralParams& s) const { return geometric_grasp_point(rod, 0.021, 0.007, s); }
+  Eigen::Vector3d grasp_at(const SpiralParams& s) const {
+    return geometric_grasp_point(rod, 0.021, 0.007, s);
+  }
 
   ArmModel arm;
   RobotTree tree;
@@ -54,21 +61,26 @@ TEST(WrapMotion, SegmentsJoinUpAreCollisionFreeAndCommandTheGripper) {
   const Eigen::Vector3d grasp = w.grasp_at(m->spiral.spiral);
   // R = 1.5 r puts the grasp point (L = 258 mm under the rod) out of reach: the pick rejects it
   ASSERT_FALSE(m->spiral.rejected.empty());
-  EXPECT_NE(m->spiral.rejected.front().find("R 31.5 mm, L' 60 mm: "), std::string::npos) << m->spiral.rejected.front();
+  EXPECT_NE(m->spiral.rejected.front().find("R 31.5 mm, L' 60 mm: "), std::string::npos)
+      << m->spiral.rejected.front();
   EXPECT_LT(m->spiral.spiral.radius_m, 0.0315);
   std::vector<std::string> segments;
   for (const auto& s : m->segments) segments.push_back(s.name);
-  EXPECT_EQ(segments, (std::vector<std::string>{"approach", "pick", "connect", "spiral", "release", "withdraw", "align", "home"}));
+  EXPECT_EQ(segments,
+            (std::vector<std::string>{
+                "approach", "pick", "connect", "spiral", "release", "withdraw", "align", "home"}));
   EXPECT_EQ(m->segments[1].after, GripperCommand::kClose);
   EXPECT_EQ(m->segments[4].after, GripperCommand::kOpen);
   EXPECT_LT((m->segments.front().trajectory.points.front().q - w.home).norm(), 1e-9);
   for (std::size_t i = 1; i < m->segments.size(); ++i) {
     const auto& a = m->segments[i - 1].trajectory.points.back().q;
     const auto& b = m->segments[i].trajectory.points.front().q;
-    EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-3) << m->segments[i - 1].name << " -> " << m->segments[i].name;
+    EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-3)
+        << m->segments[i - 1].name << " -> " << m->segments[i].name;
   }
   for (const auto& s : m->segments) {
-    for (const auto& p : s.trajectory.points) EXPECT_FALSE(w.cc->first_contact(p.q).has_value()) << s.name;
+    for (const auto& p : s.trajectory.points)
+      EXPECT_FALSE(w.cc->first_contact(p.q).has_value()) << s.name;
   }
   // the grasp pose puts the rope point on the grasp point
   const Pose at_grasp = w.arm.fk(m->segments[1].trajectory.points.back().q);
@@ -84,11 +96,13 @@ TEST(WrapMotion, AWayHomeFromTheWithdrawalSkipsTheAlignment) {
   ASSERT_TRUE(w.motion->home_after_withdraw.has_value());
   const JointTrajectory& home = *w.motion->home_after_withdraw;
   ASSERT_EQ(w.motion->segments[5].name, "withdraw");
-  EXPECT_LT((home.points.front().q - w.motion->segments[5].trajectory.points.back().q).norm(), 1e-9);
+  EXPECT_LT((home.points.front().q - w.motion->segments[5].trajectory.points.back().q).norm(),
+            1e-9);
   EXPECT_LT((home.points.back().q - w.home).norm(), 1e-9);
   for (const auto& p : home.points) EXPECT_FALSE(w.cc->first_contact(p.q).has_value());
   EXPECT_LT(home.duration_s(),
-            w.motion->segments[6].trajectory.duration_s() + w.motion->segments[7].trajectory.duration_s());
+            w.motion->segments[6].trajectory.duration_s() +
+                w.motion->segments[7].trajectory.duration_s());
 }
 
 // For a rope that leaves the gripper part-way through the spiral: a stop every
@@ -96,7 +110,8 @@ TEST(WrapMotion, AWayHomeFromTheWithdrawalSkipsTheAlignment) {
 // and meets nothing — the straight line in joint space where that is free, else back along the
 // spiral first to an earlier stop (or the start) and home from there. With a = 0 at R 25.5 mm
 // the line from 3 s into the spiral passes the gripper base through the rod.
-TEST(WrapMotion, FromEachStopInTheSpiralTheWayHomeBacksAlongTheSpiralWhereTheLineHomeMeetsSomething) {
+TEST(WrapMotion,
+     FromEachStopInTheSpiralTheWayHomeBacksAlongTheSpiralWhereTheLineHomeMeetsSomething) {
   static const PlannedWrap flat(0.0255, 0.0);
   int backs = 0;
   for (const PlannedWrap* w : {&planned(), &flat}) {
@@ -117,14 +132,17 @@ TEST(WrapMotion, FromEachStopInTheSpiralTheWayHomeBacksAlongTheSpiralWhereTheLin
       for (std::size_t i = 0; i < exit->size(); ++i) {
         const JointTrajectory& part = exit.value()[i];
         if (i > 0) {
-          EXPECT_LT((part.points.front().q - exit.value()[i - 1].points.back().q).norm(), 1e-9) << t;
+          EXPECT_LT((part.points.front().q - exit.value()[i - 1].points.back().q).norm(), 1e-9)
+              << t;
         }
-        EXPECT_TRUE(part.points.front().qd.isZero() && part.points.back().qd.isZero()) << t << ": from rest to rest";
+        EXPECT_TRUE(part.points.front().qd.isZero() && part.points.back().qd.isZero())
+            << t << ": from rest to rest";
         for (const auto& p : part.points) EXPECT_FALSE(w->cc->first_contact(p.q).has_value()) << t;
       }
       EXPECT_LT((exit->back().points.back().q - w->home).norm(), 1e-9) << t;
       bool meets = false;
-      for (int i = 0; i <= 200 && !meets; ++i) meets = w->cc->first_contact(q + (w->home - q) * (i / 200.0)).has_value();
+      for (int i = 0; i <= 200 && !meets; ++i)
+        meets = w->cc->first_contact(q + (w->home - q) * (i / 200.0)).has_value();
       if (!meets) {
         EXPECT_EQ(exit->size(), 1u) << t << ": the line home is free";
         continue;
@@ -134,7 +152,8 @@ TEST(WrapMotion, FromEachStopInTheSpiralTheWayHomeBacksAlongTheSpiralWhereTheLin
       ASSERT_GE(exit->size(), 2u) << t;
       const Eigen::VectorXd& back_at = exit->front().points.back().q;
       bool on_spiral = (back_at - position_at(spiral, 0.0)).norm() < 1e-9;
-      for (std::size_t j = 0; j < k; ++j) on_spiral = on_spiral || (back_at - position_at(spiral, stops[j])).norm() < 1e-9;
+      for (std::size_t j = 0; j < k; ++j)
+        on_spiral = on_spiral || (back_at - position_at(spiral, stops[j])).norm() < 1e-9;
       EXPECT_TRUE(on_spiral) << t << ": the way back ends off the spiral's stops";
     }
   }
@@ -170,7 +189,8 @@ TEST(WrapMotion, ASpiralExitFromOutsideTheSpiralIsRejected) {
     auto exit = plan_spiral_exit(*w.ik, *w.cc, w.motion.value(), t);
     ASSERT_FALSE(exit.ok()) << t;
     EXPECT_EQ(exit.error().code, ErrorCode::kInvalidArgument);
-    EXPECT_NE(exit.error().message.find("inside the spiral"), std::string::npos) << exit.error().message;
+    EXPECT_NE(exit.error().message.find("inside the spiral"), std::string::npos)
+        << exit.error().message;
   }
 }
 
@@ -206,7 +226,8 @@ TEST(WrapMotion, AWithdrawalBeyondTheArmsReachEndsWhereTheReachEnds) {
   const FeasibleSpiral& spiral = w.motion->spiral;
   AuxOptions far;
   far.withdraw_m = 0.6;
-  auto m = plan_aux_motions(*w.ik, *w.cc, w.rod, 0.021, spiral, w.home, w.grasp_at(spiral.spiral), {}, far);
+  auto m = plan_aux_motions(
+      *w.ik, *w.cc, w.rod, 0.021, spiral, w.home, w.grasp_at(spiral.spiral), {}, far);
   ASSERT_TRUE(m.ok()) << m.error().brief();
   ASSERT_EQ(m->segments[5].name, "withdraw");
   const JointTrajectory& away = m->segments[5].trajectory;
@@ -220,14 +241,17 @@ TEST(WrapMotion, AWithdrawalBeyondTheArmsReachEndsWhereTheReachEnds) {
   EXPECT_LT((moved - moved.dot(line.normalized()) * line.normalized()).norm(), 1e-3);
   EXPECT_LT(Eigen::AngleAxisd(from.linear().transpose() * to.linear()).angle(), 1e-3);
   for (const auto& s : m->segments) {
-    for (const auto& p : s.trajectory.points) EXPECT_FALSE(w.cc->first_contact(p.q).has_value()) << s.name;
+    for (const auto& p : s.trajectory.points)
+      EXPECT_FALSE(w.cc->first_contact(p.q).has_value()) << s.name;
   }
   // the whole line required: no motion, the reason names the withdrawal's waypoint
   far.withdraw_min_m = far.withdraw_m;
-  auto all = plan_aux_motions(*w.ik, *w.cc, w.rod, 0.021, spiral, w.home, w.grasp_at(spiral.spiral), {}, far);
+  auto all = plan_aux_motions(
+      *w.ik, *w.cc, w.rod, 0.021, spiral, w.home, w.grasp_at(spiral.spiral), {}, far);
   ASSERT_FALSE(all.ok());
   EXPECT_EQ(all.error().code, ErrorCode::kUnreachable);
-  EXPECT_NE(all.error().message.find("withdraw waypoint"), std::string::npos) << all.error().message;
+  EXPECT_NE(all.error().message.find("withdraw waypoint"), std::string::npos)
+      << all.error().message;
 }
 
 }  // namespace

@@ -59,7 +59,8 @@ TEST(WrapPath, StepLargerThanTheBranchLimitIsRejectedNamingTheJoint) {
   o.max_joint_step_rad = deg_to_rad(10);  // the spiral's start moves joint 7 by 24 deg per step
   auto path = plan_spiral(ik, rod, first_wrap(0.021), home(), o);
   ASSERT_FALSE(path.ok());
-  EXPECT_NE(path.error().message.find("branch jump at spiral waypoint 2"), std::string::npos) << path.error().brief();
+  EXPECT_NE(path.error().message.find("branch jump at spiral waypoint 2"), std::string::npos)
+      << path.error().brief();
   EXPECT_NE(path.error().message.find("yumi_joint_7_l"), std::string::npos) << path.error().brief();
 }
 
@@ -78,7 +79,8 @@ TEST(WrapPath, TipPoseTestRejectsBeforeAnyIk) {
   auto path = plan_spiral(ik, rod, first_wrap(0.021), home(), o);
   ASSERT_FALSE(path.ok());
   EXPECT_EQ(path.error().code, ErrorCode::kUnreachable);
-  EXPECT_NE(path.error().message.find("below the test plane at spiral waypoint 1 (theta 5 deg)"), std::string::npos)
+  EXPECT_NE(path.error().message.find("below the test plane at spiral waypoint 1 (theta 5 deg)"),
+            std::string::npos)
       << path.error().message;
   EXPECT_EQ(calls, 1);
 }
@@ -96,7 +98,8 @@ TEST(WrapPath, RodOutOfReachNamesTheWaypoint) {
   auto path = plan_spiral(ik, rod, first_wrap(0.021), home());
   ASSERT_FALSE(path.ok());
   EXPECT_EQ(path.error().code, ErrorCode::kUnreachable);
-  EXPECT_NE(path.error().message.find("spiral waypoint 1 of 71"), std::string::npos) << path.error().brief();
+  EXPECT_NE(path.error().message.find("spiral waypoint 1 of 71"), std::string::npos)
+      << path.error().brief();
 }
 
 }  // namespace

@@ -17,15 +17,19 @@ TEST(WrapPlanner, ACeilingGivenForOnePlanStopsTheSearchClimbingAboveIt) {
   const double r = 0.021, d = 0.0032;
   WrapPlannerOptions o;
   o.feasibility.radius_ceiling_m = 1.5 * r;
-  auto planner = WrapPlanner::create(data_path("robots/yumi/yumi.urdf"), data_path("robots/yumi/home.yaml"),
-                                     {{0.45, -0.04, 0.40}, Eigen::Vector3d::UnitY(), r, 0.12}, o);
+  auto planner = WrapPlanner::create(data_path("robots/yumi/yumi.urdf"),
+                                     data_path("robots/yumi/home.yaml"),
+                                     {{0.45, -0.04, 0.40}, Eigen::Vector3d::UnitY(), r, 0.12},
+                                     o);
   ASSERT_TRUE(planner.ok()) << planner.error().brief();
   SpiralParams start;
   start.radius_m = r;
   start.lprime_m = 0.06;
   start.advance_m = 0.02;
   start.axial_origin_m = 0.03;
-  const auto grasp = [&](const SpiralParams& q) { return geometric_grasp_point(planner->T_world_rod(), r, d, q); };
+  const auto grasp = [&](const SpiralParams& q) {
+    return geometric_grasp_point(planner->T_world_rod(), r, d, q);
+  };
 
   auto climbed = planner->plan(start, grasp);
   ASSERT_TRUE(climbed.ok()) << climbed.error().brief();
@@ -34,7 +38,8 @@ TEST(WrapPlanner, ACeilingGivenForOnePlanStopsTheSearchClimbingAboveIt) {
   auto held = planner->plan(start, grasp, r);
   ASSERT_FALSE(held.ok());
   EXPECT_EQ(held.error().code, ErrorCode::kUnreachable);
-  EXPECT_NE(held.error().message.find("(R from 21 mm down to r):"), std::string::npos) << held.error().message;
+  EXPECT_NE(held.error().message.find("(R from 21 mm down to r):"), std::string::npos)
+      << held.error().message;
 
   // the options' ceiling is back for the next plan
   auto again = planner->plan(start, grasp);

@@ -22,7 +22,8 @@ RgbdFrame frame_of_grey(int grey) {
 class RecordedCameraTest : public testing::TempDirTest {};
 
 TEST_F(RecordedCameraTest, ReplaysTheFramesInNameOrderThenSaysItHasNoMore) {
-  for (const auto& [name, grey] : {std::pair<const char*, int>{"wrap_02", 20}, {"initial", 10}, {"wrap_01", 15}}) {
+  for (const auto& [name, grey] :
+       {std::pair<const char*, int>{"wrap_02", 20}, {"initial", 10}, {"wrap_01", 15}}) {
     std::filesystem::create_directories(dir_ / name);
     ASSERT_TRUE(write_frame_files(frame_of_grey(grey), dir_ / name).ok());
   }

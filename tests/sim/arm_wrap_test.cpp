@@ -21,7 +21,9 @@ struct ArmCase {
   double advance_mm;
 };
 
-void PrintTo(const ArmCase& c, std::ostream* os) { *os << c.scenario << " a " << c.advance_mm << " mm"; }
+void PrintTo(const ArmCase& c, std::ostream* os) {
+  *os << c.scenario << " a " << c.advance_mm << " mm";
+}
 
 Scenario paper(const std::string& name) {
   auto sc = load_scenario(data_path("scenarios/paper/" + name + ".yaml"));
@@ -31,7 +33,8 @@ Scenario paper(const std::string& name) {
 
 planning::WrapPlanner planner_for(const Scenario& sc) {
   auto p = planning::WrapPlanner::create(
-      data_path("robots/yumi/yumi.urdf"), data_path("robots/yumi/home.yaml"),
+      data_path("robots/yumi/yumi.urdf"),
+      data_path("robots/yumi/home.yaml"),
       {sc.rod.center_m, sc.rod.axis(), sc.rod.radius_m, sc.rod.length_m});
   EXPECT_TRUE(p.ok()) << p.error().brief();
   return std::move(p).value();
@@ -81,8 +84,10 @@ TEST_P(ArmWrap, MetricsMatchTheFloatingGripperWithinAThirdOfADiameter) {
   EXPECT_GT(a.winding_rad, 2 * 3.14159 + 2.5);
 }
 
-INSTANTIATE_TEST_SUITE_P(PaperRods, ArmWrap,
-                         ::testing::Values(ArmCase{"rod1_rope1", 26.5, 20}, ArmCase{"rod1_rope2", 26.5, 10},
+INSTANTIATE_TEST_SUITE_P(PaperRods,
+                         ArmWrap,
+                         ::testing::Values(ArmCase{"rod1_rope1", 26.5, 20},
+                                           ArmCase{"rod1_rope2", 26.5, 10},
                                            ArmCase{"rod2_rope3", 19.0, 10}));
 
 // The rope hanging free and the arm at home: what a wrap starts from.
@@ -134,7 +139,8 @@ planning::JointTrajectory approach_of(const planning::WrapPlanner& planner) {
   start.radius_m = 0.0265;
   start.advance_m = 0.02;
   auto m = planner.plan(start, [&](const planning::SpiralParams& sp) {
-    return planning::geometric_grasp_point(planner.T_world_rod(), planner.rod().radius_m, 0.007, sp);
+    return planning::geometric_grasp_point(
+        planner.T_world_rod(), planner.rod().radius_m, 0.007, sp);
   });
   EXPECT_TRUE(m.ok()) << m.error().brief();
   return m.ok() ? m->segments.front().trajectory : planning::JointTrajectory{};
@@ -148,8 +154,8 @@ TEST_F(ArmWrapStart, AWatchedTrajectoryThatKeepsHoldingStepsExactlyAsPlayTraject
   auto other = SimWorld::create(sc_, physics, {false, 0.0265, 0.06});
   ASSERT_TRUE(other.ok()) << other.error().brief();
   ASSERT_TRUE(play_trajectory(*world_, planner_.arm(), approach).ok());
-  auto watched = play_trajectory_watching(*other.value(), planner_.arm(), approach, [] { return true; },
-                                          {0.5, 1.0, 1.5}, 0.3);
+  auto watched = play_trajectory_watching(
+      *other.value(), planner_.arm(), approach, [] { return true; }, {0.5, 1.0, 1.5}, 0.3);
   ASSERT_TRUE(watched.ok()) << watched.error().brief();
   EXPECT_FALSE(watched->has_value());
   EXPECT_EQ(other.value()->save_state(), world_->save_state());
@@ -161,7 +167,8 @@ TEST_F(ArmWrapStart, ALossBrakesTheArmAlongThePathToRestAtTheNextStopItCanReach)
   const double t0 = world_->time_s();
   // the gripper "lets go" 0.8 s in: 1.0 s is the first stop still half a braking time ahead
   const auto holds = [&] { return world_->time_s() - t0 < 0.8 - 1e-9; };
-  auto stopped = play_trajectory_watching(*world_, planner_.arm(), approach, holds, {0.5, 1.0, 1.5}, 0.3);
+  auto stopped =
+      play_trajectory_watching(*world_, planner_.arm(), approach, holds, {0.5, 1.0, 1.5}, 0.3);
   ASSERT_TRUE(stopped.ok()) << stopped.error().brief();
   ASSERT_TRUE(stopped->has_value());
   EXPECT_EQ(stopped->value(), 1u);
@@ -169,14 +176,16 @@ TEST_F(ArmWrapStart, ALossBrakesTheArmAlongThePathToRestAtTheNextStopItCanReach)
   const Eigen::VectorXd q = planning::position_at(approach, 1.0);
   const auto& joints = world_->arm_joints();
   for (std::size_t j = 0; j < approach.joint_names.size(); ++j) {
-    EXPECT_NEAR(joints.at(approach.joint_names[j]), q[static_cast<int>(j)], 1e-12) << approach.joint_names[j];
+    EXPECT_NEAR(joints.at(approach.joint_names[j]), q[static_cast<int>(j)], 1e-12)
+        << approach.joint_names[j];
   }
 }
 
 TEST_F(ArmWrapStart, WatchingWithoutABrakingTimeIsRejectedBeforeAnyStep) {
   const planning::JointTrajectory approach = approach_of(planner_);
   const double t0 = world_->time_s();
-  auto r = play_trajectory_watching(*world_, planner_.arm(), approach, [] { return true; }, {1.0}, 0.0);
+  auto r = play_trajectory_watching(
+      *world_, planner_.arm(), approach, [] { return true; }, {1.0}, 0.0);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().code, ErrorCode::kInvalidArgument);
   EXPECT_EQ(world_->time_s(), t0);

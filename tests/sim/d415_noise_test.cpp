@@ -55,7 +55,8 @@ TEST(D415Noise, OcclusionShadowLiesLeftOfAForegroundEdge) {
   const RgbdFrame f = make_d415_frame(grey(1280, 720), z, k, o, 3);
   // shadow width = fx B (1/0.6 − 1/1.2) = 42 px left of column 700
   const double shadow = k.fx * o.depth.baseline_m * (1 / 0.6 - 1 / 1.2);
-  for (int u = 700 - static_cast<int>(shadow) + 2; u < 700; ++u) EXPECT_EQ(f.depth.at<uint16_t>(300, u), 0) << u;
+  for (int u = 700 - static_cast<int>(shadow) + 2; u < 700; ++u)
+    EXPECT_EQ(f.depth.at<uint16_t>(300, u), 0) << u;
   EXPECT_GT(f.depth.at<uint16_t>(300, 700 - static_cast<int>(shadow) - 3), 0);
   EXPECT_GT(f.depth.at<uint16_t>(300, 750), 0);  // the near surface itself is seen
   EXPECT_GT(f.depth.at<uint16_t>(300, 905), 0);  // no shadow right of it

@@ -21,7 +21,8 @@ struct Knee {
 };
 
 void PrintTo(const Knee& k, std::ostream* os) {
-  *os << k.preset << " on r " << k.rod_radius_mm << " mm: a* = " << k.tight_mm << " mm, open at " << k.open_mm << " mm";
+  *os << k.preset << " on r " << k.rod_radius_mm << " mm: a* = " << k.tight_mm << " mm, open at "
+      << k.open_mm << " mm";
 }
 
 class ScriptedWrap : public ::testing::TestWithParam<Knee> {};
@@ -34,7 +35,8 @@ TEST_P(ScriptedWrap, GapClosesAtTheKneeAndOpensAboveIt) {
   ASSERT_TRUE(tight.ok) << tight.error;
   ASSERT_TRUE(open.ok) << open.error;
   const double d = tight.rope_diameter_m;
-  ASSERT_TRUE(tight.metrics.gap_m && open.metrics.gap_m && tight.metrics.sag_m && open.metrics.sag_m);
+  ASSERT_TRUE(tight.metrics.gap_m && open.metrics.gap_m && tight.metrics.sag_m &&
+              open.metrics.sag_m);
   EXPECT_LE(*tight.metrics.gap_m, 0.1 * d) << k.preset;
   EXPECT_GE(*open.metrics.gap_m, 0.5 * d) << k.preset;
   EXPECT_FALSE(tight.metrics.crossed);
@@ -47,10 +49,14 @@ TEST_P(ScriptedWrap, GapClosesAtTheKneeAndOpensAboveIt) {
   EXPECT_GT(open.metrics.min_clearance_m, -0.001);
 }
 
-INSTANTIATE_TEST_SUITE_P(Presets, ScriptedWrap,
-                         ::testing::Values(Knee{"yarn_light", 21, 10, 30}, Knee{"yarn_heavy", 21, 20, 40},
-                                           Knee{"paracord", 21, 0, 20}, Knee{"yarn_light", 17, 10, 30},
-                                           Knee{"yarn_heavy", 17, 20, 40}, Knee{"paracord", 17, 0, 20}),
+INSTANTIATE_TEST_SUITE_P(Presets,
+                         ScriptedWrap,
+                         ::testing::Values(Knee{"yarn_light", 21, 10, 30},
+                                           Knee{"yarn_heavy", 21, 20, 40},
+                                           Knee{"paracord", 21, 0, 20},
+                                           Knee{"yarn_light", 17, 10, 30},
+                                           Knee{"yarn_heavy", 17, 20, 40},
+                                           Knee{"paracord", 17, 0, 20}),
                          [](const auto& info) {
                            return std::string(info.param.preset) + "_r" +
                                   std::to_string(static_cast<int>(info.param.rod_radius_mm));
@@ -75,7 +81,7 @@ TEST(ScriptedWrapFailure, SlotThatDoesNotHoldLosesTheRopeWithAReason) {
   ASSERT_TRUE(sc.ok());
   SimOptions o;
   o.render = false;
-  o.slot_squeeze = -1.0;       // a 3 r wide slot: clearance instead of interference
+  o.slot_squeeze = -1.0;  // a 3 r wide slot: clearance instead of interference
   o.pad_friction = 0.0;
   o.slot_radial_play_m = 0.03;
   auto world = SimWorld::create(sc.value(), o, {true, 0.021, 0.06});
@@ -85,7 +91,8 @@ TEST(ScriptedWrapFailure, SlotThatDoesNotHoldLosesTheRopeWithAReason) {
   const auto out = run_scripted_wrap(*world.value(), spiral);
   ASSERT_FALSE(out.ok());
   EXPECT_EQ(out.error().code, ErrorCode::kRopeLost);
-  EXPECT_NE(out.error().message.find("the rope left the gripper during the"), std::string::npos) << out.error().message;
+  EXPECT_NE(out.error().message.find("the rope left the gripper during the"), std::string::npos)
+      << out.error().message;
 }
 
 }  // namespace

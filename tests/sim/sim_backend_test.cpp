@@ -51,7 +51,8 @@ TEST_F(SimBackendClock, CountsSimulatedTimeOnAcrossAnUnwrapAndBackToASavedState)
   ASSERT_EQ(header.rfind("ropewrap-sim-state 3 ", 0), 0u) << header;
   const std::string rest((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::filesystem::path old = dir_ / "old_state";
-  std::ofstream(old, std::ios::binary) << "ropewrap-sim-state 2 " << robot.captures() << "\n" << rest;
+  std::ofstream(old, std::ios::binary) << "ropewrap-sim-state 2 " << robot.captures() << "\n"
+                                       << rest;
   ASSERT_TRUE(robot.restore_state(old).ok());
   EXPECT_NEAR(robot.clock_s(), 0.5, 1e-9);
 }
@@ -69,9 +70,12 @@ class RightArmHold : public ::testing::Test {
     auto b = SimBackend::create(scenario_, o);
     ASSERT_TRUE(b.ok()) << b.error().brief();
     backend_ = std::move(b).value();
-    auto p = planning::WrapPlanner::create(
-        data_path("robots/yumi/yumi.urdf"), data_path("robots/yumi/home.yaml"),
-        {scenario_.rod.center_m, scenario_.rod.axis(), scenario_.rod.radius_m, scenario_.rod.length_m});
+    auto p = planning::WrapPlanner::create(data_path("robots/yumi/yumi.urdf"),
+                                           data_path("robots/yumi/home.yaml"),
+                                           {scenario_.rod.center_m,
+                                            scenario_.rod.axis(),
+                                            scenario_.rod.radius_m,
+                                            scenario_.rod.length_m});
     ASSERT_TRUE(p.ok()) << p.error().brief();
     planner_.emplace(std::move(p).value());
   }
@@ -80,8 +84,8 @@ class RightArmHold : public ::testing::Test {
   //! closes the right gripper.
   void hold_at(double offset_m) {
     const double d = scenario_.rope.properties.diameter_m;
-    const double axial_m = planning::fixed_section_axial_m(backend_->world().axial_departure_m(), d,
-                                                           scenario_.rope.prewraps);
+    const double axial_m = planning::fixed_section_axial_m(
+        backend_->world().axial_departure_m(), d, scenario_.rope.prewraps);
     auto hold = planner_->hold_fixed_section(d, axial_m + offset_m);
     ASSERT_TRUE(hold.ok()) << hold.error().brief();
     ASSERT_TRUE(backend_->execute(hold->approach).ok());

@@ -32,7 +32,7 @@ TEST_P(SimWorldPreset, SettlesWithThePreWrapOnTheRodAndTheRopeInTheSlot) {
   ASSERT_TRUE(s.ok()) << s.error().brief();
   const WrapMetrics m = w.metrics();
   const double d = sc->rope.properties.diameter_m;
-  EXPECT_EQ(m.turns(), 1);                          // the pre-wrap
+  EXPECT_EQ(m.turns(), 1);  // the pre-wrap
   // the rope in contact with the rod: drape and pre-wrap (3π as laid) less where the held fixed
   // section and the active section pull away from the surface near A and B
   EXPECT_GT(m.winding_rad, 2.3 * kPi);
@@ -43,7 +43,9 @@ TEST_P(SimWorldPreset, SettlesWithThePreWrapOnTheRodAndTheRopeInTheSlot) {
   EXPECT_LT(w.rope_distance_to_gripper(), 0.5 * d + 0.004);
 }
 
-INSTANTIATE_TEST_SUITE_P(Presets, SimWorldPreset, ::testing::Values("yarn_light", "yarn_heavy", "paracord"));
+INSTANTIATE_TEST_SUITE_P(Presets,
+                         SimWorldPreset,
+                         ::testing::Values("yarn_light", "yarn_heavy", "paracord"));
 
 // The right arm's hold is planned from the departure point B the camera sees: the drape puts
 // the fixed section prewraps + ½ turns before it (planning::fixed_section_axial_m), within a
@@ -57,8 +59,10 @@ TEST(SimWorld, TheFixedSectionLiesPrewrapsAndAHalfTurnsBeforeTheDeparturePoint) 
     auto world = SimWorld::create(sc.value(), physics_only());
     ASSERT_TRUE(world.ok()) << world.error().brief();
     const double d = sc->rope.properties.diameter_m;
-    const double fixed_y = (sc->rod.T_world_rod().inverse() * world.value()->rope_centreline().front()).y();
-    EXPECT_NEAR(planning::fixed_section_axial_m(world.value()->axial_departure_m(), d, prewraps), fixed_y,
+    const double fixed_y =
+        (sc->rod.T_world_rod().inverse() * world.value()->rope_centreline().front()).y();
+    EXPECT_NEAR(planning::fixed_section_axial_m(world.value()->axial_departure_m(), d, prewraps),
+                fixed_y,
                 0.25 * d)
         << prewraps << " pre-wraps";
   }
@@ -79,7 +83,8 @@ TEST(SimWorld, ASlantedFixedSectionEndsAlongTheRodWhereTheHoldTakesIt) {
   const double d = sc->rope.properties.diameter_m;
   const Pose T_rod_world = sc->rod.T_world_rod().inverse();
   const Eigen::Vector3d end = T_rod_world * w.rope_centreline().front();
-  const double section_y = planning::fixed_section_axial_m(w.axial_departure_m(), d, sc->rope.prewraps);
+  const double section_y =
+      planning::fixed_section_axial_m(w.axial_departure_m(), d, sc->rope.prewraps);
   EXPECT_NEAR(end.y(), section_y - 0.03, 0.25 * d);
   EXPECT_NEAR(end.z(), -(sc->rod.radius_m + 0.04), 1e-3);
   EXPECT_EQ(w.metrics().turns(), 1);  // the pre-wrap still on the rod
@@ -106,7 +111,8 @@ TEST(SimWorld, ARestoredStateContinuesBitForBit) {
   ASSERT_TRUE(sc.ok());
   auto a = SimWorld::create(sc.value(), physics_only());
   ASSERT_TRUE(a.ok());
-  ASSERT_TRUE(a.value()->advance(0.4).ok());  // the drape still settling: contacts, slip, plastic set
+  ASSERT_TRUE(
+      a.value()->advance(0.4).ok());  // the drape still settling: contacts, slip, plastic set
   const std::string state = a.value()->save_state();
   ASSERT_TRUE(a.value()->advance(0.3).ok());
   auto b = SimWorld::create(sc.value(), physics_only());
@@ -133,7 +139,8 @@ TEST(SimWorld, CaptureSeesTheRodWhereTheScenarioPutsIt) {
   const Pose T_cw = f.T_world_camera->inverse();
   const Eigen::Vector3d c = scenario.rod.center_m + Eigen::Vector3d(0, -0.04, 0);
   const Eigen::Vector3d to_cam = (scenario.camera.position_m - c).normalized();
-  const Eigen::Vector3d surface = c + scenario.rod.radius_m * Eigen::Vector3d(to_cam.x(), 0, to_cam.z()).normalized();
+  const Eigen::Vector3d surface =
+      c + scenario.rod.radius_m * Eigen::Vector3d(to_cam.x(), 0, to_cam.z()).normalized();
   const Eigen::Vector3d p_c = T_cw * surface;
   const Eigen::Vector2d uv = f.intrinsics.project(p_c);
   const int u = static_cast<int>(std::lround(uv.x())), v = static_cast<int>(std::lround(uv.y()));
@@ -143,7 +150,8 @@ TEST(SimWorld, CaptureSeesTheRodWhereTheScenarioPutsIt) {
   // the marker on the robot is an OpenCV ArUco marker that OpenCV finds again
   std::vector<int> ids;
   std::vector<std::vector<cv::Point2f>> corners;
-  cv::aruco::detectMarkers(f.color, cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50), corners, ids);
+  cv::aruco::detectMarkers(
+      f.color, cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50), corners, ids);
   ASSERT_EQ(ids.size(), 1u);
   EXPECT_EQ(ids[0], 23);
 }
@@ -161,14 +169,22 @@ TEST(SimWorld, ArmLinksFollowCommandedJointsByForwardKinematics) {
     zero[std::string("yumi_joint_") + j + "_r"] = 0;
   }
   ASSERT_TRUE(w.set_arm_joints(zero).ok());
-  EXPECT_TRUE(w.robot_link_pose("gripper_l_base").translation().isApprox(Eigen::Vector3d(0.5686, -0.0050, 0.5136), 2e-4));
-  EXPECT_TRUE(w.robot_link_pose("gripper_r_base").translation().isApprox(Eigen::Vector3d(0.5685, 0.0059, 0.5146), 2e-4));
+  EXPECT_TRUE(w.robot_link_pose("gripper_l_base")
+                  .translation()
+                  .isApprox(Eigen::Vector3d(0.5686, -0.0050, 0.5136), 2e-4));
+  EXPECT_TRUE(w.robot_link_pose("gripper_r_base")
+                  .translation()
+                  .isApprox(Eigen::Vector3d(0.5685, 0.0059, 0.5146), 2e-4));
   const double q[] = {-1.1694, -2.3213, 1.1694, -0.3665, 0.2792, 1.2392, -0.3491};
   const char* names[] = {"1", "2", "7", "3", "4", "5", "6"};
   std::map<std::string, double> low;
   for (int i = 0; i < 7; ++i) low[std::string("yumi_joint_") + names[i] + "_l"] = q[i];
   ASSERT_TRUE(w.set_arm_joints(low).ok());
-  EXPECT_NEAR((w.robot_link_pose("gripper_l_base").translation() - Eigen::Vector3d(0.1517, 0.3159, 0.0966)).norm(), 0, 2e-4);
+  EXPECT_NEAR(
+      (w.robot_link_pose("gripper_l_base").translation() - Eigen::Vector3d(0.1517, 0.3159, 0.0966))
+          .norm(),
+      0,
+      2e-4);
 }
 
 TEST(SimWorld, UnknownJointIsRejectedAndNothingMoves) {
@@ -206,12 +222,14 @@ TEST(SimWorld, TruthJsonCarriesTheDesignKeys) {
   EXPECT_NEAR(j["rod"]["center_m"][2].get<double>(), 0.40, 1e-12);
   EXPECT_NEAR(j["rod"]["axis"][1].get<double>(), 1.0, 1e-12);
   EXPECT_NEAR(j["rope"]["diameter_mm"].get<double>(), 10.0, 1e-9);
-  for (const char* key : {"gap_mm", "sag_mm", "pitch_mm", "winding_deg", "crossed", "fixed_shift_mm"}) {
+  for (const char* key :
+       {"gap_mm", "sag_mm", "pitch_mm", "winding_deg", "crossed", "fixed_shift_mm"}) {
     EXPECT_TRUE(j["wrap"].contains(key)) << key;
   }
   EXPECT_EQ(j["marker"]["T_world_marker"].size(), 16u);
   // one point per 7.5 mm segment end (the sweep's rope on the 17 mm rod: 0.6325 m, 84 segments)
-  EXPECT_EQ(j["rope"]["centreline_m"].size(), std::lround(sc->rope.properties.length_m / 0.0075) + 1u);
+  EXPECT_EQ(j["rope"]["centreline_m"].size(),
+            std::lround(sc->rope.properties.length_m / 0.0075) + 1u);
 }
 
 }  // namespace

@@ -13,12 +13,12 @@ namespace {
 constexpr double kRod = 0.021, kD = 0.007, kR = kD / 2;
 
 struct Shape {
-  int turns{2};                 // full turns after the drape
-  double pitch{kD};             // axial advance per turn
-  double last_pitch{kD};        // pitch of the last turn
-  double last_sag{0};           // extra radius at the bottom of the last turn [m]
-  double last_lift{0};          // radius gained from the last top crossing to the front [m]
-  double last_slide{0};         // axial distance gained there: a turn that sprang along [m]
+  int turns{2};           // full turns after the drape
+  double pitch{kD};       // axial advance per turn
+  double last_pitch{kD};  // pitch of the last turn
+  double last_sag{0};     // extra radius at the bottom of the last turn [m]
+  double last_lift{0};    // radius gained from the last top crossing to the front [m]
+  double last_slide{0};   // axial distance gained there: a turn that sprang along [m]
   Pose T_world_rod{pose_from_xyz_rpy({0.45, 0.02, 0.40}, {0, 0, 0})};
 };
 
@@ -36,8 +36,10 @@ std::vector<Eigen::Vector3d> centreline(const Shape& s) {
     // before at every angle; the sag on the last wrap (between the last two top crossings)
     const double pitch = phi > end - 4 * kPi ? s.last_pitch : s.pitch;
     double rr = rho;
-    if (phi > end - 2.5 * kPi) rr += s.last_sag * std::max(0.0, std::sin(phi));  // bottom: sin φ = 1
-    const double spring = std::max(0.0, phi - (end - 0.5 * kPi)) / (0.5 * kPi);  // 0 at the top, 1 at the front
+    if (phi > end - 2.5 * kPi)
+      rr += s.last_sag * std::max(0.0, std::sin(phi));  // bottom: sin φ = 1
+    const double spring =
+        std::max(0.0, phi - (end - 0.5 * kPi)) / (0.5 * kPi);  // 0 at the top, 1 at the front
     rr += s.last_lift * spring;
     p.emplace_back(rr * std::cos(phi), y + s.last_slide * spring, -rr * std::sin(phi));
     y += pitch * step / (2 * kPi);

@@ -3,9 +3,8 @@
 // robot tree, an IK solver, and the robot's home joints (all of them, and the arm's in chain
 // order).
 
-#include <string>
-
 #include <Eigen/Core>
+#include <string>
 
 #include "core/data_paths.hpp"
 #include "core/joint_values.hpp"
@@ -19,7 +18,8 @@ struct YumiArmScene {
   explicit YumiArmScene(const std::string& tip)
       : arm(planning::ArmModel::load(data_path("robots/yumi/yumi.urdf"), {"world", tip}).value()) {}
   planning::ArmModel arm;
-  planning::RobotTree tree = planning::RobotTree::load(data_path("robots/yumi/yumi.urdf").string()).value();
+  planning::RobotTree tree =
+      planning::RobotTree::load(data_path("robots/yumi/yumi.urdf").string()).value();
   planning::IkSolver ik{arm};
   JointValues home_joints = load_joint_values(data_path("robots/yumi/home.yaml")).value();
   Eigen::VectorXd home = select_joints(home_joints, arm.joint_names()).value();

@@ -15,11 +15,15 @@ struct PointsAdaptor {
   std::size_t kdtree_get_point_count() const { return pts.size(); }
   Scalar kdtree_get_pt(std::size_t i, std::size_t d) const { return pts[i][static_cast<int>(d)]; }
   template <class B>
-  bool kdtree_get_bbox(B&) const { return false; }
+  bool kdtree_get_bbox(B&) const {
+    return false;
+  }
 };
 
 template <class Vector>
 using KdTree = nanoflann::KDTreeSingleIndexAdaptor<
-    nanoflann::L2_Simple_Adaptor<typename Vector::Scalar, PointsAdaptor<Vector>>, PointsAdaptor<Vector>, 3>;
+    nanoflann::L2_Simple_Adaptor<typename Vector::Scalar, PointsAdaptor<Vector>>,
+    PointsAdaptor<Vector>,
+    3>;
 
 }  // namespace ropewrap::perception::detail

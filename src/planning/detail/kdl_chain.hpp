@@ -26,8 +26,10 @@ inline Pose to_pose(const KDL::Frame& f) {
 
 inline KDL::Frame to_kdl(const Pose& T) {
   const auto& R = T.linear();
-  return KDL::Frame(KDL::Rotation(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2)),
-                    KDL::Vector(T.translation().x(), T.translation().y(), T.translation().z()));
+  return KDL::Frame(
+      KDL::Rotation(
+          R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2)),
+      KDL::Vector(T.translation().x(), T.translation().y(), T.translation().z()));
 }
 
 }  // namespace detail

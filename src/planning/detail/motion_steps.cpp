@@ -8,9 +8,15 @@
 namespace ropewrap::planning::detail {
 
 Result<std::vector<Eigen::VectorXd>> solve_poses_as_far_as_reached(
-    const IkSolver& ik, const std::string& name, const std::vector<Pose>& poses, const Eigen::VectorXd& seed,
-    const std::function<std::optional<double>(std::size_t)>& wrist, int wrist_index, double max_step_rad,
-    std::size_t required, const Pose& to_tip) {
+    const IkSolver& ik,
+    const std::string& name,
+    const std::vector<Pose>& poses,
+    const Eigen::VectorXd& seed,
+    const std::function<std::optional<double>(std::size_t)>& wrist,
+    int wrist_index,
+    double max_step_rad,
+    std::size_t required,
+    const Pose& to_tip) {
   std::vector<Eigen::VectorXd> knots{seed};
   for (std::size_t i = 0; i < poses.size(); ++i) {
     std::optional<FixedJoint> fixed;
@@ -18,8 +24,9 @@ Result<std::vector<Eigen::VectorXd>> solve_poses_as_far_as_reached(
     auto s = ik.solve(poses[i] * to_tip, knots.back(), fixed);
     if (!s) {
       if (i >= required) break;
-      return make_error(ErrorCode::kUnreachable, name + " waypoint " + std::to_string(i + 1) + " of " +
-                                                     std::to_string(poses.size()) + ": " + s.error().message);
+      return make_error(ErrorCode::kUnreachable,
+                        name + " waypoint " + std::to_string(i + 1) + " of " +
+                            std::to_string(poses.size()) + ": " + s.error().message);
     }
     Eigen::Index joint;
     const double step = (s->q - knots.back()).cwiseAbs().maxCoeff(&joint);
@@ -27,8 +34,8 @@ Result<std::vector<Eigen::VectorXd>> solve_poses_as_far_as_reached(
       if (i >= required) break;
       std::ostringstream m;
       m.precision(3);
-      m << name << " waypoint " << i + 1 << ": branch jump, joint " << ik.arm().joint_names()[joint] << " moves "
-        << rad_to_deg(step) << " deg in one step";
+      m << name << " waypoint " << i + 1 << ": branch jump, joint " << ik.arm().joint_names()[joint]
+        << " moves " << rad_to_deg(step) << " deg in one step";
       return make_error(ErrorCode::kUnreachable, m.str());
     }
     knots.push_back(s->q);
@@ -36,22 +43,31 @@ Result<std::vector<Eigen::VectorXd>> solve_poses_as_far_as_reached(
   return knots;
 }
 
-Result<std::vector<Eigen::VectorXd>> solve_poses(const IkSolver& ik, const std::string& name,
-                                                 const std::vector<Pose>& poses, const Eigen::VectorXd& seed,
-                                                 const std::function<std::optional<double>(std::size_t)>& wrist,
-                                                 int wrist_index, double max_step_rad, const Pose& to_tip) {
-  return solve_poses_as_far_as_reached(ik, name, poses, seed, wrist, wrist_index, max_step_rad, poses.size(), to_tip);
+Result<std::vector<Eigen::VectorXd>> solve_poses(
+    const IkSolver& ik,
+    const std::string& name,
+    const std::vector<Pose>& poses,
+    const Eigen::VectorXd& seed,
+    const std::function<std::optional<double>(std::size_t)>& wrist,
+    int wrist_index,
+    double max_step_rad,
+    const Pose& to_tip) {
+  return solve_poses_as_far_as_reached(
+      ik, name, poses, seed, wrist, wrist_index, max_step_rad, poses.size(), to_tip);
 }
 
-Result<JointTrajectory> timed_free(const IkSolver& ik, const CollisionChecker& collisions, const std::string& name,
-                                   const std::vector<Eigen::VectorXd>& knots, const FeasibilityOptions& o,
+Result<JointTrajectory> timed_free(const IkSolver& ik,
+                                   const CollisionChecker& collisions,
+                                   const std::string& name,
+                                   const std::vector<Eigen::VectorXd>& knots,
+                                   const FeasibilityOptions& o,
                                    const std::vector<std::size_t>& stops) {
   std::vector<std::size_t> ends;
   for (std::size_t k : stops) {
     if (k == 0 || k + 1 >= knots.size() || (!ends.empty() && k <= ends.back())) {
-      return make_error(ErrorCode::kInvalidArgument, name + ": stop at knot " + std::to_string(k) +
-                                                         ", expected increasing inner knots of " +
-                                                         std::to_string(knots.size()));
+      return make_error(ErrorCode::kInvalidArgument,
+                        name + ": stop at knot " + std::to_string(k) +
+                            ", expected increasing inner knots of " + std::to_string(knots.size()));
     }
     ends.push_back(k);
   }
@@ -60,8 +76,9 @@ Result<JointTrajectory> timed_free(const IkSolver& ik, const CollisionChecker& c
   std::size_t begin = 0;
   for (std::size_t end : ends) {
     // (no knots: an empty piece, which time_parameterise refuses)
-    const std::vector<Eigen::VectorXd> piece(knots.begin() + static_cast<std::ptrdiff_t>(begin),
-                                             knots.begin() + static_cast<std::ptrdiff_t>(std::min(end + 1, knots.size())));
+    const std::vector<Eigen::VectorXd> piece(
+        knots.begin() + static_cast<std::ptrdiff_t>(begin),
+        knots.begin() + static_cast<std::ptrdiff_t>(std::min(end + 1, knots.size())));
     auto t = time_parameterise(ik.arm().joint_names(), piece, ik.arm().max_velocity(), o.timing);
     if (!t) return make_error(t.error().code, name + ": " + t.error().message);
     if (joined.points.empty()) {

@@ -20,10 +20,11 @@ EglContext& egl() {
   static EglContext ctx;
   static std::once_flag once;
   std::call_once(once, [] {
-    auto get_platform_display =
-        reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+    auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
+        eglGetProcAddress("eglGetPlatformDisplayEXT"));
     if (get_platform_display) {
-      ctx.display = get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+      ctx.display =
+          get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     }
     if (ctx.display == EGL_NO_DISPLAY) ctx.display = eglGetDisplay(EGL_DEFAULT_DISPLAY);
     EGLint major = 0, minor = 0;
@@ -31,9 +32,19 @@ EglContext& egl() {
       ctx.error = "eglInitialize failed (is libegl-mesa0 installed?)";
       return;
     }
-    const EGLint config_attribs[] = {EGL_RED_SIZE,   8, EGL_GREEN_SIZE,      8, EGL_BLUE_SIZE, 8,
-                                     EGL_ALPHA_SIZE, 8, EGL_DEPTH_SIZE,      24,
-                                     EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+    const EGLint config_attribs[] = {EGL_RED_SIZE,
+                                     8,
+                                     EGL_GREEN_SIZE,
+                                     8,
+                                     EGL_BLUE_SIZE,
+                                     8,
+                                     EGL_ALPHA_SIZE,
+                                     8,
+                                     EGL_DEPTH_SIZE,
+                                     24,
+                                     EGL_RENDERABLE_TYPE,
+                                     EGL_OPENGL_BIT,
+                                     EGL_NONE};
     EGLConfig config;
     EGLint n = 0;
     if (!eglChooseConfig(ctx.display, config_attribs, &config, 1, &n) || n < 1) {
@@ -55,7 +66,8 @@ EglContext& egl() {
 
 }  // namespace
 
-Result<std::unique_ptr<OffscreenRenderer>> OffscreenRenderer::create(const mjModel* model, int width,
+Result<std::unique_ptr<OffscreenRenderer>> OffscreenRenderer::create(const mjModel* model,
+                                                                     int width,
                                                                      int height) {
   EglContext& ctx = egl();
   if (!ctx.error.empty()) return make_error(ErrorCode::kRenderError, ctx.error);
@@ -92,8 +104,10 @@ OffscreenRenderer::~OffscreenRenderer() {
   mjv_freeScene(&scene_);
 }
 
-const RenderedImages& OffscreenRenderer::render(const mjModel* model, mjData* data, int camera_id,
-                                         unsigned hidden_groups) {
+const RenderedImages& OffscreenRenderer::render(const mjModel* model,
+                                                mjData* data,
+                                                int camera_id,
+                                                unsigned hidden_groups) {
   EglContext& ctx = egl();
   eglMakeCurrent(ctx.display, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx.context);
   for (int g = 0; g < mjNGROUP; ++g) option_.geomgroup[g] = (hidden_groups >> g) & 1u ? 0 : 1;

@@ -23,14 +23,19 @@ class OffscreenRenderer {
  public:
   //! Creates the render context for `model` at the model's offscreen size. Errors:
   //! kRenderError (no EGL display/context, or the model's offscreen buffer is smaller).
-  static Result<std::unique_ptr<OffscreenRenderer>> create(const mjModel* model, int width, int height);
+  static Result<std::unique_ptr<OffscreenRenderer>> create(const mjModel* model,
+                                                           int width,
+                                                           int height);
   ~OffscreenRenderer();
   OffscreenRenderer(const OffscreenRenderer&) = delete;
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
 
   //! Renders camera `camera_id` of the current state `data`. Geom groups listed hidden in
   //! `hidden_groups` (bit i = group i) are not drawn. The images stay valid until the next call.
-  const RenderedImages& render(const mjModel* model, mjData* data, int camera_id, unsigned hidden_groups = 1u << 3);
+  const RenderedImages& render(const mjModel* model,
+                               mjData* data,
+                               int camera_id,
+                               unsigned hidden_groups = 1u << 3);
 
  private:
   OffscreenRenderer() = default;

@@ -18,17 +18,17 @@
 namespace ropewrap::sim::detail {
 
 struct RopeLayoutInput {
-  Pose T_world_rod;               //!< rod frame (spiral_path.hpp)
+  Pose T_world_rod;  //!< rod frame (spiral_path.hpp)
   double rod_radius_m{0.021};
   double rope_radius_m{0.0035};
   double rope_length_m{0.9};
   double segment_length_m{0.0075};
   int prewraps{0};
   double fixed_below_rod_m{0.013};  //!< l_gp of the fixed section below the rod's lower edge
-  double fixed_along_rod_m{0.0};    //!< the fixed end this far toward −y from A (a slanted section)
-  double axial_start_m{-0.02};      //!< rod-frame y where the rope leaves the fixed section
+  double fixed_along_rod_m{0.0};  //!< the fixed end this far toward −y from A (a slanted section)
+  double axial_start_m{-0.02};    //!< rod-frame y where the rope leaves the fixed section
   Eigen::Vector3d p_rod_grasp{0.021, 0, -0.19};  //!< gripper rope point at θ = 0, rod frame
-  double table_z_m{0.0};            //!< world z of the tabletop
+  double table_z_m{0.0};                         //!< world z of the tabletop
 };
 
 struct RopeLayout {

@@ -43,7 +43,9 @@ Eigen::Vector3d rotation_vector(const Eigen::Quaterniond& q) {
 
 }  // namespace
 
-RopeMechanics::RopeMechanics(const mjModel* model, int segments, int subchain_bodies,
+RopeMechanics::RopeMechanics(const mjModel* model,
+                             int segments,
+                             int subchain_bodies,
                              const RopeMechanicsParams& params)
     : model_(model), p_(params), k_(params.bending_stiffness_Nm2 / params.segment_length_m) {
   body_.resize(segments);
@@ -62,8 +64,10 @@ RopeMechanics::RopeMechanics(const mjModel* model, int segments, int subchain_bo
     Junction j{body_[i - 1], body_[i], Eigen::Quaterniond::Identity(), 0, 0};
     // explicit damping is only stable below ~I/dt; clamp it there (notes §2)
     const double c = k_ * p_.damping_time_s;
-    j.c_bend = std::min(c, 0.5 * std::min(model->body_inertia[3 * j.b + 1], model->body_inertia[3 * j.a + 1]) / dt);
-    j.c_twist = std::min(c, 0.5 * std::min(model->body_inertia[3 * j.b], model->body_inertia[3 * j.a]) / dt);
+    j.c_bend = std::min(
+        c, 0.5 * std::min(model->body_inertia[3 * j.b + 1], model->body_inertia[3 * j.a + 1]) / dt);
+    j.c_twist = std::min(
+        c, 0.5 * std::min(model->body_inertia[3 * j.b], model->body_inertia[3 * j.a]) / dt);
     junctions_.push_back(j);
   }
   std::lock_guard<std::mutex> lock(registry_mutex());
@@ -121,14 +125,16 @@ void RopeMechanics::apply_passive(const mjModel* m, mjData* d) const {
   }
   // air drag: ½ ρ C_d d l |v_n| v_n on the normal velocity, 10 % of that on the tangential one
   if (p_.drag_coefficient <= 0) return;
-  const double coeff = 0.5 * p_.air_density * p_.drag_coefficient * p_.rope_diameter_m * p_.segment_length_m;
+  const double coeff =
+      0.5 * p_.air_density * p_.drag_coefficient * p_.rope_diameter_m * p_.segment_length_m;
   for (int b : body_) {
     mjtNum vel[6];
     mj_objectVelocity(m, d, mjOBJ_BODY, b, vel, 0);
     const Eigen::Vector3d w(vel[0], vel[1], vel[2]);
     const Eigen::Map<const Eigen::Vector3d> origin(d->xpos + 3 * b), com(d->xipos + 3 * b);
     const Eigen::Vector3d v = Eigen::Vector3d(vel[3], vel[4], vel[5]) + w.cross(com - origin);
-    const Eigen::Vector3d t = Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>>(d->xmat + 9 * b).col(0);
+    const Eigen::Vector3d t =
+        Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>>(d->xmat + 9 * b).col(0);
     const Eigen::Vector3d vt = v.dot(t) * t, vn = v - vt;
     const Eigen::Vector3d f = -coeff * (vn.norm() * vn + 0.1 * vt.norm() * vt);
     mjtNum force[3] = {f.x(), f.y(), f.z()}, zero[3] = {0, 0, 0};

@@ -32,7 +32,10 @@ class RopeMechanics {
  public:
   //! Resolves the rope's bodies and hinges in `model` (names from scene_xml.hpp) and registers
   //! the passive callback for it. `segments` is the rope's body count.
-  RopeMechanics(const mjModel* model, int segments, int subchain_bodies, const RopeMechanicsParams& params);
+  RopeMechanics(const mjModel* model,
+                int segments,
+                int subchain_bodies,
+                const RopeMechanicsParams& params);
   ~RopeMechanics();
   RopeMechanics(const RopeMechanics&) = delete;
   RopeMechanics& operator=(const RopeMechanics&) = delete;
@@ -61,7 +64,8 @@ class RopeMechanics {
   RopeMechanicsParams p_;
   double k_{0};
   std::vector<int> body_;
-  std::vector<int> hinge_qpos_;  // qpos address of the y hinge of segment i (z follows), −1 at roots
+  std::vector<int>
+      hinge_qpos_;  // qpos address of the y hinge of segment i (z follows), −1 at roots
   std::vector<Junction> junctions_;
 };
 

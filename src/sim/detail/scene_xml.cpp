@@ -27,7 +27,8 @@ std::string quat(const Eigen::Quaterniond& q) {
 }
 
 std::string pose_attrs(const Pose& T) {
-  return "pos=\"" + vec(T.translation()) + "\" quat=\"" + quat(Eigen::Quaterniond(T.linear())) + "\"";
+  return "pos=\"" + vec(T.translation()) + "\" quat=\"" + quat(Eigen::Quaterniond(T.linear())) +
+         "\"";
 }
 
 std::string rgba(const std::array<std::uint8_t, 3>& c, double a = 1.0) {
@@ -40,10 +41,15 @@ std::string rgba(const std::array<std::uint8_t, 3>& c, double a = 1.0) {
 // rope with interference and two capsules parallel to the rope closing the slot radially
 // (notes/simulation-findings.md §2, "the part that needed the most iteration"). Frame: x along
 // the rope, y toward the gripper base (the fingers point along −y), z = x × y.
-void gripper_body(std::ostringstream& x, const std::string& name, const Pose& T, bool with_slot,
-                  double rope_radius, const SimOptions& o) {
+void gripper_body(std::ostringstream& x,
+                  const std::string& name,
+                  const Pose& T,
+                  bool with_slot,
+                  double rope_radius,
+                  const SimOptions& o) {
   x << "    <body name=\"" << name << "\" mocap=\"true\" " << pose_attrs(T) << ">\n";
-  x << "      <geom name=\"" << name << "_base\" type=\"box\" size=\"0.042 0.0465 0.035\" pos=\"0 0.0558 0\" "
+  x << "      <geom name=\"" << name
+    << "_base\" type=\"box\" size=\"0.042 0.0465 0.035\" pos=\"0 0.0558 0\" "
        "contype=\"0\" conaffinity=\"0\" material=\"robot\" group=\"1\"/>\n";
   for (int s : {-1, 1}) {
     x << "      <geom name=\"" << name << "_finger" << (s > 0 ? "p" : "n")
@@ -55,14 +61,16 @@ void gripper_body(std::ostringstream& x, const std::string& name, const Pose& T,
     const double hx = 0.5 * o.slot_length_m;
     const double slot_half_width = 0.5 * (2 * rope_radius - o.slot_squeeze * rope_radius);
     for (int s : {-1, 1}) {
-      x << "      <geom name=\"" << name << "_pad" << (s > 0 ? "p" : "n") << "\" type=\"box\" size=\"" << hx << " 0.005 "
-        << half_opening + 0.005 << "\" pos=\"0 " << s * (slot_half_width + 0.005) << " 0\" contype=\"" << kPadType
-        << "\" conaffinity=\"0\" friction=\"" << o.pad_friction << " 0.005 0.0001\" solref=\"" << o.pad_solref_s
-        << " 1\" group=\"" << kHiddenGroup << "\"/>\n";
+      x << "      <geom name=\"" << name << "_pad" << (s > 0 ? "p" : "n")
+        << "\" type=\"box\" size=\"" << hx << " 0.005 " << half_opening + 0.005 << "\" pos=\"0 "
+        << s * (slot_half_width + 0.005) << " 0\" contype=\"" << kPadType
+        << "\" conaffinity=\"0\" friction=\"" << o.pad_friction << " 0.005 0.0001\" solref=\""
+        << o.pad_solref_s << " 1\" group=\"" << kHiddenGroup << "\"/>\n";
       x << "      <geom name=\"" << name << "_stop" << (s > 0 ? "p" : "n")
-        << "\" type=\"capsule\" size=\"0.005\" fromto=\"" << -hx << " 0 " << s * (half_opening + 0.005) << " " << hx << " 0 "
-        << s * (half_opening + 0.005) << "\" contype=\"" << kPadType << "\" conaffinity=\"0\" friction=\""
-        << o.pad_friction << " 0.005 0.0001\" group=\"" << kHiddenGroup << "\"/>\n";
+        << "\" type=\"capsule\" size=\"0.005\" fromto=\"" << -hx << " 0 "
+        << s * (half_opening + 0.005) << " " << hx << " 0 " << s * (half_opening + 0.005)
+        << "\" contype=\"" << kPadType << "\" conaffinity=\"0\" friction=\"" << o.pad_friction
+        << " 0.005 0.0001\" group=\"" << kHiddenGroup << "\"/>\n";
     }
   }
   x << "    </body>\n";
@@ -71,7 +79,9 @@ void gripper_body(std::ostringstream& x, const std::string& name, const Pose& T,
 }  // namespace
 
 std::string rope_body_name(int segment) { return "rope_b" + std::to_string(segment); }
-std::string rope_hinge_name(int segment, char axis) { return "rope_h" + std::to_string(segment) + axis; }
+std::string rope_hinge_name(int segment, char axis) {
+  return "rope_h" + std::to_string(segment) + axis;
+}
 std::string robot_body_name(const std::string& link) { return "robot_" + link; }
 
 std::string scene_xml(const SceneXmlInput& in) {
@@ -88,21 +98,28 @@ std::string scene_xml(const SceneXmlInput& in) {
   x << "<mujoco model=\"ropewrap_" << sc.name << "\">\n";
   x << "  <compiler angle=\"radian\" autolimits=\"true\"/>\n";
   x << "  <option timestep=\"" << o.timestep_s
-    << "\" integrator=\"Euler\" solver=\"Newton\" iterations=\"50\" tolerance=\"1e-10\" cone=\"pyramidal\" "
+    << "\" integrator=\"Euler\" solver=\"Newton\" iterations=\"50\" tolerance=\"1e-10\" "
+       "cone=\"pyramidal\" "
        "impratio=\"1\" jacobian=\"auto\" gravity=\"0 0 -9.81\"/>\n";
   x << "  <size njmax=\"2000\" nconmax=\"600\" nstack=\"1500000\"/>\n";
-  x << "  <visual>\n    <global offwidth=\"" << k.width << "\" offheight=\"" << k.height << "\" fovy=\""
-    << rad_to_deg(k.fovy_rad()) << "\"/>\n";
-  x << "    <map znear=\"0.01\" zfar=\"20\"/>\n    <quality shadowsize=\"0\" offsamples=\"0\" numslices=\"16\" numstacks=\"8\"/>\n";
-  x << "    <headlight ambient=\"0.30 0.30 0.30\" diffuse=\"0.45 0.45 0.45\" specular=\"0.05 0.05 0.05\"/>\n";
+  x << "  <visual>\n    <global offwidth=\"" << k.width << "\" offheight=\"" << k.height
+    << "\" fovy=\"" << rad_to_deg(k.fovy_rad()) << "\"/>\n";
+  x << "    <map znear=\"0.01\" zfar=\"20\"/>\n    <quality shadowsize=\"0\" offsamples=\"0\" "
+       "numslices=\"16\" numstacks=\"8\"/>\n";
+  x << "    <headlight ambient=\"0.30 0.30 0.30\" diffuse=\"0.45 0.45 0.45\" specular=\"0.05 0.05 "
+       "0.05\"/>\n";
   x << "  </visual>\n";
-  x << "  <default>\n    <geom solref=\"0.004 1\" solimp=\"0.95 0.99 0.0005 0.5 2\" condim=\"3\"/>\n  </default>\n";
+  x << "  <default>\n    <geom solref=\"0.004 1\" solimp=\"0.95 0.99 0.0005 0.5 2\" "
+       "condim=\"3\"/>\n  </default>\n";
   x << "  <asset>\n";
-  x << "    <texture name=\"table_tex\" type=\"2d\" builtin=\"checker\" width=\"256\" height=\"256\" "
+  x << "    <texture name=\"table_tex\" type=\"2d\" builtin=\"checker\" width=\"256\" "
+       "height=\"256\" "
        "rgb1=\"0.78 0.74 0.68\" rgb2=\"0.72 0.68 0.62\"/>\n";
   x << "    <material name=\"table\" texture=\"table_tex\" texrepeat=\"8 8\" specular=\"0.1\"/>\n";
-  x << "    <material name=\"rod\" rgba=\"" << rgba(sc.rod.color_rgb) << "\" specular=\"0.2\" shininess=\"0.3\"/>\n";
-  x << "    <material name=\"rope\" rgba=\"" << rgba(rp.color_rgb) << "\" specular=\"0.02\" shininess=\"0.05\"/>\n";
+  x << "    <material name=\"rod\" rgba=\"" << rgba(sc.rod.color_rgb)
+    << "\" specular=\"0.2\" shininess=\"0.3\"/>\n";
+  x << "    <material name=\"rope\" rgba=\"" << rgba(rp.color_rgb)
+    << "\" specular=\"0.02\" shininess=\"0.05\"/>\n";
   x << "    <material name=\"robot\" rgba=\"0.86 0.86 0.84 1\" specular=\"0.15\"/>\n";
   x << "    <material name=\"finger\" rgba=\"0.25 0.25 0.27 1\" specular=\"0.1\"/>\n";
   x << "    <material name=\"support\" rgba=\"0.55 0.55 0.57 1\" specular=\"0.1\"/>\n";
@@ -127,35 +144,41 @@ std::string scene_xml(const SceneXmlInput& in) {
   x << "  </asset>\n";
 
   x << "  <worldbody>\n";
-  x << "    <light name=\"sun\" directional=\"true\" pos=\"1 0 2\" dir=\"-0.45 0 -1\" diffuse=\"0.5 0.5 0.5\" "
+  x << "    <light name=\"sun\" directional=\"true\" pos=\"1 0 2\" dir=\"-0.45 0 -1\" "
+       "diffuse=\"0.5 0.5 0.5\" "
        "specular=\"0.1 0.1 0.1\" castshadow=\"false\"/>\n";
-  x << "    <geom name=\"table\" type=\"plane\" size=\"1.6 1.2 0.01\" pos=\"0.4 0 0\" material=\"table\" contype=\"1\" "
+  x << "    <geom name=\"table\" type=\"plane\" size=\"1.6 1.2 0.01\" pos=\"0.4 0 0\" "
+       "material=\"table\" contype=\"1\" "
        "conaffinity=\"0\" friction=\"0.5 0.005 0.0001\"/>\n";
-  x << "    <geom name=\"wall\" type=\"box\" size=\"0.01 1.5 1.0\" pos=\"-0.75 0 1.0\" material=\"wall\" "
+  x << "    <geom name=\"wall\" type=\"box\" size=\"0.01 1.5 1.0\" pos=\"-0.75 0 1.0\" "
+       "material=\"wall\" "
        "contype=\"0\" conaffinity=\"0\"/>\n";
 
   // camera: MuJoCo looks along its −z with x right and y up
   const Pose Tc = sc.camera.T_world_camera();
-  x << "    <camera name=\"d415\" pos=\"" << vec(Tc.translation()) << "\" xyaxes=\"" << vec(Tc.linear().col(0)) << " "
-    << vec(-Tc.linear().col(1)) << "\" fovy=\"" << rad_to_deg(k.fovy_rad()) << "\"/>\n";
+  x << "    <camera name=\"d415\" pos=\"" << vec(Tc.translation()) << "\" xyaxes=\""
+    << vec(Tc.linear().col(0)) << " " << vec(-Tc.linear().col(1)) << "\" fovy=\""
+    << rad_to_deg(k.fovy_rad()) << "\"/>\n";
 
   // rod: collision capsule (analytic contacts), visual prism on top; cantilevered from one post
   // under its right (-y) end, so the left wrist can pass beyond its free (+y) end
   const Pose Tr = sc.rod.T_world_rod();
   const double hl = 0.5 * sc.rod.length_m;
   x << "    <body name=\"rod\" " << pose_attrs(Tr) << ">\n";
-  x << "      <geom name=\"rod_collision\" type=\"capsule\" size=\"" << sc.rod.radius_m << "\" fromto=\"0 " << -hl
-    << " 0 0 " << hl << " 0\" contype=\"1\" conaffinity=\"0\" friction=\"" << rp.friction
+  x << "      <geom name=\"rod_collision\" type=\"capsule\" size=\"" << sc.rod.radius_m
+    << "\" fromto=\"0 " << -hl << " 0 0 " << hl
+    << " 0\" contype=\"1\" conaffinity=\"0\" friction=\"" << rp.friction
     << " 0.005 0.0001\" group=\"" << kHiddenGroup << "\"/>\n";
-  x << "      <geom name=\"rod_visual\" type=\"mesh\" mesh=\"rod_mesh\" contype=\"0\" conaffinity=\"0\" "
+  x << "      <geom name=\"rod_visual\" type=\"mesh\" mesh=\"rod_mesh\" contype=\"0\" "
+       "conaffinity=\"0\" "
        "material=\"rod\" mass=\"0\"/>\n";
   {
     // the post under the right end, down to the table (world z = 0)
     const Eigen::Vector3d end_w = Tr * Eigen::Vector3d(0, -(hl - 0.012), 0);
     const Eigen::Vector3d foot = Tr.inverse() * Eigen::Vector3d(end_w.x(), end_w.y(), 0.0);
     const Eigen::Vector3d top = Eigen::Vector3d(0, -(hl - 0.012), -sc.rod.radius_m);
-    x << "      <geom name=\"support_r\" type=\"capsule\" size=\"0.012\" fromto=\""
-      << vec(foot) << " " << vec(top) << "\" material=\"support\" contype=\"1\" conaffinity=\"0\"/>\n";
+    x << "      <geom name=\"support_r\" type=\"capsule\" size=\"0.012\" fromto=\"" << vec(foot)
+      << " " << vec(top) << "\" material=\"support\" contype=\"1\" conaffinity=\"0\"/>\n";
   }
   x << "    </body>\n";
 
@@ -163,10 +186,12 @@ std::string scene_xml(const SceneXmlInput& in) {
   for (const planning::RobotLink& link : in.robot->links()) {
     const auto it = in.robot_link_poses.find(link.name);
     if (it == in.robot_link_poses.end()) continue;
-    x << "    <body name=\"" << robot_body_name(link.name) << "\" mocap=\"true\" " << pose_attrs(it->second) << ">\n";
+    x << "    <body name=\"" << robot_body_name(link.name) << "\" mocap=\"true\" "
+      << pose_attrs(it->second) << ">\n";
     int n = 0;
     for (const planning::CollisionPrimitive& p : link.primitives) {
-      x << "      <geom name=\"" << robot_body_name(link.name) << "_" << n++ << "\" " << pose_attrs(p.T_link_geom);
+      x << "      <geom name=\"" << robot_body_name(link.name) << "_" << n++ << "\" "
+        << pose_attrs(p.T_link_geom);
       if (p.shape == planning::CollisionPrimitive::Shape::kBox) {
         x << " type=\"box\" size=\"" << vec(0.5 * p.size) << "\"";
       } else if (p.shape == planning::CollisionPrimitive::Shape::kCylinder) {
@@ -180,7 +205,8 @@ std::string scene_xml(const SceneXmlInput& in) {
       // there), the paper's slot is not in them
       const bool left_gripper = link.name.rfind("gripper_l_", 0) == 0;
       // likewise the right fingers when they hold the rope's end (the weld stands for their grip)
-      const bool holding_finger = o.right_arm_holds && finger && link.name.rfind("gripper_r_", 0) == 0;
+      const bool holding_finger =
+          o.right_arm_holds && finger && link.name.rfind("gripper_r_", 0) == 0;
       x << " material=\"" << (finger ? "finger" : "robot") << "\" contype=\""
         << (left_gripper || holding_finger ? 0 : kRobotType) << "\" conaffinity=\"0\"/>\n";
     }
@@ -193,13 +219,15 @@ std::string scene_xml(const SceneXmlInput& in) {
     const int cells = static_cast<int>(m.black.size());
     const double cell = m.size_m / cells;
     x << "    <body name=\"marker\" " << pose_attrs(m.T_world_marker) << ">\n";
-    x << "      <geom name=\"marker_white\" type=\"box\" size=\"" << 0.5 * (m.size_m + 2 * cell) << " "
-      << 0.5 * (m.size_m + 2 * cell) << " 0.0005\" material=\"white\" contype=\"0\" conaffinity=\"0\"/>\n";
+    x << "      <geom name=\"marker_white\" type=\"box\" size=\"" << 0.5 * (m.size_m + 2 * cell)
+      << " " << 0.5 * (m.size_m + 2 * cell)
+      << " 0.0005\" material=\"white\" contype=\"0\" conaffinity=\"0\"/>\n";
     for (int row = 0; row < cells; ++row) {
       for (int col = 0; col < cells; ++col) {
         if (!m.black[row][col]) continue;
-        x << "      <geom type=\"box\" size=\"" << 0.5 * cell << " " << 0.5 * cell << " 0.0002\" pos=\""
-          << (col - 0.5 * (cells - 1)) * cell << " " << (0.5 * (cells - 1) - row) * cell
+        x << "      <geom type=\"box\" size=\"" << 0.5 * cell << " " << 0.5 * cell
+          << " 0.0002\" pos=\"" << (col - 0.5 * (cells - 1)) * cell << " "
+          << (0.5 * (cells - 1) - row) * cell
           << " 0.0006\" material=\"black\" contype=\"0\" conaffinity=\"0\"/>\n";
       }
     }
@@ -207,14 +235,15 @@ std::string scene_xml(const SceneXmlInput& in) {
   }
 
   gripper_body(x, "gripper_l", in.T_world_left_gripper, true, r, o);
-  if (sc.rope.hold == FixedHold::kRightGripper || (sc.rope.hold == FixedHold::kRightArm && !o.right_arm_holds)) {
+  if (sc.rope.hold == FixedHold::kRightGripper ||
+      (sc.rope.hold == FixedHold::kRightArm && !o.right_arm_holds)) {
     gripper_body(x, "gripper_r", in.T_world_right_gripper, false, r, o);
   } else if (sc.rope.hold == FixedHold::kFixture) {
     const Eigen::Vector3d p = in.T_world_right_gripper.translation();
     x << "    <geom name=\"fixture_clamp\" type=\"box\" size=\"0.012 0.012 0.01\" pos=\"" << vec(p)
       << "\" material=\"support\" contype=\"0\" conaffinity=\"0\"/>\n";
-    x << "    <geom name=\"fixture_post\" type=\"capsule\" size=\"0.005\" fromto=\"" << p.x() << " " << p.y()
-      << " 0 " << vec(p) << "\" material=\"support\" contype=\"0\" conaffinity=\"0\"/>\n";
+    x << "    <geom name=\"fixture_post\" type=\"capsule\" size=\"0.005\" fromto=\"" << p.x() << " "
+      << p.y() << " 0 " << vec(p) << "\" material=\"support\" contype=\"0\" conaffinity=\"0\"/>\n";
   }
 
   // rope: straight in the XML (rest shape = identity); the drape is written into qpos later.
@@ -237,8 +266,8 @@ std::string scene_xml(const SceneXmlInput& in) {
         x << "    </body>\n";
         --open;
       }
-      x << "    <body name=\"" << rope_body_name(i) << "\" pos=\"" << vec(p0 + q0 * Eigen::Vector3d(i * l, 0, 0))
-        << "\" quat=\"" << quat(q0) << "\">\n";
+      x << "    <body name=\"" << rope_body_name(i) << "\" pos=\""
+        << vec(p0 + q0 * Eigen::Vector3d(i * l, 0, 0)) << "\" quat=\"" << quat(q0) << "\">\n";
       if (i > 0) x << "      <freejoint name=\"rope_free" << i << "\"/>\n";
     } else {
       x << "    <body name=\"" << rope_body_name(i) << "\" pos=\"" << l << " 0 0\">\n";
@@ -249,11 +278,12 @@ std::string scene_xml(const SceneXmlInput& in) {
       }
     }
     ++open;
-    x << "      <inertial pos=\"" << 0.5 * l << " 0 0\" mass=\"" << mass << "\" diaginertia=\"" << ia << " " << ip
-      << " " << ip << "\"/>\n";
-    x << "      <geom name=\"rope_g" << i << "\" type=\"capsule\" size=\"" << r << "\" fromto=\"0 0 0 " << l
-      << " 0 0\" material=\"rope\" contype=\"" << kRopeType << "\" conaffinity=\"" << kRopeAffinity
-      << "\" friction=\"" << rp.friction << " 0.005 0.0001\"/>\n";
+    x << "      <inertial pos=\"" << 0.5 * l << " 0 0\" mass=\"" << mass << "\" diaginertia=\""
+      << ia << " " << ip << " " << ip << "\"/>\n";
+    x << "      <geom name=\"rope_g" << i << "\" type=\"capsule\" size=\"" << r
+      << "\" fromto=\"0 0 0 " << l << " 0 0\" material=\"rope\" contype=\"" << kRopeType
+      << "\" conaffinity=\"" << kRopeAffinity << "\" friction=\"" << rp.friction
+      << " 0.005 0.0001\"/>\n";
   }
   while (open > 0) {
     x << "    </body>\n";
@@ -267,14 +297,15 @@ std::string scene_xml(const SceneXmlInput& in) {
     for (int j = i + 1; j < n && (j - i - 1) * l < 2 * r + 1e-9; ++j) {
       const bool parent_child = j == i + 1 && j % o.subchain_bodies != 0;
       if (parent_child) continue;  // MuJoCo already excludes parent-child pairs
-      x << "    <exclude body1=\"" << rope_body_name(i) << "\" body2=\"" << rope_body_name(j) << "\"/>\n";
+      x << "    <exclude body1=\"" << rope_body_name(i) << "\" body2=\"" << rope_body_name(j)
+        << "\"/>\n";
     }
   }
   x << "  </contact>\n";
   x << "  <equality>\n";
   for (int i = o.subchain_bodies; i < n; i += o.subchain_bodies) {
-    x << "    <connect body1=\"" << rope_body_name(i - 1) << "\" body2=\"" << rope_body_name(i) << "\" anchor=\"" << l
-      << " 0 0\" solref=\"0.002 1\"/>\n";
+    x << "    <connect body1=\"" << rope_body_name(i - 1) << "\" body2=\"" << rope_body_name(i)
+      << "\" anchor=\"" << l << " 0 0\" solref=\"0.002 1\"/>\n";
   }
   x << "  </equality>\n";
   x << "</mujoco>\n";

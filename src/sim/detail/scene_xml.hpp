@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "core/scenario.hpp"
-#include "sim/detail/rope_layout.hpp"
 #include "planning/robot_tree.hpp"
+#include "sim/detail/rope_layout.hpp"
 #include "sim/sim_options.hpp"
 
 namespace ropewrap::sim::detail {
