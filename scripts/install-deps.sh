@@ -17,8 +17,8 @@ packages=(
   # simulation: MuJoCo, qhull for MuJoCo's CMake config, headless GL (EGL + OSMesa)
   libmujoco-dev libqhull-dev libegl-dev libgl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri
   libosmesa6-dev
-  # tests and benchmarks
-  libgtest-dev libgmock-dev libbenchmark-dev
+  # tests and benchmarks (clang-format: the layout check)
+  libgtest-dev libgmock-dev libbenchmark-dev clang-format
 )
 if [ "${1:-}" = "--fuzz" ]; then packages+=(clang libclang-rt-dev); fi
 

@@ -57,3 +57,6 @@ ropewrap_test(perception rope_estimation ropewrap::sim)
 ropewrap_test(perception grasp_selection ropewrap::sim)
 ropewrap_test(perception wrap_quality ropewrap::sim)
 ropewrap_test(perception geometry_algorithms)
+
+# Every C++ source laid out as .clang-format says (STYLE §15).
+add_test(NAME Style.SourcesAreClangFormatted COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-format.sh ${PROJECT_SOURCE_DIR})
