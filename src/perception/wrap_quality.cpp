@@ -392,8 +392,33 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame,
       const bool hanging_is_rightmost =
           !front.empty() && !followed.joined_below_rod &&
           followed.column >= front[0].start - 0.5 * d;  // false for NaN
-      if (!hanging.empty() && !front.empty() && front[0].centre() > hanging[0].centre() + d &&
-          !hanging_is_rightmost) {
+      const bool beyond = !hanging.empty() && !front.empty() &&
+                          front[0].centre() > hanging[0].centre() + d && !hanging_is_rightmost;
+      // Where the section meets another strand below the rod and the front row's rightmost run
+      // is two touching strands, the section continues the one it hangs under: left of the
+      // pair's centre, the last turn lies beside the previous one on the fixed section's side (a
+      // light-yarn turn laid 1 d back, between two earlier ones, read as a tight one). Over the
+      // saved sessions' wrap frames the sections of turns laid right beside the previous one
+      // hung 0.38-0.91 d right of that centre, those of the two turns that went back 0.60 and
+      // 0.68 d left of it.
+      const bool pair_in_front = !front.empty() && front[0].length() > merged_px &&
+                                 front[0].length() <= 2 * strand_px + 0.5 * d;
+      const bool beside_on_fixed_side = !beyond && !hanging.empty() && followed.joined_below_rod &&
+                                        pair_in_front && hanging[0].centre() < front[0].centre();
+      if (beside_on_fixed_side) {
+        std::ostringstream m;
+        m.precision(4);
+        m << "the hanging section at column " << hanging[0].centre()
+          << " continues the left one of the two touching strands at columns " << front[0].start
+          << "-" << front[0].end - 1 << " on the rod's face: the last wrap went back beside the"
+          << " previous one";
+        out.crossed = true;
+        out.went_back = true;
+        out.crossing_note = m.str();
+        // last turn minus previous turn minus d, the pair's strands being the two turns
+        out.gap_m = -(front[0].length() - strand_px + d) * scale;
+      }
+      if (beyond) {
         std::ostringstream m;
         m.precision(4);
         m << "rope on the rod's face at column " << front[0].centre()

@@ -303,6 +303,64 @@ TEST_F(TightYarnWrap, AHangingSectionThatJoinsAnotherStrandBelowTheRodIsATurnTha
       << q->crossing_note;
 }
 
+// A last turn laid back beside the previous one, between it and an earlier turn (generated
+// light-yarn variants at a = -3.3 and -5.3 mm: their front passes 1 d on the fixed section's
+// side of the previous turn, touching it; the truth's front gap -14.1 mm, read as 0.01 and 0.8
+// mm, "converged" on a crossed turn). The previous turn's end joins the hanging section below
+// the rod, and at the front row the two turns make one run of two strands: the section hangs
+// under the left one. Painted right of the tight wrap: the last turn's front pass continuing
+// straight down as the hanging section, the previous turn touching it on its right, its end
+// joining the section 2.5 d below the rod.
+TEST_F(TightYarnWrap, AHangingSectionUnderTheLeftOfTwoTouchingTurnsIsATurnThatWentBack) {
+  const auto& [after, rod, rope, tight] = *shared_;
+  auto [painted, rope_colour, w, top, right] = canvas();
+  const double d = rope.diameter_px;
+  const int last = static_cast<int>(tight.valley_px.x + 3 * w);
+  const int previous = last + w;
+  const int edge = static_cast<int>(std::lround(0.5 * (rod.outline_px[2].y + rod.outline_px[3].y)));
+  ASSERT_LT(previous + w, right);
+  cv::line(painted.color, {last, top}, {last, painted.color.rows - 1}, rope_colour, w - 2);
+  cv::line(
+      painted.color, {previous, top}, {previous, static_cast<int>(edge + d)}, rope_colour, w - 2);
+  cv::line(painted.color,
+           {previous, static_cast<int>(edge + d)},
+           {last, static_cast<int>(edge + 2.5 * d)},
+           rope_colour,
+           w - 2);
+  auto q = check_wrap(painted, rod, rope, WrapQualityConfig{});
+  ASSERT_TRUE(q.ok()) << q.error().brief();
+  EXPECT_TRUE(q->went_back) << "gap " << m_to_mm(q->gap_m) << " mm";
+  EXPECT_TRUE(q->crossed);
+  // the last turn's front pass w on the fixed section's side of the previous turn: -(w + d)
+  const double scale = rod.front_scale_m_per_px(painted.intrinsics.fx);
+  EXPECT_NEAR(q->gap_m, -(w + d) * scale, 0.5 * rope.diameter_m) << q->crossing_note;
+}
+
+// The mirror image of the turn above is a tight wrap: the hanging section continues the right
+// one of the two touching turns (the last turn, laid beside the previous one), which the
+// previous turn's end joins below the rod. Not a turn that went back.
+TEST_F(TightYarnWrap, AHangingSectionUnderTheRightOfTwoTouchingTurnsIsATightTurn) {
+  const auto& [after, rod, rope, tight] = *shared_;
+  auto [painted, rope_colour, w, top, right] = canvas();
+  const double d = rope.diameter_px;
+  const int previous = static_cast<int>(tight.valley_px.x + 3 * w);
+  const int last = previous + w;
+  const int edge = static_cast<int>(std::lround(0.5 * (rod.outline_px[2].y + rod.outline_px[3].y)));
+  ASSERT_LT(last + w, right);
+  cv::line(painted.color, {last, top}, {last, painted.color.rows - 1}, rope_colour, w - 2);
+  cv::line(
+      painted.color, {previous, top}, {previous, static_cast<int>(edge + d)}, rope_colour, w - 2);
+  cv::line(painted.color,
+           {previous, static_cast<int>(edge + d)},
+           {last, static_cast<int>(edge + 2.5 * d)},
+           rope_colour,
+           w - 2);
+  auto q = check_wrap(painted, rod, rope, WrapQualityConfig{});
+  ASSERT_TRUE(q.ok()) << q.error().brief();
+  EXPECT_FALSE(q->went_back) << q->crossing_note;
+  EXPECT_LT(q->gap_m, 0.1 * rope.diameter_m) << "the two turns touch";
+}
+
 // The arm went round but the rope stayed draped (a generated variant, r = 20.5 mm): one strand
 // on the face must not read as q_a = 0, h = 0, i.e. converged.
 TEST(WrapQuality, TheUnwrappedDrapeIsAFailedWrap) {
