@@ -11,7 +11,6 @@
 namespace ropewrap::planning {
 
 using detail::solve_poses;
-using detail::solve_poses_as_far_as_reached;
 using detail::timed_free;
 
 double WrapMotion::duration_s() const {
@@ -132,14 +131,15 @@ Result<WrapMotion> plan_aux_motions(const IkSolver& ik,
              aux.withdraw_min_m) {
     ++required;
   }
-  auto away = solve_poses_as_far_as_reached(ik,
-                                            "withdraw",
-                                            withdraw_line,
-                                            slide->back(),
-                                            fixed_at(w_last),
-                                            wi,
-                                            wp.max_joint_step_rad,
-                                            required);
+  auto away = solve_poses(ik,
+                          "withdraw",
+                          withdraw_line,
+                          slide->back(),
+                          fixed_at(w_last),
+                          wi,
+                          wp.max_joint_step_rad,
+                          spiral_to_tip(),
+                          required);
   if (!away) return away.error();
   if (Status s = add("withdraw", away.value(), GripperCommand::kNone); !s) return s.error();
   if (auto direct = timed_free(ik, collisions, "home", {away->back(), q_start}, o)) {

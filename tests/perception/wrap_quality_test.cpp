@@ -143,6 +143,27 @@ class TightYarnWrap : public ::testing::Test {
     c.rope_colour = cv::Scalar(red[0], red[1], red[2]);
     return c;
   }
+  // `c` with two touching turns painted down the rod's face, the hanging section continuing the
+  // one at `section_x` straight down and the other one's end joining the section 2.5 d below the
+  // rod (the previous turn's end, where the section hung before).
+  static RgbdFrame paint_touching_turns(const Canvas& c, int section_x, int joining_x) {
+    const auto& [after, rod, rope, tight] = *shared_;
+    const double d = rope.diameter_px;
+    RgbdFrame painted = c.frame;
+    painted.color = c.frame.color.clone();
+    const int edge =
+        static_cast<int>(std::lround(0.5 * (rod.outline_px[2].y + rod.outline_px[3].y)));
+    const cv::Point below(joining_x, static_cast<int>(edge + d));
+    const cv::Point junction(section_x, static_cast<int>(edge + 2.5 * d));
+    cv::line(painted.color,
+             {section_x, c.top},
+             {section_x, painted.color.rows - 1},
+             c.rope_colour,
+             c.w - 2);
+    cv::line(painted.color, {joining_x, c.top}, below, c.rope_colour, c.w - 2);
+    cv::line(painted.color, below, junction, c.rope_colour, c.w - 2);
+    return painted;
+  }
   static Shared* shared_;
 };
 TightYarnWrap::Shared* TightYarnWrap::shared_ = nullptr;
@@ -308,32 +329,20 @@ TEST_F(TightYarnWrap, AHangingSectionThatJoinsAnotherStrandBelowTheRodIsATurnTha
 // side of the previous turn, touching it; the truth's front gap -14.1 mm, read as 0.01 and 0.8
 // mm, "converged" on a crossed turn). The previous turn's end joins the hanging section below
 // the rod, and at the front row the two turns make one run of two strands: the section hangs
-// under the left one. Painted right of the tight wrap: the last turn's front pass continuing
-// straight down as the hanging section, the previous turn touching it on its right, its end
-// joining the section 2.5 d below the rod.
+// under the left one.
 TEST_F(TightYarnWrap, AHangingSectionUnderTheLeftOfTwoTouchingTurnsIsATurnThatWentBack) {
   const auto& [after, rod, rope, tight] = *shared_;
-  auto [painted, rope_colour, w, top, right] = canvas();
-  const double d = rope.diameter_px;
-  const int last = static_cast<int>(tight.valley_px.x + 3 * w);
-  const int previous = last + w;
-  const int edge = static_cast<int>(std::lround(0.5 * (rod.outline_px[2].y + rod.outline_px[3].y)));
-  ASSERT_LT(previous + w, right);
-  cv::line(painted.color, {last, top}, {last, painted.color.rows - 1}, rope_colour, w - 2);
-  cv::line(
-      painted.color, {previous, top}, {previous, static_cast<int>(edge + d)}, rope_colour, w - 2);
-  cv::line(painted.color,
-           {previous, static_cast<int>(edge + d)},
-           {last, static_cast<int>(edge + 2.5 * d)},
-           rope_colour,
-           w - 2);
-  auto q = check_wrap(painted, rod, rope, WrapQualityConfig{});
+  const Canvas c = canvas();
+  const int last = static_cast<int>(tight.valley_px.x + 3 * c.w), previous = last + c.w;
+  ASSERT_LT(previous + c.w, c.right);
+  auto q = check_wrap(paint_touching_turns(c, last, previous), rod, rope, WrapQualityConfig{});
   ASSERT_TRUE(q.ok()) << q.error().brief();
   EXPECT_TRUE(q->went_back) << "gap " << m_to_mm(q->gap_m) << " mm";
   EXPECT_TRUE(q->crossed);
   // the last turn's front pass w on the fixed section's side of the previous turn: -(w + d)
-  const double scale = rod.front_scale_m_per_px(painted.intrinsics.fx);
-  EXPECT_NEAR(q->gap_m, -(w + d) * scale, 0.5 * rope.diameter_m) << q->crossing_note;
+  const double scale = rod.front_scale_m_per_px(c.frame.intrinsics.fx);
+  EXPECT_NEAR(q->gap_m, -(c.w + rope.diameter_px) * scale, 0.5 * rope.diameter_m)
+      << q->crossing_note;
 }
 
 // The mirror image of the turn above is a tight wrap: the hanging section continues the right
@@ -341,21 +350,10 @@ TEST_F(TightYarnWrap, AHangingSectionUnderTheLeftOfTwoTouchingTurnsIsATurnThatWe
 // previous turn's end joins below the rod. Not a turn that went back.
 TEST_F(TightYarnWrap, AHangingSectionUnderTheRightOfTwoTouchingTurnsIsATightTurn) {
   const auto& [after, rod, rope, tight] = *shared_;
-  auto [painted, rope_colour, w, top, right] = canvas();
-  const double d = rope.diameter_px;
-  const int previous = static_cast<int>(tight.valley_px.x + 3 * w);
-  const int last = previous + w;
-  const int edge = static_cast<int>(std::lround(0.5 * (rod.outline_px[2].y + rod.outline_px[3].y)));
-  ASSERT_LT(last + w, right);
-  cv::line(painted.color, {last, top}, {last, painted.color.rows - 1}, rope_colour, w - 2);
-  cv::line(
-      painted.color, {previous, top}, {previous, static_cast<int>(edge + d)}, rope_colour, w - 2);
-  cv::line(painted.color,
-           {previous, static_cast<int>(edge + d)},
-           {last, static_cast<int>(edge + 2.5 * d)},
-           rope_colour,
-           w - 2);
-  auto q = check_wrap(painted, rod, rope, WrapQualityConfig{});
+  const Canvas c = canvas();
+  const int previous = static_cast<int>(tight.valley_px.x + 3 * c.w), last = previous + c.w;
+  ASSERT_LT(last + c.w, c.right);
+  auto q = check_wrap(paint_touching_turns(c, last, previous), rod, rope, WrapQualityConfig{});
   ASSERT_TRUE(q.ok()) << q.error().brief();
   EXPECT_FALSE(q->went_back) << q->crossing_note;
   EXPECT_LT(q->gap_m, 0.1 * rope.diameter_m) << "the two turns touch";

@@ -7,7 +7,7 @@
 
 namespace ropewrap::planning::detail {
 
-Result<std::vector<Eigen::VectorXd>> solve_poses_as_far_as_reached(
+Result<std::vector<Eigen::VectorXd>> solve_poses(
     const IkSolver& ik,
     const std::string& name,
     const std::vector<Pose>& poses,
@@ -15,8 +15,8 @@ Result<std::vector<Eigen::VectorXd>> solve_poses_as_far_as_reached(
     const std::function<std::optional<double>(std::size_t)>& wrist,
     int wrist_index,
     double max_step_rad,
-    std::size_t required,
-    const Pose& to_tip) {
+    const Pose& to_tip,
+    std::size_t required) {
   std::vector<Eigen::VectorXd> knots{seed};
   for (std::size_t i = 0; i < poses.size(); ++i) {
     std::optional<FixedJoint> fixed;
@@ -41,19 +41,6 @@ Result<std::vector<Eigen::VectorXd>> solve_poses_as_far_as_reached(
     knots.push_back(s->q);
   }
   return knots;
-}
-
-Result<std::vector<Eigen::VectorXd>> solve_poses(
-    const IkSolver& ik,
-    const std::string& name,
-    const std::vector<Pose>& poses,
-    const Eigen::VectorXd& seed,
-    const std::function<std::optional<double>(std::size_t)>& wrist,
-    int wrist_index,
-    double max_step_rad,
-    const Pose& to_tip) {
-  return solve_poses_as_far_as_reached(
-      ik, name, poses, seed, wrist, wrist_index, max_step_rad, poses.size(), to_tip);
 }
 
 Result<JointTrajectory> timed_free(const IkSolver& ik,

@@ -3,6 +3,7 @@
 // waypoint to waypoint with branch-jump rejection, and timing + contact check of joint knots.
 
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,7 +18,11 @@ namespace ropewrap::planning::detail {
 
 //! IK of a pose sequence (spiral rope frames, or tip frames when `to_tip` is the identity),
 //! seeded waypoint to waypoint; `wrist(i)` gives the prescribed axis 6 or nothing (all 7
-//! joints solved). The seed is the first knot. Errors: kUnreachable naming the waypoint.
+//! joints solved). The seed is the first knot. Only the first `required` waypoints must solve
+//! (all, by default): the first one after them that does not (no IK solution, or a branch jump)
+//! ends the sequence at the waypoint before it — for a line whose far end is not needed, only
+//! its start (a withdrawal). Errors: kUnreachable naming a failed waypoint among the first
+//! `required`.
 Result<std::vector<Eigen::VectorXd>> solve_poses(
     const IkSolver& ik,
     const std::string& name,
@@ -26,22 +31,8 @@ Result<std::vector<Eigen::VectorXd>> solve_poses(
     const std::function<std::optional<double>(std::size_t)>& wrist,
     int wrist_index,
     double max_step_rad,
-    const Pose& to_tip = spiral_to_tip());
-
-//! As solve_poses, but only the first `required` waypoints must solve: the first one after them
-//! that does not (no IK solution, or a branch jump) ends the sequence at the waypoint before it.
-//! For a line whose far end is not needed, only its start (a withdrawal). Errors: kUnreachable
-//! naming a failed waypoint among the first `required`.
-Result<std::vector<Eigen::VectorXd>> solve_poses_as_far_as_reached(
-    const IkSolver& ik,
-    const std::string& name,
-    const std::vector<Pose>& poses,
-    const Eigen::VectorXd& seed,
-    const std::function<std::optional<double>(std::size_t)>& wrist,
-    int wrist_index,
-    double max_step_rad,
-    std::size_t required,
-    const Pose& to_tip = spiral_to_tip());
+    const Pose& to_tip = spiral_to_tip(),
+    std::size_t required = std::numeric_limits<std::size_t>::max());
 
 //! Times `knots` and checks the trajectory for contacts. The arm comes to rest at the knot
 //! indices in `stops` (corners and reversals of the path: one spline through a reversal swings
