@@ -403,47 +403,43 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame,
       // 0.68 d left of it.
       const bool pair_in_front = !front.empty() && front[0].length() > merged_px &&
                                  front[0].length() <= 2 * strand_px + 0.5 * d;
-      const bool beside_on_fixed_side = !beyond && !hanging.empty() && followed.joined_below_rod &&
+      const bool beside_on_fixed_side = !hanging.empty() && followed.joined_below_rod &&
                                         pair_in_front && hanging[0].centre() < front[0].centre();
-      if (beside_on_fixed_side) {
-        std::ostringstream m;
-        m.precision(4);
-        m << "the hanging section at column " << hanging[0].centre()
-          << " continues the left one of the two touching strands at columns " << front[0].start
-          << "-" << front[0].end - 1 << " on the rod's face: the last wrap went back beside the"
-          << " previous one";
+      if (beyond || beside_on_fixed_side) {
         out.crossed = true;
         out.went_back = true;
-        out.crossing_note = m.str();
-        // last turn minus previous turn minus d, the pair's strands being the two turns
-        out.gap_m = -(front[0].length() - strand_px + d) * scale;
-      }
-      if (beyond) {
         std::ostringstream m;
         m.precision(4);
-        m << "rope on the rod's face at column " << front[0].centre()
-          << " lies beyond the hanging section at " << hanging[0].centre()
-          << ": the last wrap went back over earlier turns";
-        out.crossed = true;
-        out.went_back = true;
-        out.crossing_note = m.str();
-        // the gap is then the truth's, last turn minus previous turn minus d, with the hanging
-        // section standing for the last turn and the face's rightmost run for the previous one
-        // (the row rule measured between two earlier turns: +2 mm where the last turn lay 27 mm
-        // on the fixed section's side). A turn laid exactly over the previous one reads -d.
-        // The last turn is placed where it crosses the front row, at the single strand there
-        // nearest the hanging section if one lies within d of it: the section slants, and its
-        // column below the rod read a turn that went back 44 mm as 46.
-        const double hang = hanging[0].centre();
-        Run last = hanging[0];
-        double nearest = d;
-        for (const Run& run : front) {
-          if (std::abs(run.centre() - hang) <= nearest && run.length() <= cfg.contact_runs * d) {
-            nearest = std::abs(run.centre() - hang);
-            last = run;
+        if (beyond) {
+          m << "rope on the rod's face at column " << front[0].centre()
+            << " lies beyond the hanging section at " << hanging[0].centre()
+            << ": the last wrap went back over earlier turns";
+          // the gap is then the truth's, last turn minus previous turn minus d, with the hanging
+          // section standing for the last turn and the face's rightmost run for the previous one
+          // (the row rule measured between two earlier turns: +2 mm where the last turn lay 27
+          // mm on the fixed section's side). A turn laid exactly over the previous one reads -d.
+          // The last turn is placed where it crosses the front row, at the single strand there
+          // nearest the hanging section if one lies within d of it: the section slants, and its
+          // column below the rod read a turn that went back 44 mm as 46.
+          const double hang = hanging[0].centre();
+          Run last = hanging[0];
+          double nearest = d;
+          for (const Run& run : front) {
+            if (std::abs(run.centre() - hang) <= nearest && run.length() <= cfg.contact_runs * d) {
+              nearest = std::abs(run.centre() - hang);
+              last = run;
+            }
           }
+          out.gap_m = -(front[0].centre() - last.centre() + d) * scale;
+        } else {
+          m << "the hanging section at column " << hanging[0].centre()
+            << " continues the left one of the two touching strands at columns " << front[0].start
+            << "-" << front[0].end - 1 << " on the rod's face: the last wrap went back beside the"
+            << " previous one";
+          // last turn minus previous turn minus d, the pair's strands being the two turns
+          out.gap_m = -(front[0].length() - strand_px + d) * scale;
         }
-        out.gap_m = -(front[0].centre() - last.centre() + d) * scale;
+        out.crossing_note = m.str();
       }
     }
   }
