@@ -12,6 +12,7 @@
 #include "core/units.hpp"
 #include "exit_codes.hpp"
 #include "perception/camera_localisation.hpp"
+#include "perception/estimates.hpp"
 #include "perception/grasp_selection.hpp"
 #include "perception/rod_estimation.hpp"
 #include "perception/rope_estimation.hpp"
@@ -44,6 +45,12 @@ struct PerceiveArgs {
 };
 
 int fail(const Error& e) { return report_failure(e); }
+
+//! An estimate's JSON (perception writes it as text, keeping nlohmann out of its headers).
+template <typename Estimate>
+nlohmann::json as_json(const Estimate& e) {
+  return nlohmann::json::parse(perception::to_json(e));
+}
 
 int run_perceive(const PerceiveArgs& a) {
   auto frame = load_frame(a.frame_dir);
@@ -78,19 +85,19 @@ int run_perceive(const PerceiveArgs& a) {
     camera = perception::camera_from_frame(base);
   }
   if (!camera) return fail(camera.error());
-  out["camera"] = camera.value();
+  out["camera"] = as_json(camera.value());
   if (!camera_note.empty()) out["camera"]["note"] = camera_note;
   Stopwatch clock;
   auto rod = perception::estimate_rod(
       base, camera->T_world_camera, T_world_marker.translation(), config.rod, debug.get());
   if (!rod) return fail(rod.error());
   out["timing_ms"]["rod_estimation"] = clock.lap_ms();
-  out["rod_estimate"] = rod.value();
+  out["rod_estimate"] = as_json(rod.value());
   if (a.stage != "rod") {
     auto rope = perception::estimate_rope(base, rod.value(), config.rope, debug.get());
     if (!rope) return fail(rope.error());
     out["timing_ms"]["rope_estimation"] = clock.lap_ms();
-    out["rope_estimate"] = rope.value();
+    out["rope_estimate"] = as_json(rope.value());
     if (a.stage == "grasp" || a.stage == "all") {
       const perception::HueSegmenter segmenter(rope->hue, config.rope.gate);
       perception::GraspRequest request;
@@ -101,7 +108,7 @@ int run_perceive(const PerceiveArgs& a) {
           frame.value(), rod.value(), rope.value(), request, config.grasp, segmenter, debug.get());
       if (!grasp) return fail(grasp.error());
       out["timing_ms"]["grasp_selection"] = clock.lap_ms();
-      out["grasp"] = grasp.value();
+      out["grasp"] = as_json(grasp.value());
     }
     if (a.stage == "wrap" || a.stage == "all") {
       auto wrap = perception::check_wrap(
@@ -113,7 +120,7 @@ int run_perceive(const PerceiveArgs& a) {
       } else {
         if (!wrap) return fail(wrap.error());
         out["timing_ms"]["feedback"] = clock.lap_ms();
-        out["wrap_quality"] = wrap.value();
+        out["wrap_quality"] = as_json(wrap.value());
       }
     }
   }

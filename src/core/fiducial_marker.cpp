@@ -1,5 +1,6 @@
 #include "core/fiducial_marker.hpp"
 
+#include <urdf_model/model.h>
 #include <yaml-cpp/yaml.h>
 
 #include "core/units.hpp"

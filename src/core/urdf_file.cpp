@@ -1,5 +1,6 @@
 #include "core/urdf_file.hpp"
 
+#include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <fstream>

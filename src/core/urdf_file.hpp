@@ -2,12 +2,14 @@
 // Reading a URDF file with urdfdom, once for the project (the marker's link pose, the arm
 // chains, the robot tree all start here).
 
-#include <urdf_model/model.h>
-
 #include <filesystem>
 #include <memory>
 
 #include "core/result.hpp"
+
+namespace urdf {
+class ModelInterface;  //!< urdfdom's model (<urdf_model/model.h>, which the callers include)
+}  // namespace urdf
 
 namespace ropewrap {
 

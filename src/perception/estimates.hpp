@@ -1,11 +1,10 @@
 #pragma once
 // What perception hands on: the estimates of the paper's §III and §IV-A/§IV-D, in the world
-// frame and SI units, each with the image evidence it came from. `to_json` writes the
-// DESIGN §3.3 keys (radius_mm, diameter_px, ...) plus diagnostics.
+// frame and SI units, each with the image evidence it came from. `to_json` writes one as a JSON
+// object's text with the DESIGN §3.3 keys (radius_mm, diameter_px, ...) plus diagnostics.
 
 #include <array>
-#include <nlohmann/json_fwd.hpp>
-#include <opencv2/core/types.hpp>
+#include <opencv2/core/mat.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -117,11 +116,12 @@ struct WrapQuality {
   std::string crossing_note;  //!< the evidence when `crossed`
 };
 
-// nlohmann::json conversions (found by ADL: `nlohmann::json j = estimate;`).
-void to_json(nlohmann::json& j, const CameraLocalisation& c);
-void to_json(nlohmann::json& j, const RodEstimate& r);
-void to_json(nlohmann::json& j, const RopeEstimate& r);
-void to_json(nlohmann::json& j, const GraspSelection& g);
-void to_json(nlohmann::json& j, const WrapQuality& w);
+// Each estimate as the text of one JSON object, lengths in mm, pixels in px (`ropewrap perceive`
+// writes them as they come).
+std::string to_json(const CameraLocalisation& c);
+std::string to_json(const RodEstimate& r);
+std::string to_json(const RopeEstimate& r);
+std::string to_json(const GraspSelection& g);
+std::string to_json(const WrapQuality& w);
 
 }  // namespace ropewrap::perception

@@ -1,5 +1,7 @@
 #include "planning/arm_model.hpp"
 
+#include <urdf_model/model.h>
+
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
 
