@@ -109,16 +109,19 @@ FeedbackStep feedback_step(const ControllerConfig& c,
     // the paper's t_a rule learns a when the gap stops changing; a gap wider than half the rope
     // that stops changing (paracord at R0: q_a 0.93 twice, a 40 mm gap; a yarn variant: 0.347
     // after 0.369, 3 mm at the front and 7.9 mm on average) is not a wrap to keep. At a's bound
-    // any steady gap is the bound's doing (saturated).
+    // or the arm's reach such a gap is the limit's doing (saturated); a steady gap up to half the
+    // rope there is learnt as anywhere (a chenille variant: 1.3 then 1.8 mm at a = -30 mm, true
+    // 1.2 mm at the front and 3.9 mm on average, 0.39 d), a at the limit.
     const bool unchanged = s.q_a_prev && std::abs(w.q_a - *s.q_a_prev) < c.t_a;
     const bool steady = unchanged && w.q_a <= c.steady_max_q_a;
     const bool at_bound = at_lower || at_upper;
+    const bool at_limit = at_bound || reach_below;
     if (!zero) {
       out.next.advance_open_m = s.advance_m;
       if (out.next.advance_back_m && *out.next.advance_back_m >= s.advance_m)
         out.next.advance_back_m.reset();
     }
-    if (!zero && unchanged && (at_bound || reach_below)) {
+    if (!zero && unchanged && !steady && at_limit) {
       out.saturated = true;
       out.at_reach = !at_bound;
       note << "; q_a " << w.q_a << " steady with a at " << at_what(!at_bound) << 1e3 * s.advance_m
@@ -126,7 +129,7 @@ FeedbackStep feedback_step(const ControllerConfig& c,
     } else if (zero || steady) {
       out.next.advance_stopped = true;
       note << "; q_a " << w.q_a << (zero ? " = 0" : " steady") << ": a learnt at "
-           << 1e3 * s.advance_m << " mm";
+           << (!zero && at_limit ? at_what(!at_bound) : "") << 1e3 * s.advance_m << " mm";
     } else {
       out.next.advance_m = std::clamp(s.advance_m - c.K_Pa_m * w.q_a, c.a_min_m, c.a_max_m);
       moved = true;

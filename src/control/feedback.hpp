@@ -10,10 +10,11 @@
 // strand beside an open gap, and the gap rule applies. A last turn that went back over earlier
 // ones (it lies on the fixed section's side: the measured gap is negative) raises a by how far
 // it went back, −gap, at least one diameter. A wrap flagged crossed never converges.
-// A steady q_a above zero (of any size) while a sits at one of its bounds is not learnt: the bound,
-// not the rope, stopped a (`saturated`), and the session ends without convergence; so is a turn
-// that went back or crossed with a already at its upper bound. A turn laid farther from the
-// previous one than the spiral could put it (gap > max(a, 0) + sprung_gap_excess · d) sprang
+// A steady gap wider than half the rope while a sits at one of its bounds is not a gap a could
+// still close: the bound, not the rope, stopped a (`saturated`), and the session ends without
+// convergence; so is a turn that went back or crossed with a already at its upper bound. A
+// steady gap up to half the rope at a bound is learnt there, as anywhere. A turn laid farther from
+// the previous one than the spiral could put it (gap > max(a, 0) + sprung_gap_excess · d) sprang
 // off a helix too loose to hold it: R steps down by R_sprung_step (the paper's 5 mm), the
 // wrap does not converge, and `sprung` tells the session to unwrap it.
 // The advance is also bracketed by what the wraps showed: the last a whose turn left an open gap
@@ -25,8 +26,9 @@
 // too-small a, or the reverse) replaces it, and both are dropped when R moves by more than a
 // rope diameter, by the radial rule or after a turn that sprang (they were seen on another helix).
 // Where the arm could not lay the a asked (the session then lays the nearest a toward 0 that it
-// can: `advance_reach_m`), that a is a bound too, the way it was cut: a steady gap with a at a
-// reach below zero, or a turn that went back or crossed with a at one above, is `saturated`.
+// can: `advance_reach_m`), that a is a bound too, the way it was cut: a steady gap wider than
+// half the rope with a at a reach below zero, or a turn that went back or crossed with a at one
+// above, is `saturated`.
 // The reach is dropped with the bracket.
 
 #include <optional>

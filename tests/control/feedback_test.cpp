@@ -141,7 +141,7 @@ TEST(Feedback, ASteadyGapWiderThanHalfTheRopeIsNotALearntAdvance) {
 
 // a pinned at its bound with the gap still open (a generated variant: q_a 0.46 then 0.44 at
 // a = -30 mm, true gap 5.7 mm) is not a learnt advance
-TEST(Feedback, ASteadyGapWithTheAdvanceAtItsBoundIsSaturationNotConvergence) {
+TEST(Feedback, ASteadyWideGapWithTheAdvanceAtItsBoundIsSaturationNotConvergence) {
   const ControllerConfig c;
   FeedbackState s = initial_feedback_state(c, kRod);
   s.advance_m = c.a_min_m;
@@ -162,6 +162,27 @@ TEST(Feedback, ASteadyGapWithTheAdvanceAtItsBoundIsSaturationNotConvergence) {
   EXPECT_FALSE(learnt.saturated);
   EXPECT_TRUE(learnt.next.advance_stopped);
   EXPECT_TRUE(learnt.converged);
+}
+
+// variant_6_1 (chenille, d 10 mm, on a 17.5 mm rod): q_a 0.112 then 0.152 at a = -30 mm, a
+// measured gap of 1.3 then 1.8 mm (truth 1.2 mm at the front, 0.39 d over the turn)
+TEST(Feedback, ASteadyGapUpToHalfTheRopeWithTheAdvanceAtItsBoundIsLearntThere) {
+  const ControllerConfig c;
+  FeedbackState s = initial_feedback_state(c, 0.0175);
+  s.advance_m = c.a_min_m;
+  s.q_a_prev = 0.112;
+  const FeedbackStep step = feedback_step(c, 0.0175, 0.010, s, {0.0055, 0.152, false});
+  EXPECT_FALSE(step.saturated);
+  EXPECT_TRUE(step.next.advance_stopped);
+  EXPECT_TRUE(step.converged);
+  EXPECT_NEAR(step.next.advance_m, c.a_min_m, 1e-12);
+  EXPECT_NE(step.note.find("a learnt at its bound -30 mm"), std::string::npos) << step.note;
+  // not steady (the first wrap at the bound): a stays at the bound and the next wrap decides
+  s.q_a_prev = 0.419;
+  const FeedbackStep first = feedback_step(c, 0.0175, 0.010, s, {0.0055, 0.112, false});
+  EXPECT_FALSE(first.saturated);
+  EXPECT_FALSE(first.next.advance_stopped);
+  EXPECT_NEAR(first.next.advance_m, c.a_min_m, 1e-12);
 }
 
 // rod1_rope3 with κ_y 30: a = 20 mm left q_a 0.92, the law's step to -16.8 mm made a turn that
@@ -246,27 +267,31 @@ TEST(Feedback, ATurnThatWentBackWithTheAdvanceAtItsUpperBoundIsSaturation) {
 }
 
 // rod2_rope1 with the right arm's hold: a asked -30 mm, the spiral's end met the right fingers,
-// -25 mm was laid; a gap that stays there is the arm's limit, not a learnt advance
-TEST(Feedback, ASteadyGapWithTheAdvanceAtTheArmsReachIsSaturation) {
+// -25 mm was laid; a gap wider than half the rope that stays there is the arm's limit, not a
+// learnt advance
+TEST(Feedback, ASteadyWideGapWithTheAdvanceAtTheArmsReachIsSaturation) {
   const ControllerConfig c;
   FeedbackState s = initial_feedback_state(c, kRod);
   s.advance_m = -0.025;
   s.advance_reach_m = -0.025;
-  s.q_a_prev = 0.20;
-  const FeedbackStep step = feedback_step(c, kRod, kRope, s, {0.005, 0.21, false});
+  s.q_a_prev = 0.40;
+  const FeedbackStep step = feedback_step(c, kRod, kRope, s, {0.005, 0.41, false});
   EXPECT_TRUE(step.saturated);
   EXPECT_TRUE(step.at_reach);
   EXPECT_FALSE(step.converged);
   EXPECT_NE(step.note.find("the arm's reach -25"), std::string::npos) << step.note;
-  // the same steady gap away from the reach is learnt (q_a <= steady_max_q_a)
-  s.advance_m = -0.020;
+  // a steady gap up to half the rope there is learnt at the reach, as away from it
+  s.q_a_prev = 0.20;
   const FeedbackStep learnt = feedback_step(c, kRod, kRope, s, {0.005, 0.21, false});
   EXPECT_FALSE(learnt.saturated);
   EXPECT_TRUE(learnt.next.advance_stopped);
+  EXPECT_NE(learnt.note.find("a learnt at the arm's reach -25 mm"), std::string::npos)
+      << learnt.note;
   // a reach above zero does not stop a falling
   s.advance_m = 0.015;
   s.advance_reach_m = 0.015;
-  EXPECT_FALSE(feedback_step(c, kRod, kRope, s, {0.005, 0.21, false}).saturated);
+  s.q_a_prev = 0.40;
+  EXPECT_FALSE(feedback_step(c, kRod, kRope, s, {0.005, 0.41, false}).saturated);
 }
 
 TEST(Feedback, ATurnThatWentBackWithTheAdvanceAtTheArmsReachAboveZeroIsSaturation) {
