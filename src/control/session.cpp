@@ -67,6 +67,8 @@ class Runner {
     if (fresh) r_.feedback = initial_feedback_state(s_.controller, est_.rod.radius_m);
     if (s_.hold_fixed_section) {
       if (Status st = hold_fixed_section(*first, fresh); !st) return stop(st.error());
+    } else if (s_.clamp_below_rod_m) {
+      if (Status st = locate_clamped_section(*first); !st) return stop(st.error());
     }
 
     while (!r_.finished) {
@@ -187,22 +189,44 @@ class Runner {
     return (planner_->T_world_rod().inverse() * leave->point_world).y();
   }
 
-  // The right arm's grasp of the fixed section, planned on the first frame; run unless resumed.
-  Status hold_fixed_section(const RgbdFrame& first, bool run) {
-    progress(0, "right arm: hold the fixed section");
+  // Where the fixed section leaves the rod's back (rod-frame y): `prewraps` + ½ turns before the
+  // active section's departure in the first frame, as the operator's drape lays it.
+  Result<double> fixed_section_axial_m(const RgbdFrame& first) const {
     const perception::HueSegmenter segmenter(est_.rope.hue, s_.perception.rope.gate);
     auto sections =
         perception::find_rope_sections(first, est_.rod, est_.rope, s_.perception.grasp, segmenter);
     if (!sections) return sections.error();
     auto b = departure_axial_m(first, sections.value());
     if (!b) return b.error();
-    const double d = est_.rope.diameter_m;
-    const double axial_m = planning::fixed_section_axial_m(b.value(), d, s_.prewraps);
+    return planning::fixed_section_axial_m(b.value(), est_.rope.diameter_m, s_.prewraps);
+  }
+
+  // Where the fixed section hangs behind the rod, from where it leaves the rod's back down to
+  // `below_rod_m` under the rod's lower edge, for the wrap check to leave out.
+  perception::HeldSection held_section(double axial_m, double below_rod_m) const {
+    const double r = est_.rod.radius_m, behind = -(r + 0.5 * est_.rope.diameter_m);
+    return {planner_->T_world_rod() * Eigen::Vector3d(behind, axial_m, 0),
+            planner_->T_world_rod() * Eigen::Vector3d(behind, axial_m, -r - below_rod_m)};
+  }
+
+  // The clamp's section (`clamp_below_rod_m`), located on the first frame.
+  Status locate_clamped_section(const RgbdFrame& first) {
+    auto axial_m = fixed_section_axial_m(first);
+    if (!axial_m) return axial_m.error();
+    held_ = held_section(axial_m.value(), *s_.clamp_below_rod_m);
+    return {};
+  }
+
+  // The right arm's grasp of the fixed section, planned on the first frame; run unless resumed.
+  Status hold_fixed_section(const RgbdFrame& first, bool run) {
+    progress(0, "right arm: hold the fixed section");
+    auto axial = fixed_section_axial_m(first);
+    if (!axial) return axial.error();
+    const double d = est_.rope.diameter_m, axial_m = axial.value();
     auto hold = planner_->hold_fixed_section(d, axial_m);
     if (!hold) return hold.error();
-    held_ = perception::HeldSection{
-        planner_->T_world_rod() * Eigen::Vector3d(-(est_.rod.radius_m + 0.5 * d), axial_m, 0),
-        hold->T_world_tip.translation()};
+    held_ = perception::HeldSection{held_section(axial_m, 0).top_world,
+                                    hold->T_world_tip.translation()};
     std::ostringstream m;
     m.precision(3);
     m << "right arm: holds the fixed section at rod-frame y " << m_to_mm(axial_m) << " mm, "

@@ -174,10 +174,14 @@ Result<std::unique_ptr<SimWorld>> SimWorld::create(const Scenario& scenario,
   xi.T_world_left_gripper = grasp.grasped ? T_wr * planning::spiral_pose_in_rod(spiral, 0.0)
                                           : pose_from_xyz_rpy({0.30, 0.40, 0.25}, {0, 0, 0});
   {
-    // right gripper clamps segment 0: x up along the rope, y (toward its base) = −rod axis
+    // right gripper clamps segment 0: x up along the rope, y (toward its base) horizontal and
+    // away from the camera's side of the rod, the body behind the rod as the right arm's own hold
+    // has it (planning/fixed_section_hold.hpp). Its base along −rod axis stood through the rod
+    // and, on rods thinner than ~18 mm, in front of it, hiding the rod's fixed end from the
+    // camera (seed-7 variant_7_2: the rod read 74 mm long, 120 mm in truth).
     const auto& nodes = impl->layout.nodes;
     const Eigen::Vector3d x = (nodes[1] - nodes[0]).normalized();
-    Eigen::Vector3d y = -scenario.rod.axis();
+    Eigen::Vector3d y = -T_wr.linear().col(0);
     y = (y - y.dot(x) * x).normalized();
     Pose T = Pose::Identity();
     T.linear().col(0) = x;

@@ -115,17 +115,19 @@ struct SessionRun {
   std::vector<double> watched_stops;
 };
 
-//! rod1_rope1 for up to `max_wraps` wraps on a FaultyRobot(misses, lost_in_spiral, watches,
-//! lost_count), the default controller changed by `configure` when given, into `run` (a fatal
-//! failure, not a crash, when the data files do not load: call it in ASSERT_NO_FATAL_FAILURE).
+//! A paper scenario (rod1_rope1 unless named) for up to `max_wraps` wraps on a
+//! FaultyRobot(misses, lost_in_spiral, watches, lost_count), set up as `ropewrap sim` does it
+//! and then changed by `configure` when given, into `run` (a fatal failure, not a crash, when
+//! the data files do not load: call it in ASSERT_NO_FATAL_FAILURE).
 void faulty_session(int misses,
                     int lost_in_spiral,
                     int max_wraps,
                     SessionRun& run,
                     bool watches = false,
                     int lost_count = 1,
-                    const std::function<void(ControllerConfig&)>& configure = nullptr) {
-  auto sc = load_scenario(data_path("scenarios/paper/rod1_rope1.yaml"));
+                    const std::function<void(SessionSetup&)>& configure = nullptr,
+                    const std::string& scenario = "rod1_rope1") {
+  auto sc = load_scenario(data_path("scenarios/paper/" + scenario + ".yaml"));
   ASSERT_TRUE(sc.ok()) << sc.error().brief();
   auto backend = sim::SimBackend::create(sc.value(), sim::SimOptions{});
   ASSERT_TRUE(backend.ok()) << backend.error().brief();
@@ -143,9 +145,12 @@ void faulty_session(int misses,
   setup.T_world_marker = marker_pose.value();
   setup.controller = controller.value();
   setup.controller.max_wraps = max_wraps;
-  if (configure) configure(setup.controller);
   setup.urdf = data_path("robots/yumi/yumi.urdf");
   setup.home_yaml = data_path("robots/yumi/home.yaml");
+  setup.clamp_below_rod_m = sim::SimOptions{}.fixed_below_rod_m;  // the paper scenes' clamp
+  setup.prewraps = sc->rope.prewraps;
+  setup.truth = [&] { return std::optional<TruthSample>(backend.value()->truth()); };
+  if (configure) configure(setup);
   setup.on_frame = [&](const std::string& name, const RgbdFrame&) { run.frames.push_back(name); };
   setup.log = [&](const std::string& line) { run.log.push_back(line); };
   SessionRecord start;
@@ -302,8 +307,8 @@ TEST(Session, ARopeGoneInTheFirstSpiralIsRunAgainFromTheDrapeWithASmallerR) {
 // retry's ceiling, one climb step below 24.9 mm: no spiral, and the session says why.
 TEST(Session, ARetryOnTheDrapeWithNoSpiralBelowTheLostRStopsTheSessionNamingBothBounds) {
   SessionRun r;
-  ASSERT_NO_FATAL_FAILURE(
-      faulty_session(0, 1, 1, r, false, 1, [](ControllerConfig& c) { c.R0_rod_radii = 1.185; }));
+  ASSERT_NO_FATAL_FAILURE(faulty_session(
+      0, 1, 1, r, false, 1, [](SessionSetup& s) { s.controller.R0_rod_radii = 1.185; }));
   EXPECT_TRUE(r.record.finished);
   EXPECT_TRUE(r.record.wraps.empty());
   EXPECT_EQ(r.record.stop_reason.rfind("unreachable", 0), 0u) << r.record.stop_reason;
@@ -324,6 +329,29 @@ TEST(Session, ARopeGoneInTheFirstSpiralAgainWithTheSmallerRStopsTheSessionAsRope
       r.record.stop_reason.find("during the spiral (wrap 1), again after unwrapping the rope"),
       std::string::npos)
       << r.record.stop_reason;
+}
+
+// The clamp's fixed section shows under the rod between the right gripper's finger tips, behind
+// the rod (rod1_rope3: a paracord on the 21 mm rod, one pre-wrap): read as the last turn's lowest
+// point it gave h = 9.2 mm on every wrap (truth 1.9-4.5 mm), and R fell to the rod's radius.
+TEST(Session, AFixedSectionClampedUnderTheRodIsLeftOutOfTheWrapsHeight) {
+  SessionRun clamped, unknown;
+  ASSERT_NO_FATAL_FAILURE(faulty_session(0, 0, 1, clamped, false, 1, nullptr, "rod1_rope3"));
+  ASSERT_NO_FATAL_FAILURE(faulty_session(
+      0,
+      0,
+      1,
+      unknown,
+      false,
+      1,
+      [](SessionSetup& s) { s.clamp_below_rod_m.reset(); },
+      "rod1_rope3"));
+  ASSERT_EQ(clamped.record.wraps.size(), 1u) << clamped.record.stop_reason;
+  ASSERT_EQ(unknown.record.wraps.size(), 1u) << unknown.record.stop_reason;
+  ASSERT_TRUE(clamped.record.wraps[0].truth && clamped.record.wraps[0].truth->sag_m);
+  const double d = 0.0032, sag = *clamped.record.wraps[0].truth->sag_m;
+  EXPECT_NEAR(clamped.record.wraps[0].height_m, sag, 0.5 * d);
+  EXPECT_GT(unknown.record.wraps[0].height_m, sag + d);  // the section's end, not the turn
 }
 
 }  // namespace

@@ -37,6 +37,10 @@ std::string rgba(const std::array<std::uint8_t, 3>& c, double a = 1.0) {
   return s.str();
 }
 
+// The fingers' boxes (centre and half length along y): their tips lie at y = kFingerTipY.
+constexpr double kFingerCentreY = -0.0167, kFingerHalfLength = 0.026;
+constexpr double kFingerTipY = kFingerCentreY - kFingerHalfLength;
+
 // The gripper as drawn (visual only) plus, for the left one, its slot: two pads squeezing the
 // rope with interference and two capsules parallel to the rope closing the slot radially
 // (notes/simulation-findings.md §2, "the part that needed the most iteration"). Frame: x along
@@ -53,7 +57,8 @@ void gripper_body(std::ostringstream& x,
        "contype=\"0\" conaffinity=\"0\" material=\"robot\" group=\"1\"/>\n";
   for (int s : {-1, 1}) {
     x << "      <geom name=\"" << name << "_finger" << (s > 0 ? "p" : "n")
-      << "\" type=\"box\" size=\"0.0105 0.026 0.0055\" pos=\"0 -0.0167 " << s * (0.00125 + 0.0055)
+      << "\" type=\"box\" size=\"0.0105 " << kFingerHalfLength << " 0.0055\" pos=\"0 "
+      << kFingerCentreY << " " << s * (0.00125 + 0.0055)
       << "\" contype=\"0\" conaffinity=\"0\" material=\"finger\" group=\"1\"/>\n";
   }
   if (with_slot) {
@@ -237,7 +242,10 @@ std::string scene_xml(const SceneXmlInput& in) {
   gripper_body(x, "gripper_l", in.T_world_left_gripper, true, r, o);
   if (sc.rope.hold == FixedHold::kRightGripper ||
       (sc.rope.hold == FixedHold::kRightArm && !o.right_arm_holds)) {
-    gripper_body(x, "gripper_r", in.T_world_right_gripper, false, r, o);
+    // it holds the rope at its finger tips (the right arm's hold does): the body stays clear
+    Pose T = in.T_world_right_gripper;
+    T.translation() -= kFingerTipY * T.linear().col(1);
+    gripper_body(x, "gripper_r", T, false, r, o);
   } else if (sc.rope.hold == FixedHold::kFixture) {
     const Eigen::Vector3d p = in.T_world_right_gripper.translation();
     x << "    <geom name=\"fixture_clamp\" type=\"box\" size=\"0.012 0.012 0.01\" pos=\"" << vec(p)

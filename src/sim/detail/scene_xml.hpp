@@ -28,6 +28,8 @@ struct SceneXmlInput {
   std::map<std::string, Pose> robot_link_poses;  //!< world poses at the commanded joints
   MarkerSpec marker;
   Pose T_world_left_gripper{Pose::Identity()};
+  //! where the right gripper (or the fixture) holds the fixed section: x up along the rope, y
+  //! toward the gripper's base
   Pose T_world_right_gripper{Pose::Identity()};
 };
 
