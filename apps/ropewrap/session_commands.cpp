@@ -171,8 +171,8 @@ int run_sim(const SimArgs& a) {
   setup.urdf = data_path("robots/yumi/yumi.urdf");
   setup.home_yaml = data_path("robots/yumi/home.yaml");
   setup.hold_fixed_section = sc->rope.hold == FixedHold::kRightArm;
-  if (sc->rope.hold == FixedHold::kRightGripper)
-    setup.clamp_below_rod_m = options.fixed_below_rod_m;
+  // a clamp (the right gripper's or a fixture's) holds the section's end at the paper's l_gp
+  if (sc->rope.hold != FixedHold::kRightArm) setup.clamp_below_rod_m = options.fixed_below_rod_m;
   setup.prewraps = sc->rope.prewraps;
   setup.truth = [&] { return std::optional<control::TruthSample>(sim.truth()); };
   setup.on_frame = [&](const std::string& name, const RgbdFrame& f) {

@@ -49,10 +49,10 @@ struct SessionSetup {
   //! The left arm then plans around it. A resumed session plans it again (the same frame gives
   //! the same plan) and does not run it: the robot already holds.
   bool hold_fixed_section{false};
-  //! A right gripper clamps the fixed section this far below the rod's lower edge, behind the
-  //! rod (the scenario's `hold: right_gripper`, the paper's 13 mm; nullopt: it is not clamped
-  //! there). The section shows under the rod between the gripper's fingers; the wrap check
-  //! leaves it out where the first frame's drape lays it, as it does the right arm's hold.
+  //! A clamp holds the fixed section this far below the rod's lower edge, behind the rod (the
+  //! scenario's `hold: right_gripper` or `fixture`, the paper's 13 mm; nullopt: no clamp). The
+  //! section shows under the rod down to the clamp; the wrap check leaves it out where the first
+  //! frame's drape lays it, as it does the right arm's hold.
   std::optional<double> clamp_below_rod_m;
   int prewraps{0};
   //! Evaluation only: the simulator's truth after a wrap (empty on hardware).

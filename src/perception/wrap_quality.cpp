@@ -227,8 +227,17 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame,
   rope_mask = hue_range_mask(hsv, rope.hue, ChromaGate{});
   cv::morphologyEx(
       rope_mask, rope_mask, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, {2, 2}));
-  if (held) drop_held_section(rope_mask, frame, rod, d, *held);
   cv::warpAffine(rope_mask, mask, M, frame.color.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT, 0);
+  // the held section is left out of the height's row scan only: the crossing checks see it
+  cv::Mat valley_mask;
+  if (held) {
+    cv::Mat valley_rope = rope_mask.clone();
+    drop_held_section(valley_rope, frame, rod, d, *held);
+    cv::warpAffine(
+        valley_rope, valley_mask, M, frame.color.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT, 0);
+  } else {
+    valley_mask = mask;  // shares its pixels, read only
+  }
   std::vector<cv::Point2f> o;
   cv::transform(std::vector<cv::Point2f>(rod.outline_px.begin(), rod.outline_px.end()), o, M);
   const int W = mask.cols, H = mask.rows;
@@ -450,7 +459,7 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame,
   const int h_hi = std::min(H - 1, static_cast<int>(std::ceil(v_bottom)) + below_px);
   cv::Mat kept = cv::Mat::zeros(mask.size(), CV_8UC1);
   for (int v = h_lo; v <= h_hi; ++v) {
-    const auto* row = mask.ptr<std::uint8_t>(v);
+    const auto* row = valley_mask.ptr<std::uint8_t>(v);
     auto* k = kept.ptr<std::uint8_t>(v);
     int u = u_hi;
     while (u >= u_lo && !row[u]) --u;  // background

@@ -178,6 +178,15 @@ inline std::optional<EstimatedDrape> estimated_drape(const Scenario& sc, std::ui
   return out;
 }
 
+//! Where the scene's clamp holds the fixed section, as the session hands it to the wrap check
+//! (a robot knows where its clamp is; here the simulator's weld of the rope's end): from the
+//! rod's axis height straight down to it.
+inline perception::HeldSection clamped_section(const sim::SimWorld& world,
+                                               const perception::RodEstimate& rod) {
+  const Eigen::Vector3d end = world.rope_centreline().front();
+  return {Eigen::Vector3d(end.x(), end.y(), rod.center_world.z()), end};
+}
+
 //! Fixture: the settled drape of the paper scenario named by the parameter, one frame of it
 //! (noise seed = the scenario's) and its default rod and rope estimates.
 class PaperDrapeTest : public ::testing::TestWithParam<std::string> {

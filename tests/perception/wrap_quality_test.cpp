@@ -51,7 +51,8 @@ TEST_P(WrapQualityAccuracy, HeightGapAndCrossingMatchTheTruth) {
   const auto e = testing::estimated_drape(sc, sc.seed);
   ASSERT_TRUE(e);
   const auto& [drape, rod, rope] = *e;
-  auto q = check_wrap(after.value(), rod, rope, WrapQualityConfig{});
+  const HeldSection clamp = testing::clamped_section(w, rod);
+  auto q = check_wrap(after.value(), rod, rope, WrapQualityConfig{}, nullptr, &clamp);
   ASSERT_TRUE(q.ok()) << q.error().brief();
   const double d = sc.rope.properties.diameter_m;
 
@@ -113,7 +114,8 @@ class TightYarnWrap : public ::testing::Test {
     const auto e = testing::estimated_drape(sc, sc.seed);
     if (!after || !e) return;
     const auto& [drape, rod, rope] = *e;
-    auto tight = check_wrap(after.value(), rod, rope, WrapQualityConfig{});
+    clamp_ = testing::clamped_section(*world.value(), rod);
+    auto tight = check_wrap(after.value(), rod, rope, WrapQualityConfig{}, nullptr, &clamp_);
     if (!tight) return;
     shared_ = new Shared{after.value(), rod, rope, tight.value()};
   }
@@ -165,8 +167,10 @@ class TightYarnWrap : public ::testing::Test {
     return painted;
   }
   static Shared* shared_;
+  static HeldSection clamp_;  //!< the clamp's fixed section, as the session gives it
 };
 TightYarnWrap::Shared* TightYarnWrap::shared_ = nullptr;
+HeldSection TightYarnWrap::clamp_;
 
 // A loose last turn hangs as a loop under the rod (a paracord variant: 44 mm, read h = 2.1 mm
 // and "converged"). A loop painted under a tight wrap, clear of the rod and left of the hanging
@@ -186,7 +190,7 @@ TEST_F(TightYarnWrap, ALoopHangingUnderTheRodIsTheValley) {
                       static_cast<int>(0.8 * rope.diameter_px));
   cv::ellipse(
       looped.color, centre, axes, 0, 0, 360, cv::Scalar(red[0], red[1], red[2]), cv::FILLED);
-  auto loop = check_wrap(looped, rod, rope, WrapQualityConfig{});
+  auto loop = check_wrap(looped, rod, rope, WrapQualityConfig{}, nullptr, &clamp_);
   ASSERT_TRUE(loop.ok()) << loop.error().brief();
   EXPECT_GT(loop->height_m, 0.014) << "tight turn " << m_to_mm(tight.height_m) << " mm";
   EXPECT_LT(loop->height_m, 0.020);
@@ -204,7 +208,7 @@ TEST_F(TightYarnWrap, ALastTurnHiddenBelowTheRodReadsARopeRadius) {
   const cv::Vec3b wall =
       after.color.at<cv::Vec3b>(edge + 5, static_cast<int>(rod.outline_px[3].x) + 2);
   hidden.color.rowRange(edge, hidden.color.rows).setTo(cv::Scalar(wall[0], wall[1], wall[2]));
-  auto q = check_wrap(hidden, rod, rope, WrapQualityConfig{});
+  auto q = check_wrap(hidden, rod, rope, WrapQualityConfig{}, nullptr, &clamp_);
   ASSERT_TRUE(q.ok()) << q.error().brief();
   EXPECT_NEAR(q->height_m, 0.5 * rope.diameter_m, 1e-4)
       << "tight turn " << m_to_mm(tight.height_m) << " mm";
@@ -228,7 +232,7 @@ TEST_F(TightYarnWrap, AGapIsMeasuredFromTheRightStrandOfTwoTouchingTurns) {
   const int last = x0 + 2 * w + gap_px;
   cv::rectangle(
       painted.color, cv::Rect(last, top, w, painted.color.rows - top), rope_colour, cv::FILLED);
-  auto q = check_wrap(painted, rod, rope, WrapQualityConfig{});
+  auto q = check_wrap(painted, rod, rope, WrapQualityConfig{}, nullptr, &clamp_);
   ASSERT_TRUE(q.ok()) << q.error().brief();
   EXPECT_FALSE(q->went_back) << q->crossing_note;
   // centre spacing gap_px + w, minus d (w is d rounded to a pixel)
@@ -258,7 +262,7 @@ TEST_F(TightYarnWrap, ALastTurnLaidOntoThePreviousOneLeavesNoGap) {
                 cv::Rect(x0 + 3 * w, top, pair, painted.color.rows - top),
                 rope_colour,
                 cv::FILLED);
-  auto q = check_wrap(painted, rod, rope, WrapQualityConfig{});
+  auto q = check_wrap(painted, rod, rope, WrapQualityConfig{}, nullptr, &clamp_);
   ASSERT_TRUE(q.ok()) << q.error().brief();
   EXPECT_FALSE(q->went_back) << q->crossing_note;
   EXPECT_LT(q->gap_m, 0.1 * rope.diameter_m)
@@ -283,7 +287,7 @@ TEST_F(TightYarnWrap, AHangingSectionSlantingBackUnderTheRodIsNotATurnThatWentBa
            {static_cast<int>(x - 3 * d), static_cast<int>(edge + 8 * d)},
            rope_colour,
            w - 2);
-  auto q = check_wrap(painted, rod, rope, WrapQualityConfig{});
+  auto q = check_wrap(painted, rod, rope, WrapQualityConfig{}, nullptr, &clamp_);
   ASSERT_TRUE(q.ok()) << q.error().brief();
   EXPECT_FALSE(q->went_back) << q->crossing_note;
   EXPECT_GT(q->gap_m, 2 * rope.diameter_m)
@@ -314,7 +318,7 @@ TEST_F(TightYarnWrap, AHangingSectionThatJoinsAnotherStrandBelowTheRodIsATurnTha
   }
   cv::line(painted.color, junction, slanted, rope_colour, w - 2);
   cv::line(painted.color, slanted, {slanted.x, painted.color.rows - 1}, rope_colour, w - 2);
-  auto q = check_wrap(painted, rod, rope, WrapQualityConfig{});
+  auto q = check_wrap(painted, rod, rope, WrapQualityConfig{}, nullptr, &clamp_);
   ASSERT_TRUE(q.ok()) << q.error().brief();
   EXPECT_TRUE(q->went_back) << "gap " << m_to_mm(q->gap_m) << " mm";
   EXPECT_TRUE(q->crossed);
@@ -335,7 +339,8 @@ TEST_F(TightYarnWrap, AHangingSectionUnderTheLeftOfTwoTouchingTurnsIsATurnThatWe
   const Canvas c = canvas();
   const int last = static_cast<int>(tight.valley_px.x + 3 * c.w), previous = last + c.w;
   ASSERT_LT(previous + c.w, c.right);
-  auto q = check_wrap(paint_touching_turns(c, last, previous), rod, rope, WrapQualityConfig{});
+  auto q = check_wrap(
+      paint_touching_turns(c, last, previous), rod, rope, WrapQualityConfig{}, nullptr, &clamp_);
   ASSERT_TRUE(q.ok()) << q.error().brief();
   EXPECT_TRUE(q->went_back) << "gap " << m_to_mm(q->gap_m) << " mm";
   EXPECT_TRUE(q->crossed);
@@ -353,7 +358,8 @@ TEST_F(TightYarnWrap, AHangingSectionUnderTheRightOfTwoTouchingTurnsIsATightTurn
   const Canvas c = canvas();
   const int previous = static_cast<int>(tight.valley_px.x + 3 * c.w), last = previous + c.w;
   ASSERT_LT(last + c.w, c.right);
-  auto q = check_wrap(paint_touching_turns(c, last, previous), rod, rope, WrapQualityConfig{});
+  auto q = check_wrap(
+      paint_touching_turns(c, last, previous), rod, rope, WrapQualityConfig{}, nullptr, &clamp_);
   ASSERT_TRUE(q.ok()) << q.error().brief();
   EXPECT_FALSE(q->went_back) << q->crossing_note;
   EXPECT_LT(q->gap_m, 0.1 * rope.diameter_m) << "the two turns touch";
@@ -366,7 +372,8 @@ TEST(WrapQuality, TheUnwrappedDrapeIsAFailedWrap) {
   const auto e = testing::estimated_drape(sc, sc.seed);
   ASSERT_TRUE(e);
   const auto& [drape, rod, rope] = *e;
-  auto q = check_wrap(drape.frame, rod, rope, WrapQualityConfig{});
+  const HeldSection clamp = testing::clamped_section(*drape.world, rod);
+  auto q = check_wrap(drape.frame, rod, rope, WrapQualityConfig{}, nullptr, &clamp);
   ASSERT_FALSE(q.ok()) << "h " << q->height_px << " px, q_a " << q->q_a;
   EXPECT_EQ(q.error().code, ErrorCode::kRopeLost);
   EXPECT_NE(q.error().message.find("laid no turn"), std::string::npos) << q.error().brief();
