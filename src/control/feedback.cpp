@@ -28,6 +28,17 @@ double radius_one_step_smaller(const ControllerConfig& c, double rod_radius_m, d
                     c.R0_rod_radii * rod_radius_m);
 }
 
+FeedbackState on_radius_used(const FeedbackState& state, double radius_used_m) {
+  FeedbackState s = state;
+  if (std::abs(radius_used_m - state.radius_m) > 1e-4) {
+    s.advance_back_m.reset();
+    s.advance_open_m.reset();
+    s.advance_reach_m.reset();
+  }
+  s.radius_m = radius_used_m;
+  return s;
+}
+
 FeedbackStep feedback_step(const ControllerConfig& c,
                            double rod_radius_m,
                            double rope_diameter_m,

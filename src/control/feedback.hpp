@@ -90,6 +90,13 @@ bool reach_short_of(double advance_m, const std::optional<double>& reach_m);
 //! at most). Precondition: step_m > 0.
 double advance_toward_reach(double asked_m, const std::optional<double>& reach_m, double step_m);
 
+//! `state` for the feedback on a wrap the L′/R search laid at `radius_used_m`: that R, and when it
+//! is not the R asked (the search steps by millimetres: 5 down, 2 up) the advance's bracket and
+//! the arm's reach dropped, as when R moves (feedback_step), having been seen on another helix (a
+//! light-yarn variant: the search laid R 18.8 mm for 23.8 after an unwrap, and a bound from 23.8
+//! held a to 1 mm steps while three turns went back 14–18 mm).
+FeedbackState on_radius_used(const FeedbackState& state, double radius_used_m);
+
 //! One update from the wrap just done with `state`'s R and a. `rope_diameter_m` sets t_R.
 FeedbackStep feedback_step(const ControllerConfig& config,
                            double rod_radius_m,

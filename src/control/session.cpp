@@ -554,9 +554,8 @@ class Runner {
     w.gap_m = q->gap_m;
     w.crossed = q->crossed;
     w.went_back = q->went_back;
-    // the feedback acts on the R the wrap used (the search may have lowered it)
-    FeedbackState used = r_.feedback;
-    used.radius_m = w.radius_m;
+    // the feedback acts on the R the wrap used (the search may have moved it)
+    FeedbackState used = on_radius_used(r_.feedback, w.radius_m);
     used.advance_m = w.advance_m;  // and the a it laid
     if (cut) {
       used.advance_reach_m = w.advance_m;

@@ -376,5 +376,23 @@ TEST(Feedback, AdvanceIsClampedToItsBounds) {
   EXPECT_NEAR(step.next.advance_m, c.a_min_m, 1e-12);
 }
 
+// variant_1_0: the search laid R 18.8 mm where the feedback had asked 23.8 mm; the bracket seen
+// at 23.8 mm (a gap at -13.7 mm) does not hold there. The same R keeps it.
+TEST(Feedback, ABracketSeenAtAnotherRThanTheSearchLaidIsDropped) {
+  const ControllerConfig c;
+  FeedbackState s = initial_feedback_state(c, 0.0159);
+  s.radius_m = 0.0238;
+  s.advance_open_m = -0.0137;
+  s.advance_back_m = -0.0201;
+  s.advance_reach_m = -0.025;
+  const FeedbackState moved = on_radius_used(s, 0.0188);
+  EXPECT_DOUBLE_EQ(moved.radius_m, 0.0188);
+  EXPECT_FALSE(moved.advance_open_m);
+  EXPECT_FALSE(moved.advance_back_m);
+  EXPECT_FALSE(moved.advance_reach_m);
+  const FeedbackState same = on_radius_used(s, 0.0238);
+  EXPECT_TRUE(same.advance_open_m && same.advance_back_m && same.advance_reach_m);
+}
+
 }  // namespace
 }  // namespace ropewrap::control
