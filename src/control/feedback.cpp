@@ -28,13 +28,20 @@ double radius_one_step_smaller(const ControllerConfig& c, double rod_radius_m, d
                     c.R0_rod_radii * rod_radius_m);
 }
 
+namespace {
+
+// The advance's bracket and the arm's reach, seen at one R, do not hold on another helix.
+void drop_advance_bracket(FeedbackState& s) {
+  s.advance_back_m.reset();
+  s.advance_open_m.reset();
+  s.advance_reach_m.reset();
+}
+
+}  // namespace
+
 FeedbackState on_radius_used(const FeedbackState& state, double radius_used_m) {
   FeedbackState s = state;
-  if (std::abs(radius_used_m - state.radius_m) > 1e-4) {
-    s.advance_back_m.reset();
-    s.advance_open_m.reset();
-    s.advance_reach_m.reset();
-  }
+  if (std::abs(radius_used_m - state.radius_m) > 1e-4) drop_advance_bracket(s);
   s.radius_m = radius_used_m;
   return s;
 }
@@ -154,9 +161,7 @@ FeedbackStep feedback_step(const ControllerConfig& c,
   if (std::abs(out.next.radius_m - s.radius_m) > rope_diameter_m &&
       (out.next.advance_back_m || out.next.advance_open_m || out.next.advance_reach_m)) {
     // the bounds were seen at this R; the next wrap lays a helix more than a rope wider or narrower
-    out.next.advance_back_m.reset();
-    out.next.advance_open_m.reset();
-    out.next.advance_reach_m.reset();
+    drop_advance_bracket(out.next);
     note << "; R moves: the advance's bracket is dropped";
   }
   if (moved && out.next.advance_back_m && out.next.advance_open_m) {

@@ -201,19 +201,21 @@ class Runner {
     return planning::fixed_section_axial_m(b.value(), est_.rope.diameter_m, s_.prewraps);
   }
 
-  // Where the fixed section hangs behind the rod, from where it leaves the rod's back down to
-  // `below_rod_m` under the rod's lower edge, for the wrap check to leave out.
-  perception::HeldSection held_section(double axial_m, double below_rod_m) const {
-    const double r = est_.rod.radius_m, behind = -(r + 0.5 * est_.rope.diameter_m);
-    return {planner_->T_world_rod() * Eigen::Vector3d(behind, axial_m, 0),
-            planner_->T_world_rod() * Eigen::Vector3d(behind, axial_m, -r - below_rod_m)};
+  // The fixed section's centreline behind the rod at rod-frame y `axial_m`, height `z_m` in the
+  // rod frame (0: where it leaves the rod's back), in the world.
+  Eigen::Vector3d behind_rod(double axial_m, double z_m) const {
+    const double behind = -(est_.rod.radius_m + 0.5 * est_.rope.diameter_m);
+    return planner_->T_world_rod() * Eigen::Vector3d(behind, axial_m, z_m);
   }
 
-  // The clamp's section (`clamp_below_rod_m`), located on the first frame.
+  // The clamp's section (`clamp_below_rod_m`), located on the first frame, for the wrap check to
+  // leave out: from the rod's back straight down to the clamp.
   Status locate_clamped_section(const RgbdFrame& first) {
     auto axial_m = fixed_section_axial_m(first);
     if (!axial_m) return axial_m.error();
-    held_ = held_section(axial_m.value(), *s_.clamp_below_rod_m);
+    held_ = perception::HeldSection{
+        behind_rod(axial_m.value(), 0),
+        behind_rod(axial_m.value(), -est_.rod.radius_m - *s_.clamp_below_rod_m)};
     return {};
   }
 
@@ -225,8 +227,7 @@ class Runner {
     const double d = est_.rope.diameter_m, axial_m = axial.value();
     auto hold = planner_->hold_fixed_section(d, axial_m);
     if (!hold) return hold.error();
-    held_ = perception::HeldSection{held_section(axial_m, 0).top_world,
-                                    hold->T_world_tip.translation()};
+    held_ = perception::HeldSection{behind_rod(axial_m, 0), hold->T_world_tip.translation()};
     std::ostringstream m;
     m.precision(3);
     m << "right arm: holds the fixed section at rod-frame y " << m_to_mm(axial_m) << " mm, "
