@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "control/fixed_section.hpp"
 #include "core/data_paths.hpp"
 #include "core/fiducial_marker.hpp"
 #include "core/rgbd_frame.hpp"
@@ -41,6 +42,8 @@ struct PerceiveArgs {
   std::string stage{"all"};
   std::string debug_dir;
   double l_gp_mm{0};
+  double clamp_below_rod_mm{-1};  // < 0: no clamp
+  int prewraps{0};
   bool use_camera_yaml{false};
 };
 
@@ -111,8 +114,23 @@ int run_perceive(const PerceiveArgs& a) {
       out["grasp"] = as_json(grasp.value());
     }
     if (a.stage == "wrap" || a.stage == "all") {
-      auto wrap = perception::check_wrap(
-          frame.value(), rod.value(), rope.value(), config.wrap, debug.get());
+      // the clamp's section is placed on the unwrapped scene, as the session places it
+      std::optional<perception::HeldSection> held;
+      if (a.clamp_below_rod_mm >= 0) {
+        auto axial_m =
+            control::fixed_section_axial_m(base, rod.value(), rope.value(), config, a.prewraps);
+        if (!axial_m) return fail(axial_m.error());
+        held = control::clamped_section(
+            rod.value(), rope.value(), axial_m.value(), mm_to_m(a.clamp_below_rod_mm));
+        out["clamped_section"] = {{"axial_mm", m_to_mm(axial_m.value())},
+                                  {"below_rod_mm", a.clamp_below_rod_mm}};
+      }
+      auto wrap = perception::check_wrap(frame.value(),
+                                         rod.value(),
+                                         rope.value(),
+                                         config.wrap,
+                                         debug.get(),
+                                         held ? &*held : nullptr);
       if (!wrap && a.stage == "all" && wrap.error().code == ErrorCode::kRopeLost) {
         // every stage that applies: an unwrapped scene has no wrap to check, which is said,
         // not fatal
@@ -150,6 +168,15 @@ void add_perceive_command(CLI::App& app, int& exit_code) {
                   args->l_gp_mm,
                   "active-section grasp length below the rod [mm] (default: the paper's first L = "
                   "3 pi r_rod + 60)");
+  cmd->add_option("--clamp-below-rod-mm",
+                  args->clamp_below_rod_mm,
+                  "a clamp holds the fixed section this far below the rod (the scenario's "
+                  "right_gripper or fixture: 13): the wrap check leaves that section out of h, "
+                  "placed on --reference (the unwrapped scene) as a session places it")
+      ->check(CLI::Range(0.0, 500.0));
+  cmd->add_option("--prewraps", args->prewraps, "full turns on the rod before the first wrap")
+      ->check(CLI::Range(0, 2))
+      ->capture_default_str();
   cmd->add_flag("--camera-yaml",
                 args->use_camera_yaml,
                 "take the camera pose from camera.yaml, not the marker");

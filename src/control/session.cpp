@@ -6,6 +6,7 @@
 #include <optional>
 #include <sstream>
 
+#include "control/fixed_section.hpp"
 #include "core/units.hpp"
 #include "perception/camera_localisation.hpp"
 #include "perception/grasp_selection.hpp"
@@ -178,44 +179,22 @@ class Runner {
     return g->point_world;
   }
 
-  // rod-frame y of B, where the active section leaves the rod, read just below the rod: at the
-  // grasp point, ~0.2 m lower, a slanted section put every spiral off by its slant
+  // rod-frame y of B, where the active section leaves the rod
   Result<double> departure_axial_m(const RgbdFrame& f,
                                    const perception::RopeSections& sections) const {
-    const double below_edge_m = std::max(0.02, 2 * est_.rope.diameter_m);
-    auto leave = perception::point_on_section(
-        f, est_.rod, est_.rope, sections.active_px, below_edge_m, s_.perception.grasp);
-    if (!leave) return leave.error();
-    return (planner_->T_world_rod().inverse() * leave->point_world).y();
+    return control::departure_axial_m(f, est_.rod, est_.rope, sections, s_.perception);
   }
 
-  // Where the fixed section leaves the rod's back (rod-frame y): `prewraps` + ½ turns before the
-  // active section's departure in the first frame, as the operator's drape lays it.
   Result<double> fixed_section_axial_m(const RgbdFrame& first) const {
-    const perception::HueSegmenter segmenter(est_.rope.hue, s_.perception.rope.gate);
-    auto sections =
-        perception::find_rope_sections(first, est_.rod, est_.rope, s_.perception.grasp, segmenter);
-    if (!sections) return sections.error();
-    auto b = departure_axial_m(first, sections.value());
-    if (!b) return b.error();
-    return planning::fixed_section_axial_m(b.value(), est_.rope.diameter_m, s_.prewraps);
-  }
-
-  // The fixed section's centreline behind the rod at rod-frame y `axial_m`, height `z_m` in the
-  // rod frame (0: where it leaves the rod's back), in the world.
-  Eigen::Vector3d behind_rod(double axial_m, double z_m) const {
-    const double behind = -(est_.rod.radius_m + 0.5 * est_.rope.diameter_m);
-    return planner_->T_world_rod() * Eigen::Vector3d(behind, axial_m, z_m);
+    return control::fixed_section_axial_m(first, est_.rod, est_.rope, s_.perception, s_.prewraps);
   }
 
   // The clamp's section (`clamp_below_rod_m`), located on the first frame, for the wrap check to
-  // leave out: from the rod's back straight down to the clamp.
+  // leave out.
   Status locate_clamped_section(const RgbdFrame& first) {
     auto axial_m = fixed_section_axial_m(first);
     if (!axial_m) return axial_m.error();
-    held_ = perception::HeldSection{
-        behind_rod(axial_m.value(), 0),
-        behind_rod(axial_m.value(), -est_.rod.radius_m - *s_.clamp_below_rod_m)};
+    held_ = clamped_section(est_.rod, est_.rope, axial_m.value(), *s_.clamp_below_rod_m);
     return {};
   }
 
@@ -227,7 +206,8 @@ class Runner {
     const double d = est_.rope.diameter_m, axial_m = axial.value();
     auto hold = planner_->hold_fixed_section(d, axial_m);
     if (!hold) return hold.error();
-    held_ = perception::HeldSection{behind_rod(axial_m, 0), hold->T_world_tip.translation()};
+    held_ = perception::HeldSection{behind_rod(est_.rod, est_.rope, axial_m, 0),
+                                    hold->T_world_tip.translation()};
     std::ostringstream m;
     m.precision(3);
     m << "right arm: holds the fixed section at rod-frame y " << m_to_mm(axial_m) << " mm, "

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 
+#include "core/data_paths.hpp"
 #include "core/rgbd_frame.hpp"
 #include "testing/cli_run.hpp"
 #include "testing/temp_dir.hpp"
@@ -115,6 +116,27 @@ TEST_F(Cli, PerceiveOnASimulatedFramePrintsTheEstimatesAndWritesOverlays) {
        {"rod_overlay.png", "rope_overlay.png", "grasp_overlay.png", "wrap_overlay.png"}) {
     EXPECT_TRUE(fs::exists(dir_ / "dbg" / png)) << png;
   }
+}
+
+TEST_F(Cli, PerceiveLeavesTheClampsSectionOutOfTheHeightWhenToldWhereTheClampIs) {
+  // paracord on Rod1 after one scripted wrap: the clamp's section shows under the rod, 13 mm
+  // down, beside the turn's valley
+  const std::string scenario = data_path("scenarios/paper/rod1_rope3.yaml").string();
+  ASSERT_EQ(run("sim-wrap --scenario " + scenario + " --out " + (dir_ / "w").string()).code, 0);
+  const std::string frames = "perceive --frame " + (dir_ / "w" / "after").string() +
+                             " --reference " + (dir_ / "w" / "before").string() + " --stage wrap";
+  const CliRun clamped = run(frames + " --clamp-below-rod-mm 13");
+  const CliRun unknown = run(frames);
+  ASSERT_EQ(clamped.code, 0) << clamped.output;
+  ASSERT_EQ(unknown.code, 0) << unknown.output;
+  std::ifstream in(dir_ / "w" / "truth.json");
+  const double sag_mm = nlohmann::json::parse(in)["wrap"]["sag_mm"].get<double>();
+  const auto c = nlohmann::json::parse(clamped.output), u = nlohmann::json::parse(unknown.output);
+  const double d_mm = 3.2;
+  EXPECT_NEAR(c["wrap_quality"]["height_mm"].get<double>(), sag_mm, 0.5 * d_mm);
+  EXPECT_GT(u["wrap_quality"]["height_mm"].get<double>(), sag_mm + d_mm);  // the section's end
+  EXPECT_EQ(c["clamped_section"]["below_rod_mm"].get<double>(), 13.0);
+  EXPECT_FALSE(u.contains("clamped_section"));
 }
 
 TEST_F(Cli, PerceiveRejectsACameraYamlWithNaNAsBadInput) {
