@@ -3,7 +3,8 @@
 // 1050 Ti, Table IV) as counter paper_ms and speedup = paper_ms / measured mean.
 //
 // The frames are rendered once per process from the Rod1 x Rope1 paper scenario: the unwrapped
-// drape (rod, rope, grasp) and the scene after one scripted wrap at a = 20 mm (wrap quality).
+// drape (rod, rope, grasp) and the scene after one scripted wrap at a = 20 mm (wrap quality, with
+// the clamp's section left out of the height as the session leaves it).
 
 #include <benchmark/benchmark.h>
 
@@ -28,6 +29,7 @@ struct Frames {
   Eigen::Vector3d p_world_marker;
   RodEstimate rod;
   RopeEstimate rope;
+  HeldSection clamped;  // the clamp's section, which the session leaves out of the height
 };
 
 //! Renders the frames on first use; an error message when the simulator cannot.
@@ -83,6 +85,10 @@ const Frames* frames(std::string& error) {
     }
     out.rod = rod.value();
     out.rope = rope.value();
+    // where the clamp holds the section (the simulator's weld of the rope's end), from the rod's
+    // axis height down to it, as the session hands it to the wrap check
+    const Eigen::Vector3d end = world.value()->rope_centreline().front();
+    out.clamped = {Eigen::Vector3d(end.x(), end.y(), out.rod.center_world.z()), end};
     f = std::move(out);
   }
   error = failure;
@@ -145,7 +151,7 @@ BENCHMARK(BM_GraspSelection)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 
 void BM_WrapQuality(benchmark::State& state) {
   run(state, 310, [](const Frames& f) {
-    auto q = check_wrap(f.after_wrap, f.rod, f.rope, WrapQualityConfig{});
+    auto q = check_wrap(f.after_wrap, f.rod, f.rope, WrapQualityConfig{}, nullptr, &f.clamped);
     benchmark::DoNotOptimize(q);
     return q.ok();
   });
