@@ -20,3 +20,6 @@ Lprime_max_mm: 60
 max_wraps: 8                # wrap limit of a session
 hold_below_rod_mm: 40       # with `hold: right_arm`: the right arm takes the fixed section this far below the rod
 hold_along_rod_mm: 30       # and this far along it, away from the wrap zone (the section slants down to the grasp)
+repick_look_every_s: 0.3   # after a missed pick: look every 0.3 s (standing still) until the section is still:
+repick_still_tolerance_mm: 2  # its grasp point moved at most 2 mm between two looks,
+repick_still_max_s: 6       # for at most 6 s (then plan on the last look)

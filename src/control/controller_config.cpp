@@ -40,6 +40,10 @@ const std::vector<Key>& keys() {
        [](ControllerConfig& c, double v) { c.max_wraps = static_cast<int>(std::lround(v)); }},
       {"hold_below_rod_mm", [](ControllerConfig& c, double v) { c.hold_below_rod_m = 1e-3 * v; }},
       {"hold_along_rod_mm", [](ControllerConfig& c, double v) { c.hold_along_rod_m = 1e-3 * v; }},
+      {"repick_look_every_s", [](ControllerConfig& c, double v) { c.repick_look_every_s = v; }},
+      {"repick_still_tolerance_mm",
+       [](ControllerConfig& c, double v) { c.repick_still_tolerance_m = 1e-3 * v; }},
+      {"repick_still_max_s", [](ControllerConfig& c, double v) { c.repick_still_max_s = v; }},
   };
   return k;
 }
@@ -98,6 +102,12 @@ Status validate(const ControllerConfig& c, const std::string& source) {
     bad << "hold_below_rod_mm must lie in [10, 200]; ";
   if (!(c.hold_along_rod_m >= 0 && c.hold_along_rod_m <= 0.1))
     bad << "hold_along_rod_mm must lie in [0, 100]; ";
+  if (!(c.repick_look_every_s >= 0.05 && c.repick_look_every_s <= 2))
+    bad << "repick_look_every_s must lie in [0.05, 2]; ";
+  if (!(c.repick_still_tolerance_m >= 0.0005 && c.repick_still_tolerance_m <= 0.02))
+    bad << "repick_still_tolerance_mm must lie in [0.5, 20]; ";
+  if (!(c.repick_still_max_s >= 0 && c.repick_still_max_s <= 30))
+    bad << "repick_still_max_s must lie in [0, 30]; ";
   if (bad.str().empty()) return {};
   std::string m = bad.str();
   m.resize(m.size() - 2);

@@ -43,6 +43,12 @@ struct ControllerConfig {
   //! ... and this far along the rod from where the section leaves it, away from the wrap zone
   //! (planning::HoldOptions::along_rod_m)
   double hold_along_rod_m{0.03};
+  //! After a pick that closed on nothing the section may still swing: the robot stands still and
+  //! looks every this often until its grasp point moved by at most repick_still_tolerance_m
+  //! between two looks, for at most repick_still_max_s (then it plans on the last look)
+  double repick_look_every_s{0.3};
+  double repick_still_tolerance_m{0.002};
+  double repick_still_max_s{6.0};
 };
 
 //! Reads `path` (every key required), then applies `overrides` (key → YAML scalar text).
@@ -50,7 +56,8 @@ struct ControllerConfig {
 //! kInvalidArgument (a value of the wrong type or out of range: gains > 0, 0 < t_a < 1,
 //! R_min <= R0, a_min < a0 < a_max, 0 < L'min <= L'max, 1 <= max_wraps <= 50, a sprung-gap
 //! excess > 0, 0 <= R_sprung_step_mm <= 20, 0 <= a_unreachable_step_mm <= 20,
-//! 10 <= hold_below_rod_mm <= 200, 0 <= hold_along_rod_mm <= 100).
+//! 10 <= hold_below_rod_mm <= 200, 0 <= hold_along_rod_mm <= 100, 0.05 <= repick_look_every_s
+//! <= 2, 0.5 <= repick_still_tolerance_mm <= 20, 0 <= repick_still_max_s <= 30).
 Result<ControllerConfig> load_controller_config(
     const std::filesystem::path& path, const std::map<std::string, std::string>& overrides = {});
 

@@ -378,13 +378,69 @@ class Runner {
       const std::string why = "the pick closed on nothing: backed out, looked again, planned again";
       append_note(retry, why);
       log("wrap " + std::to_string(n) + ": " + why);
-      auto f = capture(wrap_frame_name(n) + "_repick");
+      auto f = capture_still(w);
       if (!f) return f.error();
       frame_ = std::move(f).value();
       progress(n, "grasp point + plan");
       motion = plan_again(w);
       if (!motion) return motion.error();
     }
+  }
+
+  // The look after a missed pick. The section may swing: the approaching fingers pushed it, or
+  // it still swung from the alignment's push when the frame was taken (seed-7 variant_7_5: the
+  // fingers closed 9 mm in front of it, the frame had it 6 mm from where it came to rest). The
+  // robot stands still and looks every repick_look_every_s until the section's point at the
+  // grasp length moved by at most repick_still_tolerance_m between two looks, or
+  // repick_still_max_s has passed; the last look is planned on either way, as the log says.
+  Result<RgbdFrame> capture_still(const WrapRecord& w) {
+    const ControllerConfig& c = s_.controller;
+    planning::SpiralParams spiral;
+    spiral.radius_m = r_.feedback.radius_m;
+    spiral.lprime_m = c.lprime_max_m;
+    spiral.advance_m = w.advance_m;
+    const double l_gp = planning::grasp_length_below_rod_m(spiral, est_.rod.radius_m);
+    const perception::HueSegmenter segmenter(est_.rope.hue, s_.perception.rope.gate);
+    auto section_point = [&](const RgbdFrame& f) -> Result<Eigen::Vector3d> {
+      auto sections =
+          perception::find_rope_sections(f, est_.rod, est_.rope, s_.perception.grasp, segmenter);
+      if (!sections) return sections.error();
+      auto p = perception::point_on_section(
+          f, est_.rod, est_.rope, sections->active_px, l_gp, s_.perception.grasp);
+      if (!p) return p.error();
+      return p->point_world;
+    };
+    const std::string name = wrap_frame_name(w.index) + "_repick";
+    auto f = capture(name);
+    if (!f) return f.error();
+    auto p = section_point(f.value());
+    double waited_s = 0, moved_m = 0;
+    bool still = false;
+    while (p && !still && waited_s + 1e-9 < c.repick_still_max_s) {
+      if (Status st = s_.robot->wait(c.repick_look_every_s); !st) return st.error();
+      waited_s += c.repick_look_every_s;
+      auto g = capture(name);
+      if (!g) return g.error();
+      auto q = section_point(g.value());
+      moved_m = q ? (q.value() - p.value()).norm() : 0;
+      still = q && moved_m <= c.repick_still_tolerance_m;
+      f = std::move(g);
+      p = std::move(q);
+    }
+    std::ostringstream m;
+    m.precision(3);
+    m << "wrap " << w.index << ": ";
+    if (still) {
+      m << "the section was still after " << waited_s << " s (" << m_to_mm(moved_m) << " mm in "
+        << c.repick_look_every_s << " s)";
+    } else if (p) {
+      m << "the section still moved " << m_to_mm(moved_m) << " mm in " << c.repick_look_every_s
+        << " s after " << waited_s << " s: planned on that look";
+    } else {
+      m << "no grasp point on the look after " << waited_s << " s (" << p.error().brief() << ")";
+    }
+    log(m.str());
+    return f;
   }
 
   // perception's overlays of the wrap-quality check, outside the timed feedback (writing PNGs

@@ -44,6 +44,10 @@ class Robot {
   //! authors did it by hand when the active section ran short). Backends without one return
   //! kInvalidArgument saying so.
   virtual Status reset_rope() = 0;
+  //! Stands still for `seconds` (arms at rest, grippers as they are) while the scene goes on
+  //! moving (a swinging rope). Errors: kInvalidArgument (seconds < 0 or not finite), the
+  //! backend's.
+  virtual Status wait(double seconds) = 0;
   //! The robot's clock [s], to time what it does (a wrap's execution): the simulated time of a
   //! simulator, a real robot's wall clock. Monotonic; only differences mean anything.
   virtual double clock_s() const = 0;

@@ -1,5 +1,6 @@
 #include "sim/sim_backend.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -81,6 +82,15 @@ Result<std::optional<std::size_t>> SimBackend::execute_watching(
     return !h || h.value();  // a failed look is not a loss: execute() would not stop either
   };
   return play_trajectory_watching(*world_, left_, trajectory, holds, stops_s, braking_s, observer_);
+}
+
+Status SimBackend::wait(double seconds) {
+  if (!(seconds >= 0) || !std::isfinite(seconds)) {
+    std::ostringstream m;
+    m << "wait: " << seconds << " s, expected a finite time >= 0";
+    return make_error(ErrorCode::kInvalidArgument, m.str());
+  }
+  return world_->advance(seconds, observer_);
 }
 
 Status SimBackend::set_gripper(robot::Arm arm, bool closed) {

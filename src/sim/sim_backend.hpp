@@ -46,6 +46,8 @@ class SimBackend final : public robot::Camera, public robot::Robot {
   Status set_gripper(robot::Arm arm, bool closed) override;
   Result<bool> holding(robot::Arm arm) override;
   Status reset_rope() override;
+  //! The physics runs on with the arms' joints held.
+  Status wait(double seconds) override;
   //! The simulated time, counted on across reset_rope() (which re-creates the scene at time 0);
   //! restore_state() sets it back to the saved state's.
   double clock_s() const override;

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <functional>
 #include <string>
 #include <vector>
@@ -86,6 +87,7 @@ class FaultyRobot : public robot::Robot {
     return inner_.holding(arm);
   }
   Status reset_rope() override { return inner_.reset_rope(); }
+  Status wait(double seconds) override { return inner_.wait(seconds); }
   double clock_s() const override { return inner_.clock_s(); }
 
   std::vector<planning::JointTrajectory> executed;
@@ -180,7 +182,15 @@ TEST(Session, APickThatClosedOnNothingBacksOutLooksAgainAndWraps) {
   EXPECT_TRUE(logged(r, "the pick closed on nothing: backed out, looked again, planned again"));
   EXPECT_NE(r.record.wraps[0].note.find("the pick closed on nothing"), std::string::npos)
       << r.record.wraps[0].note;
-  EXPECT_EQ(r.frames, (std::vector<std::string>{"initial", "wrap_01_repick", "wrap_01"}));
+  // the look after the miss waits, looking every 0.3 s, until the section stood still (here it
+  // hangs as it did: the miss was the robot's fault)
+  ASSERT_GE(r.frames.size(), 4u);
+  EXPECT_EQ(r.frames.front(), "initial");
+  EXPECT_EQ(r.frames.back(), "wrap_01");
+  const std::size_t looks = r.frames.size() - 2;
+  EXPECT_EQ(std::count(r.frames.begin(), r.frames.end(), "wrap_01_repick"),
+            static_cast<std::ptrdiff_t>(looks));
+  EXPECT_TRUE(logged(r, "the section was still after"));
   // approach and pick, then the two run backwards to where the approach started (home)
   ASSERT_GE(r.closes.size(), 2u);
   ASSERT_EQ(r.closes[0], 2u);
@@ -194,14 +204,14 @@ TEST(Session, APickThatClosedOnNothingBacksOutLooksAgainAndWraps) {
   // the second try starts from there, and its grip held
   EXPECT_EQ(r.executed[4].points.front().q, approach.points.front().q);
   EXPECT_EQ(r.closes[1], 6u);
-  // the robot's time for the wrap: every motion it ran and the 0.3 s of each gripper command
-  // (the miss's close and open, the pick's close, the release's open); the simulator rounds
-  // each motion to its 1 ms steps
+  // the robot's time for the wrap: every motion it ran, the 0.3 s of each gripper command
+  // (the miss's close and open, the pick's close, the release's open) and the 0.3 s between
+  // looks; the simulator rounds each motion to its 1 ms steps
   double motions_s = 0;
   for (const auto& t : r.executed) motions_s += t.duration_s();
   ASSERT_TRUE(r.record.wraps[0].execution_s.has_value());
   EXPECT_NEAR(*r.record.wraps[0].execution_s,
-              motions_s + 4 * 0.3,
+              motions_s + 4 * 0.3 + 0.3 * static_cast<double>(looks - 1),
               0.5e-3 * static_cast<double>(r.executed.size()));
 }
 
