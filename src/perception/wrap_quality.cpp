@@ -404,16 +404,28 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame,
       const bool beyond = !hanging.empty() && !front.empty() &&
                           front[0].centre() > hanging[0].centre() + d && !hanging_is_rightmost;
       // Where the section meets another strand below the rod and the front row's rightmost run
-      // is two touching strands, the section continues the one it hangs under: left of the
-      // pair's centre, the last turn lies beside the previous one on the fixed section's side (a
-      // light-yarn turn laid 1 d back, between two earlier ones, read as a tight one). Over the
-      // saved sessions' wrap frames the sections of turns laid right beside the previous one
-      // hung 0.38-0.91 d right of that centre, those of the two turns that went back 0.60 and
-      // 0.68 d left of it.
-      const bool pair_in_front = !front.empty() && front[0].length() > merged_px &&
-                                 front[0].length() <= 2 * strand_px + 0.5 * d;
+      // is touching strands, the section continues the one it hangs under: left of the middle
+      // between the run's two rightmost strands, the last turn lies beside the previous one on
+      // the fixed section's side (a light-yarn turn laid 1 d back, between two earlier ones,
+      // read as a tight one; another that went back 14 mm into a run of three touching strands,
+      // on a host whose libraries' kernels differ). Over the saved sessions' wrap frames the
+      // sections of turns laid right beside the previous one hung 0.38-0.91 d right of a pair's
+      // centre, those of the two turns that went back 0.60 and 0.68 d left of it.
+      // The run's strands: as many as fit (two up to 2 strands + d/2 wide), one strand wide at
+      // each end, evenly pitched between.
+      const bool touching_in_front = !front.empty() && front[0].length() > merged_px;
+      const double run_px = touching_in_front ? static_cast<double>(front[0].length()) : 0;
+      const int touching =
+          !touching_in_front ? 0
+          : run_px <= 2 * strand_px + 0.5 * d
+              ? 2
+              : std::max(3, static_cast<int>(std::lround(run_px / std::max(strand_px, 1.0))));
+      const double pitch_px = touching ? (run_px - strand_px) / (touching - 1) : 0;
+      const double rightmost_px =
+          touching_in_front ? right_strand_centre(front[0], strand_px, merged_px) : 0;
       const bool beside_on_fixed_side = !hanging.empty() && followed.joined_below_rod &&
-                                        pair_in_front && hanging[0].centre() < front[0].centre();
+                                        touching_in_front &&
+                                        hanging[0].centre() < rightmost_px - 0.5 * pitch_px;
       if (beyond || beside_on_fixed_side) {
         out.crossed = true;
         out.went_back = true;
@@ -441,12 +453,18 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame,
           }
           out.gap_m = -(front[0].centre() - last.centre() + d) * scale;
         } else {
-          m << "the hanging section at column " << hanging[0].centre()
-            << " continues the left one of the two touching strands at columns " << front[0].start
-            << "-" << front[0].end - 1 << " on the rod's face: the last wrap went back beside the"
-            << " previous one";
-          // last turn minus previous turn minus d, the pair's strands being the two turns
-          out.gap_m = -(front[0].length() - strand_px + d) * scale;
+          // the run's strand nearest the section (k strands left of its rightmost)
+          const int k = std::clamp(
+              static_cast<int>(std::lround((rightmost_px - hanging[0].centre()) / pitch_px)),
+              1,
+              touching - 1);
+          m << "the hanging section at column " << hanging[0].centre() << " continues strand "
+            << k + 1 << " from the right of the " << touching << " touching strands at columns "
+            << front[0].start << "-" << front[0].end - 1
+            << " on the rod's face: the last wrap went back beside the previous one";
+          // last turn minus previous turn minus d, the run's rightmost strand being the previous
+          // turn (a pair: the run's width less one strand)
+          out.gap_m = -(k * pitch_px + d) * scale;
         }
         out.crossing_note = m.str();
       }

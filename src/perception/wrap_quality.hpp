@@ -28,9 +28,10 @@
 // and the gap is then the hanging section's signed distance from the rightmost of them minus d
 // (the truth's front gap: a turn laid exactly over the previous one reads −d), measured in the
 // row where the rod's front meridian (level with its axis, facing the camera) lies. So does a
-// section that meets another strand below the rod and hangs left of the centre of a front-row
-// rightmost run of two touching strands: it continues the left one, the last turn laid back
-// beside the previous one (gap −(their centre spacing + d)).
+// section that meets another strand below the rod and hangs under a strand of the front row's
+// rightmost run of touching strands (two, or as many as its width holds) other than its
+// rightmost: it continues that one, the last turn laid back beside the previous one (gap
+// −(its centre's distance from the rightmost strand's + d)).
 // As in the paper, the advance runs toward the image's right.
 // A fixed section the robot holds below the rod (`held`) hangs behind it, beside the hanging
 // active section in the image, and would be the valley: rope pixels within 1.5 rope widths of

@@ -166,6 +166,15 @@ class TightYarnWrap : public ::testing::Test {
     cv::line(painted.color, below, junction, c.rope_colour, c.w - 2);
     return painted;
   }
+  // `painted` with one more turn's strand down the rod's face at `x`, ending at its lower edge
+  static RgbdFrame paint_face_strand(const Canvas& c, RgbdFrame painted, int x) {
+    const auto& [after, rod, rope, tight] = *shared_;
+    const int edge =
+        static_cast<int>(std::lround(0.5 * (rod.outline_px[2].y + rod.outline_px[3].y)));
+    painted.color = painted.color.clone();
+    cv::line(painted.color, {x, c.top}, {x, edge}, c.rope_colour, c.w - 2);
+    return painted;
+  }
   static Shared* shared_;
   static HeldSection clamp_;  //!< the clamp's fixed section, as the session gives it
 };
@@ -363,6 +372,50 @@ TEST_F(TightYarnWrap, AHangingSectionUnderTheRightOfTwoTouchingTurnsIsATightTurn
   ASSERT_TRUE(q.ok()) << q.error().brief();
   EXPECT_FALSE(q->went_back) << q->crossing_note;
   EXPECT_LT(q->gap_m, 0.1 * rope.diameter_m) << "the two turns touch";
+}
+
+// The same turn laid back between two earlier ones that touch it on both sides (a generated
+// light-yarn variant at a = 3.1 mm: its front pass 1 d on the fixed section's side of the previous
+// turn, the truth's front gap -14.1 mm, read as 0.2 mm and "converged" on a crossed turn): at the
+// front row the three turns make one run of three strands, and the section hangs under the
+// middle one.
+TEST_F(TightYarnWrap, AHangingSectionUnderTheMiddleOfThreeTouchingTurnsIsATurnThatWentBack) {
+  const auto& [after, rod, rope, tight] = *shared_;
+  const Canvas c = canvas();
+  const int earlier = static_cast<int>(tight.valley_px.x + 3 * c.w), last = earlier + c.w,
+            previous = last + c.w;
+  ASSERT_LT(previous + c.w, c.right);
+  auto q = check_wrap(paint_face_strand(c, paint_touching_turns(c, last, previous), earlier),
+                      rod,
+                      rope,
+                      WrapQualityConfig{},
+                      nullptr,
+                      &clamp_);
+  ASSERT_TRUE(q.ok()) << q.error().brief();
+  EXPECT_TRUE(q->went_back) << "gap " << m_to_mm(q->gap_m) << " mm";
+  EXPECT_TRUE(q->crossed);
+  // the last turn's front pass w on the fixed section's side of the previous turn: -(w + d)
+  const double scale = rod.front_scale_m_per_px(c.frame.intrinsics.fx);
+  EXPECT_NEAR(q->gap_m, -(c.w + rope.diameter_px) * scale, 0.5 * rope.diameter_m)
+      << q->crossing_note;
+}
+
+// Its mirror image, the section under the rightmost of the three, is a tight turn.
+TEST_F(TightYarnWrap, AHangingSectionUnderTheRightOfThreeTouchingTurnsIsATightTurn) {
+  const auto& [after, rod, rope, tight] = *shared_;
+  const Canvas c = canvas();
+  const int earlier = static_cast<int>(tight.valley_px.x + 3 * c.w), previous = earlier + c.w,
+            last = previous + c.w;
+  ASSERT_LT(last + c.w, c.right);
+  auto q = check_wrap(paint_face_strand(c, paint_touching_turns(c, last, previous), earlier),
+                      rod,
+                      rope,
+                      WrapQualityConfig{},
+                      nullptr,
+                      &clamp_);
+  ASSERT_TRUE(q.ok()) << q.error().brief();
+  EXPECT_FALSE(q->went_back) << q->crossing_note;
+  EXPECT_LT(q->gap_m, 0.1 * rope.diameter_m) << "the three turns touch";
 }
 
 // The arm went round but the rope stayed draped (a generated variant, r = 20.5 mm): one strand
