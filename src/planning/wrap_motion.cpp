@@ -122,9 +122,9 @@ Result<WrapMotion> plan_aux_motions(const IkSolver& ik,
   // withdraw, then the alignment push, axis 6 held (7-joint solutions drift along the arm's
   // redundancy from one waypoint to the next)
   const Pose& after_slide = slide_line.back();
+  const Pose withdrawn = withdraw_pose(after_slide, aux);
   // (the line's end is only farther from the rope: near the arm's reach it may end before it)
-  const std::vector<Pose> withdraw_line =
-      straight_line(after_slide, withdraw_pose(after_slide, aux), aux.step_m);
+  const std::vector<Pose> withdraw_line = straight_line(after_slide, withdrawn, aux.step_m);
   std::size_t required = 1;  // up to the first waypoint withdraw_min_m from the rope
   while (required < withdraw_line.size() &&
          (withdraw_line[required - 1].translation() - after_slide.translation()).norm() <
@@ -145,11 +145,8 @@ Result<WrapMotion> plan_aux_motions(const IkSolver& ik,
   if (auto direct = timed_free(ik, collisions, "home", {away->back(), q_start}, o)) {
     out.home_after_withdraw = std::move(direct).value();
   }
-  const auto align = alignment_poses(T_world_rod,
-                                     withdraw_pose(after_slide, aux),
-                                     rod_radius_m,
-                                     spiral.spiral.axial_origin_m,
-                                     aux);
+  const auto align =
+      alignment_poses(T_world_rod, withdrawn, rod_radius_m, spiral.spiral.axial_origin_m, aux);
   std::vector<Pose> align_path{align[0]};
   const auto in = straight_line(align[0], align[1], aux.step_m),
              back_out = straight_line(align[1], align[2], aux.step_m);
