@@ -79,6 +79,11 @@ struct WrapQualityConfig {
   double edge_margin{0.15};
   //! strand slopes [px/px] differing by more = crossing candidates
   double crossing_min_slope_diff{0.25};
+  //! a run of touching strands on the rod's face is counted as more than two only where one
+  //! strand's run is at least this wide [px]: on thinner strands a pixel of slant or blending
+  //! is a quarter strand (tight paracord turns, 3-4 px strands, had their sections hang 0.9-1 d
+  //! left of the rightmost of three)
+  double count_strands_min_px{6.0};
 };
 
 struct PerceptionConfig {

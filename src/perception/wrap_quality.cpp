@@ -411,20 +411,22 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame,
       // on a host whose libraries' kernels differ). Over the saved sessions' wrap frames the
       // sections of turns laid right beside the previous one hung 0.38-0.91 d right of a pair's
       // centre, those of the two turns that went back 0.60 and 0.68 d left of it.
-      // The run's strands: as many as fit (two up to 2 strands + d/2 wide), one strand wide at
-      // each end, evenly pitched between.
-      const bool touching_in_front = !front.empty() && front[0].length() > merged_px;
-      const double run_px = touching_in_front ? static_cast<double>(front[0].length()) : 0;
-      const int touching =
-          !touching_in_front ? 0
-          : run_px <= 2 * strand_px + 0.5 * d
-              ? 2
-              : std::max(3, static_cast<int>(std::lround(run_px / std::max(strand_px, 1.0))));
+      // The run's strands: two up to 2 strands + d/2 wide, else as many as fit where strands
+      // are wide enough to count (count_strands_min_px; none are counted on thinner ones), one
+      // strand wide at each end, evenly pitched between.
+      const double run_px = !front.empty() && front[0].length() > merged_px
+                                ? static_cast<double>(front[0].length())
+                                : 0;
+      const int touching = run_px == 0                         ? 0
+                           : run_px <= 2 * strand_px + 0.5 * d ? 2
+                           : strand_px >= cfg.count_strands_min_px
+                               ? std::max(3, static_cast<int>(std::lround(run_px / strand_px)))
+                               : 0;
       const double pitch_px = touching ? (run_px - strand_px) / (touching - 1) : 0;
       const double rightmost_px =
-          touching_in_front ? right_strand_centre(front[0], strand_px, merged_px) : 0;
+          touching ? right_strand_centre(front[0], strand_px, merged_px) : 0;
       const bool beside_on_fixed_side = !hanging.empty() && followed.joined_below_rod &&
-                                        touching_in_front &&
+                                        touching > 0 &&
                                         hanging[0].centre() < rightmost_px - 0.5 * pitch_px;
       if (beyond || beside_on_fixed_side) {
         out.crossed = true;
