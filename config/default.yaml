@@ -7,6 +7,7 @@ t_a: 0.05                   # advance stop when |q_a,n - q_a,n-1| < t_a (or q_a 
 q_a_zero: 0.09              # q_a below this counts as 0: a gap under 0.1 d (tight wraps measure 0.010-0.062: rope roundness)
 crossed_max_q_a: 0.25       # perception's crossing flag with q_a >= this is read as a gap (stiff ropes)
 steady_max_q_a: 0.333       # a steady q_a above this (gap wider than d/2: q_a = g / (g + d)) is not a learnt advance
+bracket_resolution_rope_diameters: 0.5  # a gap up to steady_max_q_a at an a within 0.5 d above one whose turn went back: learnt there
 sprung_gap_excess_rope_diameters: 2  # a gap wider than max(a, 0) + 2 d: the turn sprang off a loose helix,
 R_sprung_step_mm: 5         # and R steps down by 5 mm (the paper's R step for an infeasible path); so does a first spiral on the drape that lost the rope
 a0_mm: 20                   # first advance

@@ -24,6 +24,8 @@ const std::vector<Key>& keys() {
       {"q_a_zero", [](ControllerConfig& c, double v) { c.q_a_zero = v; }},
       {"crossed_max_q_a", [](ControllerConfig& c, double v) { c.crossed_max_q_a = v; }},
       {"steady_max_q_a", [](ControllerConfig& c, double v) { c.steady_max_q_a = v; }},
+      {"bracket_resolution_rope_diameters",
+       [](ControllerConfig& c, double v) { c.bracket_resolution_rope_diameters = v; }},
       {"sprung_gap_excess_rope_diameters",
        [](ControllerConfig& c, double v) { c.sprung_gap_excess_rope_diameters = v; }},
       {"R_sprung_step_mm", [](ControllerConfig& c, double v) { c.R_sprung_step_m = 1e-3 * v; }},
@@ -82,6 +84,8 @@ Status validate(const ControllerConfig& c, const std::string& source) {
     bad << "crossed_max_q_a must lie in (0, 1]; ";
   if (!(c.steady_max_q_a > c.q_a_zero && c.steady_max_q_a <= 1))
     bad << "steady_max_q_a must lie in (q_a_zero, 1]; ";
+  if (!(c.bracket_resolution_rope_diameters >= 0 && c.bracket_resolution_rope_diameters <= 2))
+    bad << "bracket_resolution_rope_diameters must lie in [0, 2]; ";
   if (!(c.sprung_gap_excess_rope_diameters > 0))
     bad << "sprung_gap_excess_rope_diameters must be > 0; ";
   if (!(c.R_sprung_step_m >= 0 && c.R_sprung_step_m <= 0.02))

@@ -20,6 +20,9 @@ struct ControllerConfig {
   double q_a_zero{0.09};         //!< q_a at or below this counts as 0 (a gap under ~0.1 d)
   double crossed_max_q_a{0.25};  //!< a crossing flag with q_a at or above this is read as a gap
   double steady_max_q_a{0.333};  //!< a steady q_a above this (a gap wider than d/2) is not learnt
+  //! A gap up to steady_max_q_a left by an a this many rope diameters or less above one whose
+  //! turn went back or crossed is learnt there: a bisection could move a by half that at most
+  double bracket_resolution_rope_diameters{0.5};
   //! A gap wider than max(a, 0) + this many rope diameters is a turn that sprang off its helix
   double sprung_gap_excess_rope_diameters{2.0};
   //! R's step down after a turn sprang, and before a spiral on the initial drape that lost the
@@ -54,9 +57,10 @@ struct ControllerConfig {
 //! Reads `path` (every key required), then applies `overrides` (key → YAML scalar text).
 //! Errors: kFileNotFound, kParseError, kUnknownKey / kMissingKey naming the key,
 //! kInvalidArgument (a value of the wrong type or out of range: gains > 0, 0 < t_a < 1,
-//! R_min <= R0, a_min < a0 < a_max, 0 < L'min <= L'max, 1 <= max_wraps <= 50, a sprung-gap
-//! excess > 0, 0 <= R_sprung_step_mm <= 20, 0 <= a_unreachable_step_mm <= 20,
-//! 10 <= hold_below_rod_mm <= 200, 0 <= hold_along_rod_mm <= 100, 0.05 <= repick_look_every_s
+//! R_min <= R0, a_min < a0 < a_max, 0 <= bracket_resolution_rope_diameters <= 2, 0 < L'min <=
+//! L'max, 1 <= max_wraps <= 50, a sprung-gap excess > 0, 0 <= R_sprung_step_mm <= 20, 0 <=
+//! a_unreachable_step_mm <= 20, 10 <= hold_below_rod_mm <= 200, 0 <= hold_along_rod_mm <= 100, 0.05
+//! <= repick_look_every_s
 //! <= 2, 0.5 <= repick_still_tolerance_mm <= 20, 0 <= repick_still_max_s <= 30).
 Result<ControllerConfig> load_controller_config(
     const std::filesystem::path& path, const std::map<std::string, std::string>& overrides = {});

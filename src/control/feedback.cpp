@@ -134,6 +134,12 @@ FeedbackStep feedback_step(const ControllerConfig& c,
     const bool steady = unchanged && w.q_a <= c.steady_max_q_a;
     const bool at_bound = at_lower || at_upper;
     const bool at_limit = at_bound || reach_below;
+    // a gap up to half the rope this close above an a whose turn went back or crossed: the next
+    // bisection would move a by half the bracket at most (a light-yarn variant: q_a 0.117, true
+    // 0.56 mm at the front, 3.3 mm above a turn that went back, d 6.8 mm)
+    const double above_back = s.advance_back_m ? s.advance_m - *s.advance_back_m : -1;
+    const bool resolved = !zero && w.q_a <= c.steady_max_q_a && above_back > 0 &&
+                          above_back <= c.bracket_resolution_rope_diameters * rope_diameter_m;
     if (!zero) {
       out.next.advance_open_m = s.advance_m;
       if (out.next.advance_back_m && *out.next.advance_back_m >= s.advance_m)
@@ -148,6 +154,11 @@ FeedbackStep feedback_step(const ControllerConfig& c,
       out.next.advance_stopped = true;
       note << "; q_a " << w.q_a << (zero ? " = 0" : " steady") << ": a learnt at "
            << (!zero && at_limit ? at_what(!at_bound) : "") << 1e3 * s.advance_m << " mm";
+    } else if (resolved) {
+      out.next.advance_stopped = true;
+      note << "; q_a " << w.q_a << " " << 1e3 * above_back << " mm above "
+           << 1e3 * *s.advance_back_m << " mm (too small): a learnt at " << 1e3 * s.advance_m
+           << " mm";
     } else {
       out.next.advance_m = std::clamp(s.advance_m - c.K_Pa_m * w.q_a, c.a_min_m, c.a_max_m);
       moved = true;

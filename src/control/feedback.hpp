@@ -30,6 +30,8 @@
 // half the rope with a at a reach below zero, or a turn that went back or crossed with a at one
 // above, is `saturated`.
 // The reach is dropped with the bracket.
+// A gap up to half the rope left by an a at most bracket_resolution_rope_diameters (d/2) above
+// the bracket's too-small bound is learnt there: another bisection would move a by d/4 at most.
 
 #include <optional>
 #include <string>

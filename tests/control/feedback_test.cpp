@@ -225,6 +225,26 @@ TEST(Feedback, TheGapRulesStepStaysInsideTheBracket) {
   EXPECT_FALSE(big.converged);
 }
 
+// variant_1_3 (light yarn, d 6.8 mm) on an AVX-512 host: q_a 0.117 at a = -2.84 mm (true gap
+// 0.56 mm at the front), 3.3 mm above a = -6.11 mm, whose turn went back; the law and the
+// bracket went on bisecting past the fifth wrap
+TEST(Feedback, ASmallGapJustAboveAnAdvanceThatWentBackIsLearnt) {
+  const ControllerConfig c;
+  const double d = 0.0068;
+  const FeedbackStep near =
+      feedback_step(c, kRod, d, bracketed(c, -0.00284, -0.00611, 0.00042), {0.003, 0.117, false});
+  EXPECT_TRUE(near.next.advance_stopped) << near.note;
+  EXPECT_NEAR(near.next.advance_m, -0.00284, 1e-12);
+  EXPECT_TRUE(near.converged) << near.note;
+  // farther above the too-small a than d/2, or a gap wider than half the rope: not yet
+  const FeedbackStep far =
+      feedback_step(c, kRod, d, bracketed(c, -0.00284, -0.0070, 0.00042), {0.003, 0.117, false});
+  EXPECT_FALSE(far.next.advance_stopped) << far.note;
+  const FeedbackStep wide =
+      feedback_step(c, kRod, d, bracketed(c, -0.00284, -0.00611, 0.00042), {0.003, 0.4, false});
+  EXPECT_FALSE(wide.next.advance_stopped) << wide.note;
+}
+
 TEST(Feedback, EvidenceAgainstABracketBoundReplacesIt) {
   const ControllerConfig c;
   // an earlier wrap went back at -10 mm; this one, at -20 mm, left a gap
