@@ -175,6 +175,19 @@ class TightYarnWrap : public ::testing::Test {
     cv::line(painted.color, {x, c.top}, {x, edge}, c.rope_colour, c.w - 2);
     return painted;
   }
+  // The wrap check on `c` with three touching turns down the rod's face: the section continuing
+  // the one at `last`, the one at `previous` joining it below the rod, the one at `earlier`.
+  static Result<WrapQuality> check_three_touching_turns(const Canvas& c,
+                                                        int last,
+                                                        int previous,
+                                                        int earlier) {
+    return check_wrap(paint_face_strand(c, paint_touching_turns(c, last, previous), earlier),
+                      shared_->rod,
+                      shared_->rope,
+                      WrapQualityConfig{},
+                      nullptr,
+                      &clamp_);
+  }
   static Shared* shared_;
   static HeldSection clamp_;  //!< the clamp's fixed section, as the session gives it
 };
@@ -385,12 +398,7 @@ TEST_F(TightYarnWrap, AHangingSectionUnderTheMiddleOfThreeTouchingTurnsIsATurnTh
   const int earlier = static_cast<int>(tight.valley_px.x + 3 * c.w), last = earlier + c.w,
             previous = last + c.w;
   ASSERT_LT(previous + c.w, c.right);
-  auto q = check_wrap(paint_face_strand(c, paint_touching_turns(c, last, previous), earlier),
-                      rod,
-                      rope,
-                      WrapQualityConfig{},
-                      nullptr,
-                      &clamp_);
+  auto q = check_three_touching_turns(c, last, previous, earlier);
   ASSERT_TRUE(q.ok()) << q.error().brief();
   EXPECT_TRUE(q->went_back) << "gap " << m_to_mm(q->gap_m) << " mm";
   EXPECT_TRUE(q->crossed);
@@ -407,12 +415,7 @@ TEST_F(TightYarnWrap, AHangingSectionUnderTheRightOfThreeTouchingTurnsIsATightTu
   const int earlier = static_cast<int>(tight.valley_px.x + 3 * c.w), previous = earlier + c.w,
             last = previous + c.w;
   ASSERT_LT(last + c.w, c.right);
-  auto q = check_wrap(paint_face_strand(c, paint_touching_turns(c, last, previous), earlier),
-                      rod,
-                      rope,
-                      WrapQualityConfig{},
-                      nullptr,
-                      &clamp_);
+  auto q = check_three_touching_turns(c, last, previous, earlier);
   ASSERT_TRUE(q.ok()) << q.error().brief();
   EXPECT_FALSE(q->went_back) << q->crossing_note;
   EXPECT_LT(q->gap_m, 0.1 * rope.diameter_m) << "the three turns touch";
