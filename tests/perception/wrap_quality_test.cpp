@@ -188,6 +188,17 @@ class TightYarnWrap : public ::testing::Test {
                       nullptr,
                       &clamp_);
   }
+  // `q` read a last turn whose front pass lies one strand w on the fixed section's side of the
+  // previous turn: gone back (crossed), gap -(w + d)
+  static void expect_laid_one_strand_back(const Result<WrapQuality>& q, const Canvas& c) {
+    const auto& [after, rod, rope, tight] = *shared_;
+    ASSERT_TRUE(q.ok()) << q.error().brief();
+    EXPECT_TRUE(q->went_back) << "gap " << m_to_mm(q->gap_m) << " mm";
+    EXPECT_TRUE(q->crossed);
+    const double scale = rod.front_scale_m_per_px(c.frame.intrinsics.fx);
+    EXPECT_NEAR(q->gap_m, -(c.w + rope.diameter_px) * scale, 0.5 * rope.diameter_m)
+        << q->crossing_note;
+  }
   static Shared* shared_;
   static HeldSection clamp_;  //!< the clamp's fixed section, as the session gives it
 };
@@ -363,13 +374,7 @@ TEST_F(TightYarnWrap, AHangingSectionUnderTheLeftOfTwoTouchingTurnsIsATurnThatWe
   ASSERT_LT(previous + c.w, c.right);
   auto q = check_wrap(
       paint_touching_turns(c, last, previous), rod, rope, WrapQualityConfig{}, nullptr, &clamp_);
-  ASSERT_TRUE(q.ok()) << q.error().brief();
-  EXPECT_TRUE(q->went_back) << "gap " << m_to_mm(q->gap_m) << " mm";
-  EXPECT_TRUE(q->crossed);
-  // the last turn's front pass w on the fixed section's side of the previous turn: -(w + d)
-  const double scale = rod.front_scale_m_per_px(c.frame.intrinsics.fx);
-  EXPECT_NEAR(q->gap_m, -(c.w + rope.diameter_px) * scale, 0.5 * rope.diameter_m)
-      << q->crossing_note;
+  expect_laid_one_strand_back(q, c);
 }
 
 // The mirror image of the turn above is a tight wrap: the hanging section continues the right
@@ -399,13 +404,7 @@ TEST_F(TightYarnWrap, AHangingSectionUnderTheMiddleOfThreeTouchingTurnsIsATurnTh
             previous = last + c.w;
   ASSERT_LT(previous + c.w, c.right);
   auto q = check_three_touching_turns(c, last, previous, earlier);
-  ASSERT_TRUE(q.ok()) << q.error().brief();
-  EXPECT_TRUE(q->went_back) << "gap " << m_to_mm(q->gap_m) << " mm";
-  EXPECT_TRUE(q->crossed);
-  // the last turn's front pass w on the fixed section's side of the previous turn: -(w + d)
-  const double scale = rod.front_scale_m_per_px(c.frame.intrinsics.fx);
-  EXPECT_NEAR(q->gap_m, -(c.w + rope.diameter_px) * scale, 0.5 * rope.diameter_m)
-      << q->crossing_note;
+  expect_laid_one_strand_back(q, c);
 }
 
 // Its mirror image, the section under the rightmost of the three, is a tight turn.
