@@ -408,7 +408,7 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame,
       // between the run's two rightmost strands, the last turn lies beside the previous one on
       // the fixed section's side (a light-yarn turn laid 1 d back, between two earlier ones,
       // read as a tight one; another that went back 14 mm into a run of three touching strands,
-      // on a host whose libraries' kernels differ). Over the saved sessions' wrap frames the
+      // on an AVX-512 host). Over the saved sessions' wrap frames the
       // sections of turns laid right beside the previous one hung 0.38-0.91 d right of a pair's
       // centre, those of the two turns that went back 0.60 and 0.68 d left of it.
       // The run's strands: two up to 2 strands + d/2 wide, else as many as fit where strands
