@@ -57,11 +57,12 @@ struct ControllerConfig {
 //! Reads `path` (every key required), then applies `overrides` (key → YAML scalar text).
 //! Errors: kFileNotFound, kParseError, kUnknownKey / kMissingKey naming the key,
 //! kInvalidArgument (a value of the wrong type or out of range: gains > 0, 0 < t_a < 1,
-//! R_min <= R0, a_min < a0 < a_max, 0 <= bracket_resolution_rope_diameters <= 2, 0 < L'min <=
-//! L'max, 1 <= max_wraps <= 50, a sprung-gap excess > 0, 0 <= R_sprung_step_mm <= 20, 0 <=
-//! a_unreachable_step_mm <= 20, 10 <= hold_below_rod_mm <= 200, 0 <= hold_along_rod_mm <= 100, 0.05
-//! <= repick_look_every_s
-//! <= 2, 0.5 <= repick_still_tolerance_mm <= 20, 0 <= repick_still_max_s <= 30).
+//! R_min <= R0, a_min < a0 < a_max, 0 <= bracket_resolution_rope_diameters <= 2,
+//! 0 < L'min <= L'max, 1 <= max_wraps <= 50, a sprung-gap excess > 0,
+//! 0 <= R_sprung_step_mm <= 20, 0 <= a_unreachable_step_mm <= 20,
+//! 10 <= hold_below_rod_mm <= 200, 0 <= hold_along_rod_mm <= 100,
+//! 0.05 <= repick_look_every_s <= 2, 0.5 <= repick_still_tolerance_mm <= 20,
+//! 0 <= repick_still_max_s <= 30).
 Result<ControllerConfig> load_controller_config(
     const std::filesystem::path& path, const std::map<std::string, std::string>& overrides = {});
 

@@ -236,14 +236,20 @@ class Runner {
     return {};
   }
 
+  // the spiral the L'/R search starts from for wrap w: the feedback's R, the largest L', w's a
+  planning::SpiralParams first_spiral(const WrapRecord& w) const {
+    planning::SpiralParams sp;
+    sp.radius_m = r_.feedback.radius_m;
+    sp.lprime_m = s_.controller.lprime_max_m;
+    sp.advance_m = w.advance_m;
+    return sp;
+  }
+
   // grasp point, then the plan (R climbing no higher than `radius_ceiling_m` when given: the
   // planner's options' ceiling else); errors say which
   Result<planning::WrapMotion> plan(WrapRecord& w,
                                     std::optional<double> radius_ceiling_m = std::nullopt) {
-    planning::SpiralParams start;
-    start.radius_m = r_.feedback.radius_m;
-    start.lprime_m = s_.controller.lprime_max_m;
-    start.advance_m = w.advance_m;
+    planning::SpiralParams start = first_spiral(w);
     auto t0 = std::chrono::steady_clock::now();
     const perception::HueSegmenter segmenter(est_.rope.hue, s_.perception.rope.gate);
     auto sections =
@@ -395,11 +401,7 @@ class Runner {
   // repick_still_max_s has passed; the last look is planned on either way, as the log says.
   Result<RgbdFrame> capture_still(const WrapRecord& w) {
     const ControllerConfig& c = s_.controller;
-    planning::SpiralParams spiral;
-    spiral.radius_m = r_.feedback.radius_m;
-    spiral.lprime_m = c.lprime_max_m;
-    spiral.advance_m = w.advance_m;
-    const double l_gp = planning::grasp_length_below_rod_m(spiral, est_.rod.radius_m);
+    const double l_gp = planning::grasp_length_below_rod_m(first_spiral(w), est_.rod.radius_m);
     const perception::HueSegmenter segmenter(est_.rope.hue, s_.perception.rope.gate);
     auto section_point = [&](const RgbdFrame& f) -> Result<Eigen::Vector3d> {
       auto sections =
