@@ -141,7 +141,8 @@ struct Strand {
 };
 
 //! Clears the rope pixels of `held`'s image strip (1.5 rope widths each side of its projection)
-//! that do not lie in front of the rod's axis plane less r/2, or have no depth.
+//! that do not lie in front of the rod's axis plane less r/2, or have no depth, and the specks
+//! left of it.
 void drop_held_section(cv::Mat& rope_mask,
                        const RgbdFrame& frame,
                        const RodEstimate& rod,
@@ -171,6 +172,9 @@ void drop_held_section(cv::Mat& rope_mask,
             -0.5 * rod.radius_m;
     if (!in_front) rope_mask.at<std::uint8_t>(p.y, p.x) = 0;
   }
+  // the section's pixels that the depth's noise put in front are specks, not a strand
+  cv::morphologyEx(
+      rope_mask, rope_mask, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, {2, 2}));
 }
 
 //! The overlay (kept valley piece blue, S_r/S_g rows, rod edge red, valley green) and the
@@ -228,7 +232,8 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame,
   cv::morphologyEx(
       rope_mask, rope_mask, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, {2, 2}));
   cv::warpAffine(rope_mask, mask, M, frame.color.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT, 0);
-  // the held section is left out of the height's row scan only: the crossing checks see it
+  // the held section is left out of the height's row scan and of the row where the hanging
+  // active section is looked for; the strand checks see it
   cv::Mat valley_mask;
   if (held) {
     cv::Mat valley_rope = rope_mask.clone();
@@ -376,7 +381,10 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame,
   if (!out.crossed && !face_runs.empty()) {
     const int probe = static_cast<int>(std::lround(v_bottom + 4 * d));
     if (probe < H) {
-      const auto hanging = runs_right_to_left(mask, probe, u_lo, u_hi);
+      // not the held section, which a thin rope's 4 d reaches below the rod (the clamp's 13 mm):
+      // a paracord turn that went back 29 mm past it, its section hanging left of the clamp's,
+      // read the clamp's as the hanging one, -6.6 mm
+      const auto hanging = runs_right_to_left(valley_mask, probe, u_lo, u_hi);
       // the row where a strand crosses the rod's front meridian, as the truth measures it: the
       // camera looks down on the rod, and on the sessions' slanted turns the face's middle row
       // read a turn that went back 13.6 mm as 11.1

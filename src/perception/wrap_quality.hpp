@@ -38,8 +38,10 @@
 // its projection are dropped unless their depth puts them in front of the plane through the rod's
 // axis that faces the camera, less r/2 (the last wrap passes under the axis; the section hangs
 // r + d/2 behind it). Without depth (the D415's shadow of the nearer active section) they are
-// dropped too. Only the height leaves them out: the gap and crossing checks see the section, and
-// a hanging section that meets it below the rod is a turn that went back to its side.
+// dropped too. Only the height and the row 4 d below the rod where the hanging active section
+// is looked for leave them out (on a thin rope that row meets a clamp's section): the gap and
+// crossing checks see the section, and a hanging section that meets it below the rod is a turn
+// that went back to its side.
 
 #include "core/result.hpp"
 #include "core/rgbd_frame.hpp"

@@ -145,6 +145,22 @@ class TightYarnWrap : public ::testing::Test {
     c.rope_colour = cv::Scalar(red[0], red[1], red[2]);
     return c;
   }
+  // the first image row wholly below the rod's lower edge
+  static int first_row_below_rod() {
+    const RodEstimate& rod = shared_->rod;
+    return static_cast<int>(std::ceil(std::max(rod.outline_px[2].y, rod.outline_px[3].y))) + 1;
+  }
+  // the tight wrap's frame with every row below the rod painted the wall's colour there
+  static RgbdFrame wiped_below_rod() {
+    const auto& [after, rod, rope, tight] = *shared_;
+    RgbdFrame wiped = after;
+    wiped.color = after.color.clone();
+    const int edge = first_row_below_rod();
+    const cv::Vec3b wall =
+        after.color.at<cv::Vec3b>(edge + 5, static_cast<int>(rod.outline_px[3].x) + 2);
+    wiped.color.rowRange(edge, wiped.color.rows).setTo(cv::Scalar(wall[0], wall[1], wall[2]));
+    return wiped;
+  }
   // `c` with two touching turns painted down the rod's face, the hanging section continuing the
   // one at `section_x` straight down and the other one's end joining the section 2.5 d below the
   // rod (the previous turn's end, where the section hung before).
@@ -234,14 +250,7 @@ TEST_F(TightYarnWrap, ALoopHangingUnderTheRodIsTheValley) {
 // paracord turn that went back).
 TEST_F(TightYarnWrap, ALastTurnHiddenBelowTheRodReadsARopeRadius) {
   const auto& [after, rod, rope, tight] = *shared_;
-  RgbdFrame hidden = after;
-  hidden.color = after.color.clone();
-  const int edge =
-      static_cast<int>(std::ceil(std::max(rod.outline_px[2].y, rod.outline_px[3].y))) + 1;
-  const cv::Vec3b wall =
-      after.color.at<cv::Vec3b>(edge + 5, static_cast<int>(rod.outline_px[3].x) + 2);
-  hidden.color.rowRange(edge, hidden.color.rows).setTo(cv::Scalar(wall[0], wall[1], wall[2]));
-  auto q = check_wrap(hidden, rod, rope, WrapQualityConfig{}, nullptr, &clamp_);
+  auto q = check_wrap(wiped_below_rod(), rod, rope, WrapQualityConfig{}, nullptr, &clamp_);
   ASSERT_TRUE(q.ok()) << q.error().brief();
   EXPECT_NEAR(q->height_m, 0.5 * rope.diameter_m, 1e-4)
       << "tight turn " << m_to_mm(tight.height_m) << " mm";
@@ -418,6 +427,52 @@ TEST_F(TightYarnWrap, AHangingSectionUnderTheRightOfThreeTouchingTurnsIsATightTu
   ASSERT_TRUE(q.ok()) << q.error().brief();
   EXPECT_FALSE(q->went_back) << q->crossing_note;
   EXPECT_LT(q->gap_m, 0.1 * rope.diameter_m) << "the three turns touch";
+}
+
+// A last turn that went back past the held section (seed-7 variant_7_2, a paracord on a 16 mm
+// rod: its section hung 29 mm on the fixed section's side of the face's rightmost strand, left of
+// the clamp's, and the clamp's section, which a thin rope's 4 d below the rod reaches, was read
+// as the hanging one: -6.6 mm). Painted below the tight wrap, everything under the rod wiped:
+// the last turn's strand down the face and on down 3 w left of the held section, and a held
+// section 40 mm long (the right arm's hold) straight down behind the rod. The gap is the one
+// read without the held section in the image.
+TEST_F(TightYarnWrap, AHeldSectionIsNotTakenForTheHangingSectionOfATurnThatWentBack) {
+  const auto& [after, rod, rope, tight] = *shared_;
+  const Canvas c = canvas();
+  RgbdFrame wiped = wiped_below_rod();
+  const int edge = first_row_below_rod();
+  const HeldSection held{clamp_.top_world,
+                         clamp_.top_world - Eigen::Vector3d(0, 0, rod.radius_m + 0.040)};
+  const Eigen::Vector3d held_bottom = rod.T_world_camera.inverse() * held.grasp_world;
+  const int held_x = static_cast<int>(std::lround(wiped.intrinsics.project(held_bottom).x()));
+  const int section_x = held_x - 3 * c.w;
+  cv::line(
+      wiped.color, {section_x, c.top}, {section_x, wiped.color.rows - 1}, c.rope_colour, c.w - 2);
+  // the held section in colour and, behind the rod, in depth
+  RgbdFrame with_held = wiped;
+  with_held.color = wiped.color.clone();
+  with_held.depth = wiped.depth.clone();
+  const Eigen::Vector2d bottom_px = wiped.intrinsics.project(held_bottom);
+  const cv::Point held_top(held_x, edge), held_end(held_x, static_cast<int>(bottom_px.y()));
+  cv::line(with_held.color, held_top, held_end, c.rope_colour, c.w - 2);
+  cv::line(with_held.depth,
+           held_top,
+           held_end,
+           cv::Scalar(std::lround(held_bottom.z() / wiped.depth_scale_m)),
+           c.w - 2);
+  const double d = rope.diameter_px;
+  ASSERT_GT(bottom_px.y(), 0.5 * (rod.outline_px[2].y + rod.outline_px[3].y) + 4 * d + 0.5 * c.w)
+      << "the held section reaches below the row where the hanging section is looked for";
+  auto alone = check_wrap(wiped, rod, rope, WrapQualityConfig{}, nullptr, &held);
+  auto q = check_wrap(with_held, rod, rope, WrapQualityConfig{}, nullptr, &held);
+  ASSERT_TRUE(alone.ok()) << alone.error().brief();
+  ASSERT_TRUE(q.ok()) << q.error().brief();
+  ASSERT_TRUE(alone->went_back) << alone->crossing_note;
+  EXPECT_TRUE(q->went_back) << q->crossing_note;
+  EXPECT_NEAR(q->gap_m, alone->gap_m, 0.5 * rope.diameter_m)
+      << q->crossing_note << "; without the held section: " << alone->crossing_note;
+  const double scale = rod.front_scale_m_per_px(wiped.intrinsics.fx);
+  EXPECT_LT(q->gap_m, -(3 * c.w + d) * scale) << "at least the distance to the held section";
 }
 
 // The arm went round but the rope stayed draped (a generated variant, r = 20.5 mm): one strand
