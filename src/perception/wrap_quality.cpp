@@ -172,9 +172,12 @@ void drop_held_section(cv::Mat& rope_mask,
             -0.5 * rod.radius_m;
     if (!in_front) rope_mask.at<std::uint8_t>(p.y, p.x) = 0;
   }
-  // the section's pixels that the depth's noise put in front are specks, not a strand
-  cv::morphologyEx(
-      rope_mask, rope_mask, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, {2, 2}));
+  // the section's pixels that the depth's noise put in front are specks, not a strand: an
+  // opening by 2 x 2 that leaves the rest in place (erosion and dilation anchored at opposite
+  // corners; cv::morphologyEx anchors both at the same one and moves the mask by a pixel)
+  const cv::Mat square = cv::getStructuringElement(cv::MORPH_RECT, {2, 2});
+  cv::erode(rope_mask, rope_mask, square, cv::Point(0, 0));
+  cv::dilate(rope_mask, rope_mask, square, cv::Point(1, 1));
 }
 
 //! The overlay (kept valley piece blue, S_r/S_g rows, rod edge red, valley green) and the
