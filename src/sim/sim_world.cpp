@@ -118,6 +118,7 @@ struct SimWorld::Impl {
       link_mocap;                // (RobotTree::link_index, mocap index) of drawn links
   std::vector<Pose> link_poses;  // scratch, by RobotTree::link_index
   bool gripper_closed{true};
+  bool pads_touch{true};  //!< the slot's pads and stops have rope contact
   bool right_gripper_closed{false};
 
   //! The counts a saved state must agree on (see save_state).
@@ -260,6 +261,7 @@ Result<std::unique_ptr<SimWorld>> SimWorld::create(const Scenario& scenario,
   if (!grasp.grasped) {
     for (int g : impl->pad_geoms) impl->m->geom_contype[g] = 0;
     impl->gripper_closed = false;
+    impl->pads_touch = false;
   }
   // the fixed section's reference point: the node nearest the back tangent point A
   {
@@ -397,8 +399,13 @@ Pose SimWorld::robot_link_pose(const std::string& link) const {
 }
 
 void SimWorld::set_gripper_closed(bool closed) {
+  set_slot(closed, closed && rope_distance_to_gripper() <= slot_capture_radius_m());
+}
+
+void SimWorld::set_slot(bool closed, bool pads_touch) {
   impl_->gripper_closed = closed;
-  for (int g : impl_->pad_geoms) impl_->m->geom_contype[g] = closed ? 4 : 0;
+  impl_->pads_touch = pads_touch;
+  for (int g : impl_->pad_geoms) impl_->m->geom_contype[g] = pads_touch ? 4 : 0;
 }
 
 bool SimWorld::gripper_closed() const { return impl_->gripper_closed; }
@@ -457,7 +464,8 @@ std::string SimWorld::save_state() const {
   const std::vector<double> rests = s.rope->junction_rests();
   v.insert(v.end(), rests.begin(), rests.end());
   for (const auto& [name, value] : s.joints) v.push_back(value);
-  v.push_back(s.gripper_closed ? 1.0 : 0.0);
+  // 0 open, 1 closed on the rope, 2 closed beside it (pads without contact)
+  v.push_back(!s.gripper_closed ? 0.0 : s.pads_touch ? 1.0 : 2.0);
   v.push_back(s.right_gripper_closed ? 1.0 : 0.0);
   return std::string(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(double));
 }
@@ -499,7 +507,8 @@ Status SimWorld::restore_state(const std::string& bytes) {
     value = v[k++];
     if (const int j = s.robot->joint_index(name); j >= 0) s.q_all[j] = value;
   }
-  set_gripper_closed(v[k++] != 0);
+  const double slot = v[k++];
+  set_slot(slot != 0, slot == 1);
   s.right_gripper_closed = v[k++] != 0;
   // derived quantities for rendering and metrics, then the saved blocks again: mj_forward
   // renormalises the free joints' quaternions in qpos and its solver writes the warm start, and

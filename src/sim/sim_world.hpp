@@ -61,7 +61,11 @@ class SimWorld {
   //! Left gripper rope frame (x along the rope, y toward the gripper base) in world.
   void set_gripper_pose(const Pose& T_world_gripper);
   Pose gripper_pose() const;
-  //! Closed: the slot squeezes the rope; open: the gripper no longer touches it.
+  //! Closed: the slot squeezes the rope; open: the gripper no longer touches it. Closed with no
+  //! rope within slot_capture_radius_m() of the slot's centre, the fingers have closed beside
+  //! the rope and the pads get no contact: a real finger sweeps past or nudges it, where pads
+  //! appearing inside the rope would kick it (a missed pick set a paracord section swinging
+  //! 60 mm at its end).
   void set_gripper_closed(bool closed);
 
   //! Commands YuMi joint positions by URDF joint name [rad] (others keep their value): every
@@ -128,6 +132,7 @@ class SimWorld {
  private:
   struct Impl;
   explicit SimWorld(std::unique_ptr<Impl> impl);
+  void set_slot(bool closed, bool pads_touch);
   std::unique_ptr<Impl> impl_;
 };
 
