@@ -104,35 +104,42 @@ TEST(SimWorld, SameScenarioGivesTheSameTrajectory) {
   for (std::size_t i = 0; i < runs[0].size(); ++i) EXPECT_EQ(runs[0][i], runs[1][i]) << i;
 }
 
+// Settles the drape of `sc` (gripper parked) and places the open gripper so that the hanging
+// section, 0.12 m below the rod, runs through one of the slot's pads beyond the capture radius.
+::testing::AssertionResult place_gripper_beside_the_section(SimWorld& w, const Scenario& sc) {
+  if (!w.advance(3.0).ok()) return ::testing::AssertionFailure() << "the drape did not settle";
+  const auto nodes = w.rope_centreline();
+  const double below = sc.rod.T_world_rod().translation().z() - 0.12;
+  std::size_t i = 0;
+  for (std::size_t k = 0; k + 1 < nodes.size(); ++k) {
+    if (std::abs(nodes[k].z() - below) < std::abs(nodes[i].z() - below)) i = k;
+  }
+  const Eigen::Vector3d x = (nodes[i + 1] - nodes[i]).normalized();
+  const Eigen::Vector3d y =
+      (Eigen::Vector3d::UnitY() - x.dot(Eigen::Vector3d::UnitY()) * x).normalized();
+  // the pad's inner face lies at the slot's half width, its outer one 10 mm beyond
+  const double r = 0.5 * sc.rope.properties.diameter_m;
+  const double pad_y = r * (1 - 0.5 * physics_only().slot_squeeze) + 0.009;
+  if (pad_y <= w.slot_capture_radius_m())
+    return ::testing::AssertionFailure() << "the pad lies within the capture radius";
+  Pose T = Pose::Identity();
+  T.linear() << x, y, x.cross(y);
+  T.translation() = 0.5 * (nodes[i] + nodes[i + 1]) - pad_y * y;
+  w.set_gripper_pose(T);
+  if (!w.advance(0.1).ok()) return ::testing::AssertionFailure() << "advance failed";
+  return ::testing::AssertionSuccess();
+}
+
 // A pick that closes beside the hanging rope (the section had swung out of the slot's capture
 // radius) must not kick it: real fingers sweep past or nudge it, while pads switched on inside
-// the rope threw a paracord section's end 50 mm in 0.2 s and set it swinging. The gripper is
-// placed so that the settled section runs through one pad, beyond the capture radius, and closed.
+// the rope threw a paracord section's end 50 mm in 0.2 s and set it swinging.
 TEST(SimWorld, FingersClosedBesideTheRopeDoNotKickIt) {
   auto sc = sweep_scenario("paracord", 0.021);
   ASSERT_TRUE(sc.ok());
   auto made = SimWorld::create(sc.value(), physics_only(), InitialGrasp{false});
   ASSERT_TRUE(made.ok());
   SimWorld& w = *made.value();
-  ASSERT_TRUE(w.advance(3.0).ok());  // the drape comes to rest
-  const auto before = w.rope_centreline();
-  const double rod_z = sc.value().rod.T_world_rod().translation().z();
-  std::size_t i = 0;
-  for (std::size_t k = 0; k + 1 < before.size(); ++k) {
-    if (std::abs(before[k].z() - (rod_z - 0.12)) < std::abs(before[i].z() - (rod_z - 0.12))) i = k;
-  }
-  const Eigen::Vector3d x = (before[i + 1] - before[i]).normalized();
-  const Eigen::Vector3d y =
-      (Eigen::Vector3d::UnitY() - x.dot(Eigen::Vector3d::UnitY()) * x).normalized();
-  // the pad's inner face lies at the slot's half width, its outer one 10 mm beyond
-  const double r = 0.5 * sc.value().rope.properties.diameter_m;
-  const double pad_y = r * (1 - 0.5 * physics_only().slot_squeeze) + 0.009;
-  ASSERT_GT(pad_y, w.slot_capture_radius_m());
-  Pose T = Pose::Identity();
-  T.linear() << x, y, x.cross(y);
-  T.translation() = 0.5 * (before[i] + before[i + 1]) - pad_y * y;
-  w.set_gripper_pose(T);
-  ASSERT_TRUE(w.advance(0.1).ok());
+  ASSERT_TRUE(place_gripper_beside_the_section(w, sc.value()));
   const auto placed = w.rope_centreline();
   w.set_gripper_closed(true);
   ASSERT_TRUE(w.advance(0.2).ok());
@@ -143,6 +150,26 @@ TEST(SimWorld, FingersClosedBesideTheRopeDoNotKickIt) {
   EXPECT_LT(moved, 0.5e-3) << "the closed fingers moved the rope";
   EXPECT_TRUE(w.gripper_closed());
   EXPECT_GT(w.rope_distance_to_gripper(), w.slot_capture_radius_m()) << "nothing is held";
+}
+
+// A state saved with the fingers closed beside the rope restores them so: closed, without
+// contact, and the world continues bit for bit.
+TEST(SimWorld, AStateSavedWithTheFingersClosedBesideTheRopeRestoresThem) {
+  auto sc = sweep_scenario("paracord", 0.021);
+  ASSERT_TRUE(sc.ok());
+  auto a = SimWorld::create(sc.value(), physics_only(), InitialGrasp{false});
+  auto b = SimWorld::create(sc.value(), physics_only(), InitialGrasp{false});
+  ASSERT_TRUE(a.ok() && b.ok());
+  ASSERT_TRUE(place_gripper_beside_the_section(*a.value(), sc.value()));
+  a.value()->set_gripper_closed(true);
+  ASSERT_TRUE(a.value()->advance(0.05).ok());
+  ASSERT_TRUE(b.value()->restore_state(a.value()->save_state()).ok());
+  EXPECT_TRUE(b.value()->gripper_closed());
+  ASSERT_TRUE(a.value()->advance(0.2).ok());
+  ASSERT_TRUE(b.value()->advance(0.2).ok());
+  const auto ra = a.value()->rope_centreline(), rb = b.value()->rope_centreline();
+  ASSERT_EQ(ra.size(), rb.size());
+  for (std::size_t i = 0; i < ra.size(); ++i) EXPECT_EQ(ra[i], rb[i]) << i;
 }
 
 // A resumed session continues from a saved state: the steps after a restore must be the steps
