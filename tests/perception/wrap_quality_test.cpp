@@ -444,7 +444,8 @@ TEST_F(TightYarnWrap, AHeldSectionIsNotTakenForTheHangingSectionOfATurnThatWentB
   const HeldSection held{clamp_.top_world,
                          clamp_.top_world - Eigen::Vector3d(0, 0, rod.radius_m + 0.040)};
   const Eigen::Vector3d held_bottom = rod.T_world_camera.inverse() * held.grasp_world;
-  const int held_x = static_cast<int>(std::lround(wiped.intrinsics.project(held_bottom).x()));
+  const Eigen::Vector2d bottom_px = wiped.intrinsics.project(held_bottom);
+  const int held_x = static_cast<int>(std::lround(bottom_px.x()));
   const int section_x = held_x - 3 * c.w;
   cv::line(
       wiped.color, {section_x, c.top}, {section_x, wiped.color.rows - 1}, c.rope_colour, c.w - 2);
@@ -452,7 +453,6 @@ TEST_F(TightYarnWrap, AHeldSectionIsNotTakenForTheHangingSectionOfATurnThatWentB
   RgbdFrame with_held = wiped;
   with_held.color = wiped.color.clone();
   with_held.depth = wiped.depth.clone();
-  const Eigen::Vector2d bottom_px = wiped.intrinsics.project(held_bottom);
   const cv::Point held_top(held_x, edge), held_end(held_x, static_cast<int>(bottom_px.y()));
   cv::line(with_held.color, held_top, held_end, c.rope_colour, c.w - 2);
   cv::line(with_held.depth,
