@@ -104,7 +104,9 @@ struct WrapQuality {
   double rope_area_px{0};       //!< S_r
   double gap_area_px{0};        //!< S_g
   double q_a{0};                //!< S_g / (S_g + S_r); 0 when both are 0
-  //! mean gap between the last two wraps on the rod's front; when the last wrap went back, the
+  //! the gap between the last two wraps on the rod's front: their mean over the face's rows
+  //! within `gap_window_rope_diameters` d of the row where the front meridian (level with the
+  //! axis, facing the camera) lies, where the truth measures it; when the last wrap went back, the
   //! hanging section's signed distance from the rightmost earlier turn minus d (< 0, as the
   //! truth's front gap: a turn laid exactly over the previous one reads −d)
   double gap_m{0};

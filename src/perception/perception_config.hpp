@@ -77,6 +77,9 @@ struct WrapQualityConfig {
                              //!< also one wider than a strand by d/2)
   //! rows this fraction of the rod's image height from its edges are skipped
   double edge_margin{0.15};
+  //! the gap is the mean over the face's rows within this many d of the front meridian's row
+  //! (the face's mean where none lies there); the area ratio q_a takes every row
+  double gap_window_rope_diameters{2.0};
   //! strand slopes [px/px] differing by more = crossing candidates
   double crossing_min_slope_diff{0.25};
   //! a run of touching strands on the rod's face is counted as more than two only where one

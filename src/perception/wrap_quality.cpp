@@ -258,7 +258,6 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame,
   // --- advance: rows of the rod's face
   const int face_lo = static_cast<int>(std::ceil(v_top + cfg.edge_margin * rod_px));
   const int face_hi = static_cast<int>(std::floor(v_bottom - cfg.edge_margin * rod_px));
-  double gap_sum_px = 0;
   int rope_rows = 0;
   std::vector<std::vector<Run>> face_runs;
   std::vector<int> face_rows;
@@ -266,6 +265,15 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame,
     face_runs.push_back(runs_right_to_left(mask, v, u_left, u_right));
     face_rows.push_back(v);
   }
+  // the row where a strand crosses the rod's front meridian, where the truth measures the gap
+  const double v_front = face_rows.empty()
+                             ? 0.0
+                             : front_row(frame, rod, d * scale, M, face_rows[face_rows.size() / 2]);
+  // the gap rows near it: a wide gap between curving strands differs from row to row (a sprung
+  // paracord turn's 34 mm front gap read 31.8 mm as the face's mean)
+  const double near_front_px = cfg.gap_window_rope_diameters * d;
+  double near_gap_sum_px = 0, gap_sum_px = 0;
+  int near_gap_rows = 0;
   const double strand_px = single_strand_px(face_runs, cfg.contact_runs * d);
   // Two strands in contact: wider than one strand by half a rope width (an overlapping pair is
   // narrower than 1.5 d: a paracord turn laid 1.1 mm onto the previous one made a 7 px run,
@@ -282,8 +290,10 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame,
     // Areas in rope widths: a run's edge pixels blend with the rod's colour and fall outside the
     // hue range, so a strand measures ~2 px thin; centre spacing minus d does not.
     out.rope_area_px += d;
+    const bool near_front = std::abs(v - v_front) <= near_front_px;
     if (last.length() > merged_px) {  // the last two wraps touch
       ++out.gap_rows;
+      near_gap_rows += near_front;
       continue;
     }
     if (runs.size() < 2)
@@ -300,6 +310,7 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame,
     out.gap_area_px += gap;
     gap_sum_px += gap;
     ++out.gap_rows;
+    if (near_front) near_gap_sum_px += gap, ++near_gap_rows;
   }
   if (rope_rows == 0) {
     return make_error(ErrorCode::kNotVisible,
@@ -318,7 +329,9 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame,
   }
   const double total = out.gap_area_px + out.rope_area_px;
   out.q_a = total > 0 ? out.gap_area_px / total : 0.0;
-  out.gap_m = gap_sum_px / out.gap_rows * scale;  // gap_rows > 0: checked above
+  // gap_rows > 0: checked above
+  out.gap_m =
+      (near_gap_rows > 0 ? near_gap_sum_px / near_gap_rows : gap_sum_px / out.gap_rows) * scale;
 
   // --- crossing: link runs row to row into strands, fit lines, look for a meeting on the face
   std::vector<Strand> strands, open;
@@ -388,14 +401,11 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame,
       // a paracord turn that went back 29 mm past it, its section hanging left of the clamp's,
       // read the clamp's as the hanging one, -6.6 mm
       const auto hanging = runs_right_to_left(valley_mask, probe, u_lo, u_hi);
-      // the row where a strand crosses the rod's front meridian, as the truth measures it: the
-      // camera looks down on the rod, and on the sessions' slanted turns the face's middle row
-      // read a turn that went back 13.6 mm as 11.1
+      // the front meridian's row, as the truth measures it: the camera looks down on the rod,
+      // and on the sessions' slanted turns the face's middle row read a turn that went back
+      // 13.6 mm as 11.1
       const std::size_t fi = static_cast<std::size_t>(std::clamp<long>(
-          std::lround(front_row(frame, rod, d * scale, M, face_rows[face_rows.size() / 2])) -
-              face_rows[0],
-          0,
-          static_cast<long>(face_rows.size()) - 1));
+          std::lround(v_front) - face_rows[0], 0, static_cast<long>(face_rows.size()) - 1));
       const auto& front = face_runs[fi];
       // A turn that sprang forward leaves the hanging section slanting back under the rod: there
       // it lies left of the face's rightmost strand, but followed up it is that strand (three

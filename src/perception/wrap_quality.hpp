@@ -15,7 +15,10 @@
 // rule) or wider than one strand's run (the face's median) by more than d/2 means the last two
 // wraps touch or overlap (no gap); otherwise the gap to the next run on its left is their centre
 // spacing minus d (S_g), unless the row has no second run (the rod's end). q_a = S_g / (S_g +
-// S_r). Widths come from d and centres rather than the paper's raw run lengths because a
+// S_r) over the face; the gap reported is the rows' mean within `gap_window_rope_diameters` d of
+// the row where the rod's front meridian (level with its axis, facing the camera) lies, where the
+// truth measures it; the face's mean where no row there measured one.
+// Widths come from d and centres rather than the paper's raw run lengths because a
 // strand's edge pixels blend with the rod's colour and leave the hue range (~2 px per strand).
 // Crossing: the rope runs on the rod's face are linked row to row into strands; two strands
 // whose fitted lines meet on the rod's face with slopes differing by more than

@@ -311,6 +311,49 @@ TEST_F(TightYarnWrap, ALastTurnLaidOntoThePreviousOneLeavesNoGap) {
       << "a pair " << pair << " px wide, d " << rope.diameter_px << " px, read as one strand";
 }
 
+// A gap that changes across the rod's face is read where the truth measures it, in the row of
+// the rod's front meridian (a sprung paracord turn's curving strand: 34 mm at the front, 31.8 mm
+// as the face's mean). Painted right of the tight wrap: an earlier strand down the face and a
+// last one 4 strands beyond it in the face's upper rows, 1 strand beyond it from 1.5 d above the
+// front meridian's row down (continuing as the hanging section); the window is 0.5 d.
+TEST_F(TightYarnWrap, AGapIsReadInTheFrontMeridiansRow) {
+  const auto& [after, rod, rope, tight] = *shared_;
+  auto [painted, rope_colour, w, top, right] = canvas();
+  const double d = rope.diameter_px;
+  // the front meridian: level with the axis on the camera's side, one rope radius off the rod
+  const Eigen::Vector3d axis = rod.axis_world.normalized();
+  Eigen::Vector3d toward = Eigen::Vector3d::UnitZ().cross(axis).normalized();
+  if (toward.dot(rod.T_world_camera.translation() - rod.center_world) < 0) toward = -toward;
+  const Eigen::Vector2d front = painted.intrinsics.project(
+      rod.T_world_camera.inverse() *
+      (rod.center_world + (rod.radius_m + 0.5 * rope.diameter_m) * toward));
+  const int kink = static_cast<int>(std::lround(front.y() - 1.5 * d));
+  const int bottom =
+      static_cast<int>(std::floor(std::min(rod.outline_px[2].y, rod.outline_px[3].y))) - 2;
+  const int x0 = static_cast<int>(tight.valley_px.x + 2.5 * w);
+  ASSERT_LT(x0 + 6 * w, right);
+  ASSERT_GT(kink, top + w) << "the upper part spans rows of the face";
+  cv::rectangle(painted.color, cv::Rect(x0, top, w, bottom - top), rope_colour, cv::FILLED);
+  cv::rectangle(painted.color, cv::Rect(x0 + 5 * w, top, w, kink - top), rope_colour, cv::FILLED);
+  cv::rectangle(painted.color,
+                cv::Rect(x0 + 2 * w, kink, w, painted.color.rows - kink),
+                rope_colour,
+                cv::FILLED);
+  WrapQualityConfig near_front;
+  near_front.gap_window_rope_diameters = 0.5;
+  const double scale = rod.front_scale_m_per_px(painted.intrinsics.fx);
+  auto q = check_wrap(painted, rod, rope, near_front, nullptr, &clamp_);
+  ASSERT_TRUE(q.ok()) << q.error().brief();
+  EXPECT_FALSE(q->crossed) << q->crossing_note;
+  // centre spacing 2 w there, minus d (w is d rounded to a pixel)
+  EXPECT_NEAR(q->gap_m, (2 * w - d) * scale, 0.1 * rope.diameter_m);
+  // the face's mean, over rows both sides of the kink, reads wider
+  near_front.gap_window_rope_diameters = 100;
+  auto face = check_wrap(painted, rod, rope, near_front, nullptr, &clamp_);
+  ASSERT_TRUE(face.ok()) << face.error().brief();
+  EXPECT_GT(face->gap_m, (2 * w - d) * scale + 0.3 * rope.diameter_m);
+}
+
 // A turn that sprang forward: its hanging section slants back under the rod, so below the rod
 // it lies left of the face's rightmost strand, which is its own front pass. Followed up, the
 // section is that strand: the turn did not go back (three paracord turns that sprang 13-37 mm
