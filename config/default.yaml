@@ -4,7 +4,7 @@ K_PR_m_per_mm: 0.001        # R_{n+1} = R_n - K_PR * (h - t_R), h and t_R in mm
 K_Pa_m: 0.04                # a_{n+1} = a_n - K_Pa * q_a
 t_R_rope_diameters: 1.5     # t_R = 1.5 d: radial stop when h <= t_R
 t_a: 0.05                   # advance stop when |q_a,n - q_a,n-1| < t_a (or q_a = 0)
-q_a_zero: 0.09              # q_a below this counts as 0: a gap under 0.1 d (tight wraps measure 0.010-0.062: rope roundness)
+q_a_zero: 0.13              # q_a below this counts as 0: a gap under 0.15 d (every uncrossed wrap measuring up to 0.13 was tight by the truth)
 crossed_max_q_a: 0.25       # perception's crossing flag with q_a >= this is read as a gap (stiff ropes)
 steady_max_q_a: 0.333       # a steady q_a above this (gap wider than d/2: q_a = g / (g + d)) is not a learnt advance
 bracket_resolution_rope_diameters: 0.5  # a gap up to steady_max_q_a at an a within 0.5 d above one whose turn went back: learnt there

@@ -17,7 +17,7 @@ struct ControllerConfig {
   double K_Pa_m{0.04};          //!< a step per unit q_a [m]
   double t_R_rope_diameters{1.5};
   double t_a{0.05};
-  double q_a_zero{0.09};         //!< q_a at or below this counts as 0 (a gap under ~0.1 d)
+  double q_a_zero{0.13};         //!< q_a at or below this counts as 0 (a gap under ~0.15 d)
   double crossed_max_q_a{0.25};  //!< a crossing flag with q_a at or above this is read as a gap
   double steady_max_q_a{0.333};  //!< a steady q_a above this (a gap wider than d/2) is not learnt
   //! A gap up to steady_max_q_a left by an a this many rope diameters or less above one whose

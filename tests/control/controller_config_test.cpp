@@ -60,7 +60,7 @@ TEST(ControllerConfig, OutOfRangeAndNonNumericValuesAreRejected) {
   auto a0 = load_controller_config(data_path("config/default.yaml"), {{"a0_mm", "90"}});
   ASSERT_FALSE(a0.ok());
   EXPECT_NE(a0.error().message.find("a0_mm"), std::string::npos) << a0.error().brief();
-  // a steady-gap limit at or below q_a_zero (0.09) would learn nothing the zero rule does not
+  // a steady-gap limit at or below q_a_zero (0.13) would learn nothing the zero rule does not
   auto steady =
       load_controller_config(data_path("config/default.yaml"), {{"steady_max_q_a", "0.05"}});
   ASSERT_FALSE(steady.ok());

@@ -58,11 +58,12 @@ TEST(Feedback, AdvanceIsLearntWhenTheGapRatioIsZeroOrSteady) {
   EXPECT_TRUE(zero.next.advance_stopped);
   EXPECT_EQ(zero.next.advance_m, s.advance_m);
   EXPECT_TRUE(zero.converged);
-  // a tight wrap measures q_a 0.01-0.06 (strands are round): up to q_a_zero counts as 0
-  FeedbackStep tight = feedback_step(c, kRod, kRope, s, {0.005, 0.06, false});
+  // a tight wrap measures q_a 0.01-0.06 (strands are round), one up to ~1 mm open at the front
+  // up to 0.13: up to q_a_zero counts as 0
+  FeedbackStep tight = feedback_step(c, kRod, kRope, s, {0.005, 0.12, false});
   EXPECT_TRUE(tight.next.advance_stopped);
   EXPECT_EQ(tight.next.advance_m, s.advance_m);
-  FeedbackStep open = feedback_step(c, kRod, kRope, s, {0.005, 0.12, false});
+  FeedbackStep open = feedback_step(c, kRod, kRope, s, {0.005, 0.16, false});
   EXPECT_FALSE(open.next.advance_stopped);
 
   FeedbackStep first = feedback_step(c, kRod, kRope, s, {0.005, 0.30, false});
@@ -179,7 +180,7 @@ TEST(Feedback, ASteadyGapUpToHalfTheRopeWithTheAdvanceAtItsBoundIsLearntThere) {
   EXPECT_NE(step.note.find("a learnt at its bound -30 mm"), std::string::npos) << step.note;
   // not steady (the first wrap at the bound): a stays at the bound and the next wrap decides
   s.q_a_prev = 0.419;
-  const FeedbackStep first = feedback_step(c, 0.0175, 0.010, s, {0.0055, 0.112, false});
+  const FeedbackStep first = feedback_step(c, 0.0175, 0.010, s, {0.0055, 0.2, false});
   EXPECT_FALSE(first.saturated);
   EXPECT_FALSE(first.next.advance_stopped);
   EXPECT_NEAR(first.next.advance_m, c.a_min_m, 1e-12);
@@ -225,20 +226,21 @@ TEST(Feedback, TheGapRulesStepStaysInsideTheBracket) {
   EXPECT_FALSE(big.converged);
 }
 
-// variant_1_3 (light yarn, d 6.8 mm) on an AVX-512 host: q_a 0.117 at a = -2.84 mm (true gap
-// 0.56 mm at the front), 3.3 mm above a = -6.11 mm, whose turn went back; the law and the
-// bracket went on bisecting past the fifth wrap
+// variant_1_3 (light yarn, d 6.8 mm) on an AVX-512 host: a = -2.84 mm, 3.3 mm above a = -6.11
+// mm, whose turn went back, left a small gap (q_a 0.117, which q_a_zero has counted as none
+// since; here a gap of 0.2); the law and the bracket went on bisecting past the fifth wrap
 TEST(Feedback, ASmallGapJustAboveAnAdvanceThatWentBackIsLearnt) {
   const ControllerConfig c;
   const double d = 0.0068;
+  ASSERT_GT(0.2, c.q_a_zero);
   const FeedbackStep near =
-      feedback_step(c, kRod, d, bracketed(c, -0.00284, -0.00611, 0.00042), {0.003, 0.117, false});
+      feedback_step(c, kRod, d, bracketed(c, -0.00284, -0.00611, 0.00042), {0.003, 0.2, false});
   EXPECT_TRUE(near.next.advance_stopped) << near.note;
   EXPECT_NEAR(near.next.advance_m, -0.00284, 1e-12);
   EXPECT_TRUE(near.converged) << near.note;
   // farther above the too-small a than d/2, or a gap wider than half the rope: not yet
   const FeedbackStep far =
-      feedback_step(c, kRod, d, bracketed(c, -0.00284, -0.0070, 0.00042), {0.003, 0.117, false});
+      feedback_step(c, kRod, d, bracketed(c, -0.00284, -0.0070, 0.00042), {0.003, 0.2, false});
   EXPECT_FALSE(far.next.advance_stopped) << far.note;
   const FeedbackStep wide =
       feedback_step(c, kRod, d, bracketed(c, -0.00284, -0.00611, 0.00042), {0.003, 0.4, false});
