@@ -54,7 +54,8 @@ Status SimBackend::reset_rope() {
     if (Status st = world_->set_arm_joints(joints); !st) return st;
   }
   world_->set_right_gripper_closed(right_closed);
-  return world_->advance(0.5);  // the drape comes to rest
+  // the drape's first fall; its hanging section still swings ~3 mm per 0.1 s (docs/simulation.md)
+  return world_->advance(0.5);
 }
 
 double SimBackend::clock_s() const {
