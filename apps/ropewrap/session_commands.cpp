@@ -299,10 +299,16 @@ int run_experiment(const ExperimentArgs& a, const std::string& self) {
         "per wrap |\n|---|---|---|\n";
   bool all = true;
   std::vector<report::ExperimentSession> sessions;
-  for (const std::string& n : names) {
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string& n = names[i];
     // the acceptance measures read the session's own record (its times per wrap included); a
     // session without one counts as one that did not converge
     report::ExperimentSession session{n, {}, 0};
+    if (auto sc = load_scenario(scenarios[i])) {
+      session.rod_radius_m = sc->rod.radius_m;
+      session.rod_length_m = sc->rod.length_m;
+      session.rope_bending_stiffness_Nm2 = sc->rope.properties.bending_stiffness_Nm2;
+    }
     auto text = read_text(fs::path(a.out) / n / "result.json");
     if (!text) {
       md << "| " << n << " | no result | | | | | |\n";

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
 
 namespace ropewrap::report {
@@ -34,6 +35,45 @@ bool agrees(const control::WrapRecord& w, double d) {
   const control::TruthSample& t = *w.truth;
   return t.gap_at_front_m && t.sag_m && std::abs(w.gap_m - *t.gap_at_front_m) <= kAgreeD * d &&
          std::abs(w.height_m - *t.sag_m) <= kAgreeD * d;
+}
+
+// Whether, on each rod, the stiffest rope's sessions learnt an a below every other session's.
+void compare_learnt_advances(const std::vector<ExperimentSession>& sessions, ExperimentSummary& s) {
+  struct Learnt {
+    std::string name;
+    double ei, a;
+  };
+  std::map<std::pair<long, long>, std::vector<Learnt>> by_rod;  // radius, length [0.1 mm]
+  for (const ExperimentSession& e : sessions) {
+    if (!e.record.converged || e.record.wraps.empty() || !(e.rod_radius_m > 0)) continue;
+    by_rod[{std::lround(e.rod_radius_m * 1e4), std::lround(e.rod_length_m * 1e4)}].push_back(
+        {e.name, e.rope_bending_stiffness_Nm2, e.record.wraps.back().advance_m});
+  }
+  for (const auto& [rod, learnt] : by_rod) {
+    double stiffest = 0;
+    for (const Learnt& l : learnt) stiffest = std::max(stiffest, l.ei);
+    const Learnt* highest_stiff = nullptr;  // the stiffest rope's highest a
+    const Learnt* lowest_other = nullptr;   // the other ropes' lowest a
+    for (const Learnt& l : learnt) {
+      if (l.ei == stiffest) {
+        if (!highest_stiff || l.a > highest_stiff->a) highest_stiff = &l;
+      } else if (!lowest_other || l.a < lowest_other->a) {
+        lowest_other = &l;
+      }
+    }
+    if (!lowest_other) continue;  // one rope only on this rod
+    ++s.rods_compared;
+    if (highest_stiff->a < lowest_other->a) {
+      ++s.rods_ordered;
+      continue;
+    }
+    std::ostringstream m;
+    m.precision(3);
+    m << "r " << 0.1 * static_cast<double>(rod.first) << " mm: " << highest_stiff->name << " "
+      << 1e3 * highest_stiff->a << " mm not below " << lowest_other->name << " "
+      << 1e3 * lowest_other->a << " mm";
+    s.not_ordered.push_back(m.str());
+  }
 }
 
 }  // namespace
@@ -72,6 +112,7 @@ ExperimentSummary summarise_experiment(const std::vector<ExperimentSession>& ses
       if (w.sim_wall_s <= kWallTargetS) ++s.wraps_within_wall_target;
     }
   }
+  compare_learnt_advances(sessions, s);
   s.computation_ms_median = median(computation_ms);
   s.computation_ms_max = max_of(computation_ms);
   s.wall_s_median = median(wall_s);
@@ -94,6 +135,9 @@ std::string experiment_summary_markdown(const ExperimentSummary& s) {
     << of(s.wraps_agreeing, s.wraps_with_truth);
   if (s.wraps_with_truth > 0) m << " (" << 100.0 * s.wraps_agreeing / s.wraps_with_truth << " %)";
   m << " |\n"
+    << "| on each rod, the stiffest rope's learnt a below the other ropes' (the paper: the "
+       "paracord's below the yarns') | every rod | "
+    << of(s.rods_ordered, s.rods_compared) << " rods |\n"
     << "| computation per wrap (grasp + motion + feedback) | <= " << kComputationTargetMs
     << " ms | median " << s.computation_ms_median << ", at most " << s.computation_ms_max
     << " ms |\n"
@@ -110,6 +154,7 @@ std::string experiment_summary_markdown(const ExperimentSummary& s) {
   list("Not converged", s.not_converged);
   list("Converged, not tight", s.not_tight);
   list("Perception off the truth", s.disagreeing);
+  list("Stiffest rope's a not below the others'", s.not_ordered);
   return m.str();
 }
 

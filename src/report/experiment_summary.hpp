@@ -2,7 +2,9 @@
 // How an experiment's sessions measure against the project's acceptance targets for the
 // wrapping loop (docs/control.md): how many converged and in how many wraps, whether the
 // converged helices are tight by the simulator's truth, how often perception's gap and sag
-// agreed with that truth, and the computation and simulated wall time per wrap.
+// agreed with that truth, whether on each rod the stiffest rope learnt the lowest advance (the
+// paper: the paracord's a below the yarns'), and the computation and simulated wall time per
+// wrap.
 // `ropewrap experiment` writes it under its tables; the numbers come from the sessions' records.
 
 #include <string>
@@ -16,6 +18,10 @@ struct ExperimentSession {
   std::string name;
   control::SessionRecord record;
   double true_rope_diameter_m{0};  //!< the scenario's d (the truth's tolerances are in d)
+  //! The scenario's rod (0: unknown) and rope bending stiffness EI [N m²]: converged sessions
+  //! on rods of the same radius and length (to 0.1 mm) compare their ropes' learnt advances.
+  double rod_radius_m{0}, rod_length_m{0};
+  double rope_bending_stiffness_Nm2{0};
 };
 
 struct ExperimentSummary {
@@ -36,6 +42,11 @@ struct ExperimentSummary {
   int wraps_within_wall_target{0};         //!< ≤ 20 s
   //! Which ones missed: session names, and "name wrap N" for the wraps that disagreed.
   std::vector<std::string> not_converged, not_tight, disagreeing;
+  //! Rods with converged sessions of ropes of different stiffness, and those among them where
+  //! every session of the stiffest rope learnt an a below every other session's; the others as
+  //! "r 21 mm: rod1_rope3 -1.93 mm not below rod1_rope1 -2.95 mm".
+  int rods_compared{0}, rods_ordered{0};
+  std::vector<std::string> not_ordered;
 };
 
 //! The measures over `sessions` (sessions without wraps count as not converged).

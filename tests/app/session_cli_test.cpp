@@ -5,10 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -354,11 +357,13 @@ TEST_F(SessionCli, TheExperimentRunsTheSixPaperScenesAndWritesTheTablesAndTheAcc
   const std::vector<std::string> names{
       "rod1_rope1", "rod1_rope2", "rod1_rope3", "rod2_rope1", "rod2_rope2", "rod2_rope3"};
   int converged = 0, wraps = 0, agreeing = 0;
+  std::map<std::string, double> learnt;  // the converged sessions' a [mm]
   for (const auto& n : names) {
     const auto j = read_json(out / n / "result.json");
     EXPECT_EQ(j["scenario"], n);
     ASSERT_EQ(j["wraps"].size(), 1u) << n << ": " << j["stop_reason"];
     converged += j["converged"].get<bool>() ? 1 : 0;
+    if (j["converged"].get<bool>()) learnt[n] = j["wraps"].back()["advance_mm"].get<double>();
     const double d = j["truth"]["rope_diameter_mm"].get<double>();
     for (const auto& w : j["wraps"]) {
       ++wraps;
@@ -386,6 +391,22 @@ TEST_F(SessionCli, TheExperimentRunsTheSixPaperScenesAndWritesTheTablesAndTheAcc
   EXPECT_NE(
       md.find("| 90 % of wraps | " + std::to_string(agreeing) + " of " + std::to_string(wraps)),
       std::string::npos)
+      << md;
+  // on each rod the paracord (Rope3, the stiffest) against the yarns that converged
+  int compared = 0, ordered = 0;
+  for (const std::string rod : {"rod1", "rod2"}) {
+    const auto paracord = learnt.find(rod + "_rope3");
+    std::optional<double> yarns;
+    for (const std::string yarn : {"_rope1", "_rope2"}) {
+      if (learnt.count(rod + yarn)) yarns = std::min(yarns.value_or(1e9), learnt[rod + yarn]);
+    }
+    if (paracord == learnt.end() || !yarns) continue;
+    ++compared;
+    ordered += paracord->second < *yarns ? 1 : 0;
+  }
+  EXPECT_NE(md.find("| every rod | " + std::to_string(ordered) + " of " + std::to_string(compared) +
+                    " rods |"),
+            std::string::npos)
       << md;
 }
 

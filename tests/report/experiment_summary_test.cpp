@@ -93,11 +93,69 @@ TEST(ExperimentSummary, ACrossedLastTurnOrOneWithoutTruthIsNotTight) {
   EXPECT_EQ(s.not_tight, (std::vector<std::string>{"crossed", "unseen"}));
 }
 
+// the converged session `name` on a rod of radius `r_m` (120 mm long), its rope of stiffness
+// `ei`, which learnt the advance `a_m`
+ExperimentSession learnt(std::string name, double r_m, double ei, double a_m) {
+  control::WrapRecord w = wrap(0, 0, 0.002, 0, 0.002, 10, 10);
+  w.advance_m = a_m;
+  ExperimentSession s = session(std::move(name), true, {w});
+  s.rod_radius_m = r_m;
+  s.rod_length_m = 0.12;
+  s.rope_bending_stiffness_Nm2 = ei;
+  return s;
+}
+
+TEST(ExperimentSummary, OnEachRodTheStiffestRopesLearntAdvanceIsComparedWithTheOthers) {
+  constexpr double kParacord = 6e-5, kYarn = 2e-7, kChenille = 8e-7;  // EI [N m²]
+  std::vector<ExperimentSession> sessions{
+      // the paper's Rod1 on an AVX-512 host: the paracord learnt -1.93 mm, the light yarn -2.95
+      learnt("rod1_rope1", 0.021, kYarn, -0.00295),
+      learnt("rod1_rope2", 0.021, kChenille, 0.020),
+      learnt("rod1_rope3", 0.021, kParacord, -0.00193),
+      // Rod2: the paracord's -24.6 mm below both yarns'
+      learnt("rod2_rope1", 0.017, kYarn, 0.011),
+      learnt("rod2_rope2", 0.017, kChenille, 0.020),
+      learnt("rod2_rope3", 0.017, kParacord, -0.0246),
+      // a rod with one rope, and a session that did not converge: nothing to compare
+      learnt("variant_1_0", 0.0159, kYarn, 0.0115),
+      session("variant_1_1", false, {wrap(0, 0, 0.002, 0, 0.002, 10, 10)}),
+  };
+  sessions.back().rod_radius_m = 0.0159;
+  sessions.back().rod_length_m = 0.12;
+  sessions.back().rope_bending_stiffness_Nm2 = kParacord;
+  const ExperimentSummary s = summarise_experiment(sessions);
+  EXPECT_EQ(std::make_tuple(s.rods_compared, s.rods_ordered), std::make_tuple(2, 1));
+  EXPECT_EQ(s.not_ordered,
+            std::vector<std::string>{"r 21 mm: rod1_rope3 -1.93 mm not below rod1_rope1 -2.95 mm"});
+  const std::string md = experiment_summary_markdown(s);
+  EXPECT_NE(md.find("below the yarns') | every rod | 1 of 2 rods |"), std::string::npos) << md;
+  EXPECT_NE(md.find("\nStiffest rope's a not below the others': r 21 mm: rod1_rope3"),
+            std::string::npos)
+      << md;
+}
+
 TEST(ExperimentSummary, TheMarkdownNamesEachMeasureItsTargetAndTheNumbers) {
   // 12 sessions, 12 converged, in 5 wraps at most, 12 tight; 30 wraps, 30 with a truth, 29
-  // agreeing; computation median 26.3, most 42.6 ms; wall median 21.1, most 41.8 s, 10 within
-  ExperimentSummary s{
-      12, 12, 5, 12, 30, 30, 29, 26.3, 42.6, 21.1, 41.8, 10, {}, {}, {"variant_1_5 wrap 4"}};
+  // agreeing; computation median 26.3, most 42.6 ms; wall median 21.1, most 41.8 s, 10 within;
+  // 2 rods compared, both ordered
+  ExperimentSummary s{12,
+                      12,
+                      5,
+                      12,
+                      30,
+                      30,
+                      29,
+                      26.3,
+                      42.6,
+                      21.1,
+                      41.8,
+                      10,
+                      {},
+                      {},
+                      {"variant_1_5 wrap 4"},
+                      2,
+                      2,
+                      {}};
   const std::string md = experiment_summary_markdown(s);
   EXPECT_NE(md.find("| sessions converged (both stop rules) | all | 12 of 12 |"), std::string::npos)
       << md;
@@ -108,6 +166,7 @@ TEST(ExperimentSummary, TheMarkdownNamesEachMeasureItsTargetAndTheNumbers) {
   EXPECT_NE(md.find("| <= 20 s | median 21.1, at most 41.8 s; 10 of 30 wraps within |"),
             std::string::npos)
       << md;
+  EXPECT_NE(md.find("| every rod | 2 of 2 rods |"), std::string::npos) << md;
   EXPECT_NE(md.find("\nPerception off the truth: variant_1_5 wrap 4\n"), std::string::npos) << md;
   EXPECT_EQ(md.find("Not converged"), std::string::npos) << md;  // no list where none missed
   s.not_converged = {"rod1_rope3", "variant_2_5"};
