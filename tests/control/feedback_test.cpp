@@ -58,8 +58,8 @@ TEST(Feedback, AdvanceIsLearntWhenTheGapRatioIsZeroOrSteady) {
   EXPECT_TRUE(zero.next.advance_stopped);
   EXPECT_EQ(zero.next.advance_m, s.advance_m);
   EXPECT_TRUE(zero.converged);
-  // a tight wrap measures q_a 0.01-0.06 (strands are round), one up to ~1 mm open at the front
-  // up to 0.13: up to q_a_zero counts as 0
+  // a tight wrap measures q_a 0.01-0.06 (strands are round), and wraps up to ~1 mm open at the
+  // front, tight by the truth, up to 0.13: up to q_a_zero counts as 0
   FeedbackStep tight = feedback_step(c, kRod, kRope, s, {0.005, 0.12, false});
   EXPECT_TRUE(tight.next.advance_stopped);
   EXPECT_EQ(tight.next.advance_m, s.advance_m);
