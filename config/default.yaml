@@ -18,6 +18,7 @@ a_max_mm: 40
 a_unreachable_step_mm: 5    # an a the arm cannot lay moves toward 0 by this until it can (0: stop unreachable)
 Lprime_min_mm: 20           # L' search range
 Lprime_max_mm: 60
+collision_padding_mm: 3     # the planner keeps the robot 3 mm from the rod and the table (6 mm between two links)
 max_wraps: 8                # wrap limit of a session
 hold_below_rod_mm: 40       # with `hold: right_arm`: the right arm takes the fixed section this far below the rod
 hold_along_rod_mm: 30       # and this far along it, away from the wrap zone (the section slants down to the grasp)

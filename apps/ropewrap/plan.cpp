@@ -153,6 +153,7 @@ int run_plan(const PlanArgs& a) {
   if (!controller) return report_failure(controller.error());
   planning::WrapPlannerOptions options;
   options.hold = control::hold_options(controller.value());
+  options.collision_padding_m = controller.value().collision_padding_m;
   auto planner = planning::WrapPlanner::create(
       data_path("robots/yumi/yumi.urdf"), data_path("robots/yumi/home.yaml"), rod_model, options);
   if (!planner) return report_failure(planner.error());

@@ -38,6 +38,8 @@ const std::vector<Key>& keys() {
        [](ControllerConfig& c, double v) { c.a_unreachable_step_m = 1e-3 * v; }},
       {"Lprime_min_mm", [](ControllerConfig& c, double v) { c.lprime_min_m = 1e-3 * v; }},
       {"Lprime_max_mm", [](ControllerConfig& c, double v) { c.lprime_max_m = 1e-3 * v; }},
+      {"collision_padding_mm",
+       [](ControllerConfig& c, double v) { c.collision_padding_m = 1e-3 * v; }},
       {"max_wraps",
        [](ControllerConfig& c, double v) { c.max_wraps = static_cast<int>(std::lround(v)); }},
       {"hold_below_rod_mm", [](ControllerConfig& c, double v) { c.hold_below_rod_m = 1e-3 * v; }},
@@ -99,6 +101,8 @@ Status validate(const ControllerConfig& c, const std::string& source) {
   if (!(c.lprime_min_m > 0 && c.lprime_min_m <= c.lprime_max_m && c.lprime_max_m <= 0.15)) {
     bad << "expected 0 < Lprime_min_mm <= Lprime_max_mm <= 150; ";
   }
+  if (!(c.collision_padding_m >= 0 && c.collision_padding_m <= 0.02))
+    bad << "collision_padding_mm must lie in [0, 20]; ";
   if (c.max_wraps < 1 || c.max_wraps > 50) bad << "max_wraps must lie in [1, 50]; ";
   if (!(c.a_unreachable_step_m >= 0 && c.a_unreachable_step_m <= 0.02))
     bad << "a_unreachable_step_mm must lie in [0, 20]; ";

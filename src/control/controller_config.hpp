@@ -38,6 +38,9 @@ struct ControllerConfig {
   double a_unreachable_step_m{0.005};
   double lprime_min_m{0.02};
   double lprime_max_m{0.06};
+  //! The planner keeps the robot this far from the rod and the table (the robot's collision
+  //! shapes are grown by it: planning::WrapPlannerOptions::collision_padding_m)
+  double collision_padding_m{0.003};
   int max_wraps{8};
   //! With the scenario's `hold: right_arm`: the right arm grasps the fixed section this far
   //! below the rod's lower edge (planning::HoldOptions::below_rod_m; the simulator drapes the
@@ -58,8 +61,8 @@ struct ControllerConfig {
 //! Errors: kFileNotFound, kParseError, kUnknownKey / kMissingKey naming the key,
 //! kInvalidArgument (a value of the wrong type or out of range: gains > 0, 0 < t_a < 1,
 //! R_min <= R0, a_min < a0 < a_max, 0 <= bracket_resolution_rope_diameters <= 2,
-//! 0 < L'min <= L'max, 1 <= max_wraps <= 50, a sprung-gap excess > 0,
-//! 0 <= R_sprung_step_mm <= 20, 0 <= a_unreachable_step_mm <= 20,
+//! 0 < L'min <= L'max, 0 <= collision_padding_mm <= 20, 1 <= max_wraps <= 50,
+//! a sprung-gap excess > 0, 0 <= R_sprung_step_mm <= 20, 0 <= a_unreachable_step_mm <= 20,
 //! 10 <= hold_below_rod_mm <= 200, 0 <= hold_along_rod_mm <= 100,
 //! 0.05 <= repick_look_every_s <= 2, 0.5 <= repick_still_tolerance_mm <= 20,
 //! 0 <= repick_still_max_s <= 30).

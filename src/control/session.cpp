@@ -95,6 +95,7 @@ class Runner {
     // the radial feedback may ask for an R the arm cannot lay: climb back toward R's bound
     o.feasibility.radius_ceiling_m = s_.controller.R0_rod_radii * est_.rod.radius_m;
     o.hold = hold_options(s_.controller);
+    o.collision_padding_m = s_.controller.collision_padding_m;
     return o;
   }
 

@@ -55,7 +55,8 @@ Result<WrapPlanner> WrapPlanner::create(const std::filesystem::path& urdf,
       CollisionChecker::create(*s.tree,
                                arm.value(),
                                s.home_joints,
-                               {rod_body(s.T_world_rod, rod.radius_m, rod.length_m), table_body()});
+                               {rod_body(s.T_world_rod, rod.radius_m, rod.length_m), table_body()},
+                               options.collision_padding_m);
   if (!cc) return cc.error();
   s.collisions = std::move(cc).value();
   s.ik.emplace(std::move(arm).value(), options.ik);
@@ -99,7 +100,8 @@ Result<FixedSectionHold> WrapPlanner::hold_fixed_section(double rope_diameter_m,
       *s.tree,
       right,
       s.home_joints,
-      {rod_body(s.T_world_rod, s.rod.radius_m, s.rod.length_m), table_body()});
+      {rod_body(s.T_world_rod, s.rod.radius_m, s.rod.length_m), table_body()},
+      s.options.collision_padding_m);
   if (!cc) return cc.error();
   auto hold = plan_fixed_section_hold(*s.hold_ik,
                                       cc.value(),
@@ -120,7 +122,8 @@ Result<FixedSectionHold> WrapPlanner::hold_fixed_section(double rope_diameter_m,
       *s.tree,
       s.ik->arm(),
       holding,
-      {rod_body(s.T_world_rod, s.rod.radius_m, s.rod.length_m), table_body()});
+      {rod_body(s.T_world_rod, s.rod.radius_m, s.rod.length_m), table_body()},
+      s.options.collision_padding_m);
   if (!left_cc) return left_cc.error();
   s.collisions = std::move(left_cc).value();
   return hold;

@@ -45,12 +45,16 @@ struct WrapPlannerOptions {
   }();
   FeasibilityOptions feasibility{};
   AuxOptions aux{};
+  //! The robot's collision shapes are grown by this (CollisionChecker): its clearance from the
+  //! rod and the table
+  double collision_padding_m{0.003};
 };
 
 class WrapPlanner {
  public:
   //! Errors: kFileNotFound / kParseError (URDF, home joints), kInvalidArgument (a rod with a
-  //! non-finite centre, a zero axis or non-positive sizes; a tip the URDF lacks).
+  //! non-finite centre, a zero axis or non-positive sizes; a tip the URDF lacks; a collision
+  //! padding outside [0, 0.05] m).
   static Result<WrapPlanner> create(const std::filesystem::path& urdf,
                                     const std::filesystem::path& home_yaml,
                                     const RodModel& rod,

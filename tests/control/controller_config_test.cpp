@@ -32,6 +32,7 @@ TEST(ControllerConfig, TheDefaultFileHoldsThePapersValues) {
               1e-12);  // this project's: the paper's 13 mm meets the left gripper
   EXPECT_NEAR(
       c->hold_along_rod_m, 0.030, 1e-12);  // this project's: clear of the left gripper at a < 0
+  EXPECT_NEAR(c->collision_padding_m, 0.003, 1e-12);  // this project's: the robot's clearance
 }
 
 TEST(ControllerConfig, ScenarioOverridesReplaceKeys) {
@@ -77,6 +78,12 @@ TEST(ControllerConfig, OutOfRangeAndNonNumericValuesAreRejected) {
   ASSERT_FALSE(hold.ok());
   EXPECT_NE(hold.error().message.find("hold_below_rod_mm must lie in [10, 200]"), std::string::npos)
       << hold.error().brief();
+  auto padding =
+      load_controller_config(data_path("config/default.yaml"), {{"collision_padding_mm", "25"}});
+  ASSERT_FALSE(padding.ok());
+  EXPECT_NE(padding.error().message.find("collision_padding_mm must lie in [0, 20]"),
+            std::string::npos)
+      << padding.error().brief();
 }
 
 class ControllerConfigFile : public testing::TempDirTest {};
