@@ -14,8 +14,8 @@
 namespace ropewrap {
 
 struct VariantRanges {
-  //! the paper's rods are 17 and 21 mm; at 21.8 and 23.7 mm no spiral was feasible for the
-  //! YuMi's left arm at L' <= 60 mm (its gripper housing meets the rod near theta = 350 deg)
+  //! the paper's rods are 17 and 21 mm; above 24 mm no spiral is feasible for the YuMi's left
+  //! arm at L' <= 60 mm (its gripper housing meets the rod near theta = 355 deg)
   double rod_radius_mm_min{15};
   double rod_radius_mm_max{21};
   double rod_yaw_deg_max{3};        //!< |yaw| about world z

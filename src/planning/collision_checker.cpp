@@ -179,8 +179,9 @@ Result<CollisionChecker> CollisionChecker::create(const RobotTree& tree,
     }
   }
   for (const EnvironmentBody& b : environment) {
+    // not grown: the padding is the robot's (header)
     Owned o{b.name,
-            std::make_unique<fcl::CollisionObjectd>(geometry(b.primitive, pad)),
+            std::make_unique<fcl::CollisionObjectd>(geometry(b.primitive, 0.0)),
             Pose::Identity()};
     o.object->setTransform(to_fcl(b.primitive.T_link_geom));
     o.object->computeAABB();

@@ -6,8 +6,10 @@
 // URDF's primitives of neighbouring links overlap by design). Pairs that touch in nearly every
 // configuration (a shoulder link and the body it is mounted on) are allowed: at creation 200
 // seeded random configurations within the arm's limits are checked, and a (link, body) pair in
-// contact in >= 95 % of them is not reported (MoveIt's "always in collision" rule). Shapes are
-// grown by `padding_m`.
+// contact in >= 95 % of them is not reported (MoveIt's "always in collision" rule). The robot's
+// shapes are grown by `padding_m` (MoveIt's link padding), the environment's are not: padding_m
+// is the clearance kept from the rod and the table, and twice it between two links of the robot
+// (docs/design-notes.md: grown on both sides, the gripper's housing could not lay R = r).
 
 #include <Eigen/Core>
 #include <map>

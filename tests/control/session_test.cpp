@@ -299,26 +299,41 @@ TEST(Session, ARopeGoneInTheFirstSpiralIsRunAgainFromTheDrapeWithASmallerR) {
   ASSERT_NO_FATAL_FAILURE(faulty_session(0, 1, 1, r));
   ASSERT_EQ(r.record.wraps.size(), 1u) << r.record.stop_reason;
   EXPECT_EQ(r.record.stop_reason.find("rope_lost"), std::string::npos) << r.record.stop_reason;
-  // nothing plans at 21.5 mm on this rod (r 21 mm): the search climbs, to 24.5 mm at most
-  EXPECT_TRUE(logged(
-      r,
-      "wrap 1: on the initial drape: R 26.5 -> 23.5 mm, a shorter spiral (nothing at 21.5 mm or "
-      "below plans)"));
+  EXPECT_TRUE(logged(r, "wrap 1: on the initial drape: R 26.5 -> 21.5 mm, a shorter spiral"));
+  EXPECT_FALSE(logged(r, "below plans)"));
   EXPECT_TRUE(r.record.wraps[0].unwrapped_before);
   EXPECT_EQ(r.record.unwraps, 1);
-  EXPECT_NEAR(r.record.wraps[0].radius_m, 0.0235, 1e-4);  // 1.5 r (estimated) - 5 - 5 + 2 mm
+  EXPECT_NEAR(r.record.wraps[0].radius_m, 0.0215, 1e-4);  // 1.5 r (estimated) - 5 - 5 mm
   EXPECT_NE(r.record.wraps[0].note.find("on the initial drape: reset, R one step smaller"),
             std::string::npos)
       << r.record.wraps[0].note;
 }
 
-// R₀ = 1.185 r (24.9 mm on the 21 mm rod) lays the first spiral; one step smaller is R's bound
-// r, where the gripper's base meets the rod, and the climb from there (23.0 mm) is above the
-// retry's ceiling, one climb step below 24.9 mm: no spiral, and the session says why.
-TEST(Session, ARetryOnTheDrapeWithNoSpiralBelowTheLostRStopsTheSessionNamingBothBounds) {
+// Where nothing plans at the smaller R the search climbs, to one climb step below the R that
+// lost the rope at most. With 6 mm of padding the gripper's housing meets the 21 mm rod near
+// θ = 355° below R = 23 mm.
+TEST(Session, ARetryOnTheDrapeClimbsWhereNothingPlansAtTheSmallerR) {
   SessionRun r;
   ASSERT_NO_FATAL_FAILURE(faulty_session(
-      0, 1, 1, r, false, 1, [](SessionSetup& s) { s.controller.R0_rod_radii = 1.185; }));
+      0, 1, 1, r, false, 1, [](SessionSetup& s) { s.controller.collision_padding_m = 0.006; }));
+  ASSERT_EQ(r.record.wraps.size(), 1u) << r.record.stop_reason;
+  EXPECT_TRUE(logged(
+      r,
+      "wrap 1: on the initial drape: R 26.5 -> 23.5 mm, a shorter spiral (nothing at 21.5 mm or "
+      "below plans)"));
+  EXPECT_NEAR(r.record.wraps[0].radius_m, 0.0235, 1e-4);  // 1.5 r (estimated) - 5 - 5 + 2 mm
+}
+
+// R₀ = 1.185 r (24.9 mm on the 21 mm rod) lays the first spiral; one step smaller is R's bound
+// r, where the gripper's base meets the rod with 6 mm of padding, and the climb from there
+// (23.0 mm) is above the retry's ceiling, one climb step below 24.9 mm: no spiral, and the
+// session says why.
+TEST(Session, ARetryOnTheDrapeWithNoSpiralBelowTheLostRStopsTheSessionNamingBothBounds) {
+  SessionRun r;
+  ASSERT_NO_FATAL_FAILURE(faulty_session(0, 1, 1, r, false, 1, [](SessionSetup& s) {
+    s.controller.R0_rod_radii = 1.185;
+    s.controller.collision_padding_m = 0.006;
+  }));
   EXPECT_TRUE(r.record.finished);
   EXPECT_TRUE(r.record.wraps.empty());
   EXPECT_EQ(r.record.stop_reason.rfind("unreachable", 0), 0u) << r.record.stop_reason;

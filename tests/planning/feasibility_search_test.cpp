@@ -45,14 +45,14 @@ TEST(FeasibilitySearch, FindsACollisionFreeTimedSpiralWhenTheWristClearsTheRodsE
   EXPECT_EQ(f->trajectory.joint_names.front(), "yumi_joint_1_l");
 }
 
-// The radial feedback may ask for R = r, which the gripper housing cannot lay on the 21 mm rod
-// (it meets the rod near θ = 355°): without a ceiling the search fails there, with one it
-// climbs back to the nearest feasible R above.
+// The radial feedback may ask for an R the arm cannot lay: with 6 mm of padding the gripper
+// housing meets the 21 mm rod near θ = 355° at R = r. Without a ceiling the search fails there,
+// with one it climbs back to the nearest feasible R above.
 TEST(FeasibilitySearch, ClimbsBackAboveTheRequestedRadiusWhenNothingBelowIsFeasible) {
   LeftArmScene s;
   const Pose rod = rod_frame({0.45, -0.04, 0.40}, Eigen::Vector3d::UnitY());
   auto cc = CollisionChecker::create(
-      s.tree, s.arm, s.right_arm_home(), {rod_body(rod, 0.021, 0.12), table_body()});
+      s.tree, s.arm, s.right_arm_home(), {rod_body(rod, 0.021, 0.12), table_body()}, 0.006);
   ASSERT_TRUE(cc.ok()) << cc.error().brief();
   SpiralParams at_r = paper_start(0.03);
   at_r.radius_m = 0.021;
@@ -90,6 +90,28 @@ TEST(FeasibilitySearch, ReportsEveryRejectedPairWithItsContact) {
             std::string::npos)
       << f.error().message;
   EXPECT_NE(f.error().message.find("R 21.5 mm, L' 20 mm:"), std::string::npos) << f.error().message;
+}
+
+// The padding keeps the robot that far from the rod; the rod itself is not grown. A 40 mm rod
+// laid along the gripper housing's side face (70 mm wide along the rope, 93 mm deep), its axis
+// along the housing's width, at clearance c from that face.
+TEST(CollisionChecker, KeepsThePaddingAsTheClearanceFromTheRod) {
+  LeftArmScene s;
+  const Pose T_tip = s.arm.fk(s.home);  // gripper_l_rope: the housing's top face, rope along y
+  const auto rod_at = [&](double clearance) {
+    const double r = 0.02;
+    const Eigen::Vector3d centre = T_tip * Eigen::Vector3d(0, -(0.035 + clearance + r), -0.0465);
+    return rod_body(rod_frame(centre, T_tip.linear().col(0)), r, 0.04);
+  };
+  for (const auto& [clearance, touches] : {std::pair{0.0045, false}, std::pair{0.0015, true}}) {
+    auto cc = CollisionChecker::create(s.tree, s.arm, s.right_arm_home(), {rod_at(clearance)});
+    ASSERT_TRUE(cc.ok());
+    const auto c = cc->first_contact_at_tip(T_tip);
+    EXPECT_EQ(c.has_value(), touches) << "clearance " << clearance << ": " << c.value_or("free");
+    if (c) {
+      EXPECT_EQ(*c, "gripper_l_base touches rod");
+    }
+  }
 }
 
 TEST(CollisionChecker, HomeIsFreeAndTheShoulderMountIsAllowed) {

@@ -10,13 +10,15 @@
 namespace ropewrap::planning {
 namespace {
 
-// On the paper scenarios' rod (r 21 mm) the gripper housing cannot lay R = r
-// (FeasibilitySearch.ClimbsBack…): the planner's ceiling lets the search climb above it, and a
-// ceiling given for one plan (the session's retry after a spiral lost the rope) holds it there.
+// On the paper scenarios' rod (r 21 mm) with 6 mm of padding the gripper housing cannot lay
+// R = r (FeasibilitySearch.ClimbsBack…): the planner's ceiling lets the search climb above it,
+// and a ceiling given for one plan (the session's retry after a spiral lost the rope) holds it
+// there.
 TEST(WrapPlanner, ACeilingGivenForOnePlanStopsTheSearchClimbingAboveIt) {
   const double r = 0.021, d = 0.0032;
   WrapPlannerOptions o;
   o.feasibility.radius_ceiling_m = 1.5 * r;
+  o.collision_padding_m = 0.006;
   auto planner = WrapPlanner::create(data_path("robots/yumi/yumi.urdf"),
                                      data_path("robots/yumi/home.yaml"),
                                      {{0.45, -0.04, 0.40}, Eigen::Vector3d::UnitY(), r, 0.12},
