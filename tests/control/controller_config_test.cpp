@@ -51,39 +51,27 @@ TEST(ControllerConfig, AnUnknownKeyIsNamed) {
 }
 
 TEST(ControllerConfig, OutOfRangeAndNonNumericValuesAreRejected) {
-  auto negative = load_controller_config(data_path("config/default.yaml"), {{"K_Pa_m", "-0.04"}});
-  ASSERT_FALSE(negative.ok());
-  EXPECT_EQ(negative.error().code, ErrorCode::kInvalidArgument);
-  EXPECT_NE(negative.error().message.find("K_Pa_m"), std::string::npos) << negative.error().brief();
-  auto text = load_controller_config(data_path("config/default.yaml"), {{"t_a", "five"}});
-  ASSERT_FALSE(text.ok());
-  EXPECT_NE(text.error().message.find("t_a = 'five'"), std::string::npos) << text.error().brief();
-  auto a0 = load_controller_config(data_path("config/default.yaml"), {{"a0_mm", "90"}});
-  ASSERT_FALSE(a0.ok());
-  EXPECT_NE(a0.error().message.find("a0_mm"), std::string::npos) << a0.error().brief();
-  // a steady-gap limit at or below q_a_zero (0.13) would learn nothing the zero rule does not
-  auto steady =
-      load_controller_config(data_path("config/default.yaml"), {{"steady_max_q_a", "0.05"}});
-  ASSERT_FALSE(steady.ok());
-  EXPECT_NE(steady.error().message.find("steady_max_q_a must lie in (q_a_zero, 1]"),
-            std::string::npos)
-      << steady.error().brief();
-  auto step =
-      load_controller_config(data_path("config/default.yaml"), {{"R_sprung_step_mm", "-5"}});
-  ASSERT_FALSE(step.ok());
-  EXPECT_NE(step.error().message.find("R_sprung_step_mm must lie in [0, 20]"), std::string::npos)
-      << step.error().brief();
-  auto hold =
-      load_controller_config(data_path("config/default.yaml"), {{"hold_below_rod_mm", "5"}});
-  ASSERT_FALSE(hold.ok());
-  EXPECT_NE(hold.error().message.find("hold_below_rod_mm must lie in [10, 200]"), std::string::npos)
-      << hold.error().brief();
-  auto padding =
-      load_controller_config(data_path("config/default.yaml"), {{"collision_padding_mm", "25"}});
-  ASSERT_FALSE(padding.ok());
-  EXPECT_NE(padding.error().message.find("collision_padding_mm must lie in [0, 20]"),
-            std::string::npos)
-      << padding.error().brief();
+  struct Case {
+    const char* key;
+    const char* value;
+    const char* message;  // what the error must say
+  };
+  const Case cases[] = {
+      {"K_Pa_m", "-0.04", "K_Pa_m"},
+      {"t_a", "five", "t_a = 'five'"},
+      {"a0_mm", "90", "a0_mm"},
+      // a steady-gap limit at or below q_a_zero (0.13) would learn nothing the zero rule does not
+      {"steady_max_q_a", "0.05", "steady_max_q_a must lie in (q_a_zero, 1]"},
+      {"R_sprung_step_mm", "-5", "R_sprung_step_mm must lie in [0, 20]"},
+      {"hold_below_rod_mm", "5", "hold_below_rod_mm must lie in [10, 200]"},
+      {"collision_padding_mm", "25", "collision_padding_mm must lie in [0, 20]"},
+  };
+  for (const Case& c : cases) {
+    auto r = load_controller_config(data_path("config/default.yaml"), {{c.key, c.value}});
+    ASSERT_FALSE(r.ok()) << c.key << " = " << c.value;
+    EXPECT_EQ(r.error().code, ErrorCode::kInvalidArgument) << r.error().brief();
+    EXPECT_NE(r.error().message.find(c.message), std::string::npos) << r.error().brief();
+  }
 }
 
 class ControllerConfigFile : public testing::TempDirTest {};
