@@ -16,8 +16,10 @@ namespace ropewrap::planning {
 namespace {
 
 // One wrap's motion on the benchmark rod, the search starting at `radius_m` and allowed to climb
-// back up to R0 = 1.5 r (what the session asks for).
-void plan_motion_repeatedly(benchmark::State& state, double radius_m) {
+// back up to R0 = 1.5 r (what the session asks for), the robot padded by `padding_m`.
+void plan_motion_repeatedly(benchmark::State& state,
+                            double radius_m,
+                            double padding_m = WrapPlannerOptions{}.collision_padding_m) {
   const auto urdf = data_path("robots/yumi/yumi.urdf");
   auto arm = ArmModel::load(urdf, {"world", "gripper_l_rope"});
   auto tree = RobotTree::load(urdf.string());
@@ -29,8 +31,11 @@ void plan_motion_repeatedly(benchmark::State& state, double radius_m) {
   const auto home_joints = load_joint_values(data_path("robots/yumi/home.yaml")).value();
   const Eigen::VectorXd home = select_joints(home_joints, arm->joint_names()).value();
   const Pose rod = rod_frame({0.45, -0.04, 0.40}, Eigen::Vector3d::UnitY());
-  auto cc = CollisionChecker::create(
-      tree.value(), arm.value(), home_joints, {rod_body(rod, 0.021, 0.12), table_body()});
+  auto cc = CollisionChecker::create(tree.value(),
+                                     arm.value(),
+                                     home_joints,
+                                     {rod_body(rod, 0.021, 0.12), table_body()},
+                                     padding_m);
   SpiralParams start;
   start.radius_m = radius_m;
   start.lprime_m = 0.06;
@@ -62,9 +67,12 @@ void plan_motion_repeatedly(benchmark::State& state, double radius_m) {
 void BM_MotionGeneration(benchmark::State& state) { plan_motion_repeatedly(state, 1.5 * 0.021); }
 BENCHMARK(BM_MotionGeneration)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 
-// The radial rule asked for R = r: nothing from r down is feasible, the search climbs back in
-// 2 mm steps (docs/control.md) — the slowest request a session makes.
-void BM_MotionGenerationClimb(benchmark::State& state) { plan_motion_repeatedly(state, 0.021); }
+// The radial rule asked for R = r on a robot that keeps 6 mm from the rod: its gripper housing
+// cannot lay R = r, nothing from r down is feasible, and the search climbs back in 2 mm steps
+// (docs/control.md): what a request the arm cannot lay costs.
+void BM_MotionGenerationClimb(benchmark::State& state) {
+  plan_motion_repeatedly(state, 0.021, 0.006);
+}
 BENCHMARK(BM_MotionGenerationClimb)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 
 }  // namespace
