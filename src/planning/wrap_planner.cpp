@@ -18,6 +18,17 @@ struct WrapPlanner::Impl {
   std::optional<IkSolver> hold_ik;  // the right arm
   std::map<std::string, double> home_joints;
   Eigen::VectorXd home;
+
+  //! `arm` moving against the rest of the robot at `fixed_joints`, the rod and the table.
+  Result<CollisionChecker> checker(const ArmModel& arm,
+                                   const std::map<std::string, double>& fixed_joints) const {
+    return CollisionChecker::create(
+        *tree,
+        arm,
+        fixed_joints,
+        {rod_body(T_world_rod, rod.radius_m, rod.length_m), table_body()},
+        options.collision_padding_m);
+  }
 };
 
 WrapPlanner::WrapPlanner() : impl_(std::make_unique<Impl>()) {}
@@ -51,12 +62,7 @@ Result<WrapPlanner> WrapPlanner::create(const std::filesystem::path& urdf,
   if (!home) return home.error();
   s.home = home.value();
   s.T_world_rod = rod_frame(rod.center_m, rod.axis.normalized());
-  auto cc =
-      CollisionChecker::create(*s.tree,
-                               arm.value(),
-                               s.home_joints,
-                               {rod_body(s.T_world_rod, rod.radius_m, rod.length_m), table_body()},
-                               options.collision_padding_m);
+  auto cc = s.checker(arm.value(), s.home_joints);
   if (!cc) return cc.error();
   s.collisions = std::move(cc).value();
   s.ik.emplace(std::move(arm).value(), options.ik);
@@ -96,12 +102,7 @@ Result<FixedSectionHold> WrapPlanner::hold_fixed_section(double rope_diameter_m,
   auto right_home = select_joints(s.home_joints, right.joint_names());
   if (!right_home) return right_home.error();
   // the right arm moves; the left stays at home
-  auto cc = CollisionChecker::create(
-      *s.tree,
-      right,
-      s.home_joints,
-      {rod_body(s.T_world_rod, s.rod.radius_m, s.rod.length_m), table_body()},
-      s.options.collision_padding_m);
+  auto cc = s.checker(right, s.home_joints);
   if (!cc) return cc.error();
   auto hold = plan_fixed_section_hold(*s.hold_ik,
                                       cc.value(),
@@ -118,12 +119,7 @@ Result<FixedSectionHold> WrapPlanner::hold_fixed_section(double rope_diameter_m,
   const Eigen::VectorXd& q = hold->pick.points.back().q;
   for (std::size_t j = 0; j < right.joint_names().size(); ++j)
     holding[right.joint_names()[j]] = q[static_cast<int>(j)];
-  auto left_cc = CollisionChecker::create(
-      *s.tree,
-      s.ik->arm(),
-      holding,
-      {rod_body(s.T_world_rod, s.rod.radius_m, s.rod.length_m), table_body()},
-      s.options.collision_padding_m);
+  auto left_cc = s.checker(s.ik->arm(), holding);
   if (!left_cc) return left_cc.error();
   s.collisions = std::move(left_cc).value();
   return hold;
