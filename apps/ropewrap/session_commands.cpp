@@ -244,7 +244,13 @@ int run_experiment(const ExperimentArgs& a, const std::string& self) {
   std::vector<std::string> names{
       "rod1_rope1", "rod1_rope2", "rod1_rope3", "rod2_rope1", "rod2_rope2", "rod2_rope3"};
   std::vector<fs::path> scenarios;
-  for (const auto& n : names) scenarios.push_back(data_path("scenarios/paper/" + n + ".yaml"));
+  std::vector<Scenario> parsed;  // each session's scene, for the acceptance measures
+  for (const auto& n : names) {
+    scenarios.push_back(data_path("scenarios/paper/" + n + ".yaml"));
+    auto sc = load_scenario(scenarios.back());
+    if (!sc) return report_failure(sc.error());
+    parsed.push_back(std::move(sc).value());
+  }
   std::error_code ec;
   const fs::path variants_dir = fs::path(a.out) / "variants";
   const fs::path first_dir = a.variants > 0 ? variants_dir : fs::path(a.out);
@@ -260,6 +266,7 @@ int run_experiment(const ExperimentArgs& a, const std::string& self) {
     if (Status st = write_file_atomically(file, yaml); !st) return report_failure(st.error());
     names.push_back(sc->name);
     scenarios.push_back(file);
+    parsed.push_back(std::move(sc).value());
   }
   std::atomic<std::size_t> next{0};
   std::mutex print;
@@ -304,11 +311,9 @@ int run_experiment(const ExperimentArgs& a, const std::string& self) {
     // the acceptance measures read the session's own record (its times per wrap included); a
     // session without one counts as one that did not converge
     report::ExperimentSession session{n, {}, 0};
-    if (auto sc = load_scenario(scenarios[i])) {
-      session.rod_radius_m = sc->rod.radius_m;
-      session.rod_length_m = sc->rod.length_m;
-      session.rope_bending_stiffness_Nm2 = sc->rope.properties.bending_stiffness_Nm2;
-    }
+    session.rod_radius_m = parsed[i].rod.radius_m;
+    session.rod_length_m = parsed[i].rod.length_m;
+    session.rope_bending_stiffness_Nm2 = parsed[i].rope.properties.bending_stiffness_Nm2;
     auto text = read_text(fs::path(a.out) / n / "result.json");
     if (!text) {
       md << "| " << n << " | no result | | | | | |\n";
