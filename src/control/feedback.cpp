@@ -35,13 +35,26 @@ void drop_advance_bracket(FeedbackState& s) {
   s.advance_back_m.reset();
   s.advance_open_m.reset();
   s.advance_reach_m.reset();
+  s.advance_bracket_radius_m.reset();
+}
+
+bool has_advance_bracket(const FeedbackState& s) {
+  return s.advance_back_m || s.advance_open_m || s.advance_reach_m;
 }
 
 }  // namespace
 
-FeedbackState on_radius_used(const FeedbackState& state, double radius_used_m) {
+FeedbackState on_radius_used(const FeedbackState& state,
+                             double radius_used_m,
+                             double rope_diameter_m) {
+  constexpr double kSameR = 1e-4;  // the search's steps are millimetres
   FeedbackState s = state;
-  if (std::abs(radius_used_m - state.radius_m) > 1e-4) drop_advance_bracket(s);
+  // session files before the bracket's R: their bracket was kept for the R asked
+  const double seen_at = state.advance_bracket_radius_m.value_or(state.radius_m);
+  const bool seen_here = std::abs(radius_used_m - seen_at) <= kSameR;
+  const bool as_asked = std::abs(radius_used_m - state.radius_m) <= kSameR;
+  const bool near = std::abs(radius_used_m - seen_at) <= rope_diameter_m;
+  if (!seen_here && !(as_asked && near)) drop_advance_bracket(s);
   s.radius_m = radius_used_m;
   return s;
 }
@@ -169,13 +182,18 @@ FeedbackStep feedback_step(const ControllerConfig& c,
   } else {
     note << "; a stays " << 1e3 * s.advance_m << " mm (learnt), q_a " << w.q_a;
   }
-  if (std::abs(out.next.radius_m - s.radius_m) > rope_diameter_m &&
-      (out.next.advance_back_m || out.next.advance_open_m || out.next.advance_reach_m)) {
-    // the bounds were seen at this R; the next wrap lays a helix more than a rope wider or narrower
-    drop_advance_bracket(out.next);
-    note << "; R moves: the advance's bracket is dropped";
+  // the bounds were seen at this wrap's R; the next wrap is asked for a helix more than a rope
+  // wider or narrower, where they do not hold (on_radius_used keeps them if it is laid here)
+  const bool r_moves = std::abs(out.next.radius_m - s.radius_m) > rope_diameter_m;
+  if (has_advance_bracket(out.next)) {
+    out.next.advance_bracket_radius_m = s.radius_m;
+    if (r_moves)
+      note << "; R moves: the advance's bracket holds only where R " << 1e3 * s.radius_m
+           << " mm is laid again";
+  } else {
+    out.next.advance_bracket_radius_m.reset();
   }
-  if (moved && out.next.advance_back_m && out.next.advance_open_m) {
+  if (moved && !r_moves && out.next.advance_back_m && out.next.advance_open_m) {
     const double lo = *out.next.advance_back_m, hi = *out.next.advance_open_m;
     const bool inside = out.next.advance_m > lo && out.next.advance_m < hi;
     if (too_small || !inside) {

@@ -23,8 +23,10 @@
 // are this project's rules, not the paper's), go to the bracket's middle instead: a stiff rope
 // whose gap jumps with a (paracord: q_a 0.92 at a = 20 mm) made the law's 37 mm steps swing
 // between an open gap and a turn gone back. Evidence against a bound (a gap at or below the
-// too-small a, or the reverse) replaces it, and both are dropped when R moves by more than a
-// rope diameter, by the radial rule or after a turn that sprang (they were seen on another helix).
+// too-small a, or the reverse) replaces it. The bracket belongs to the R its wraps were laid at
+// (`advance_bracket_radius_m`): when R is asked to move by more than a rope diameter, by the
+// radial rule or after a turn that sprang, the step does not bisect it, and the next wrap drops
+// it unless the L′/R search lays it at that R again (on_radius_used).
 // Where the arm could not lay the a asked (the session then lays the nearest a toward 0 that it
 // can: `advance_reach_m`), that a is a bound too, the way it was cut: a steady gap wider than
 // half the rope with a at a reach below zero, or a turn that went back or crossed with a at one
@@ -62,6 +64,8 @@ struct FeedbackState {
   //! The a the arm laid when it could not lay the a asked: the farthest it reached that way from 0
   //! (set by the session; the side of 0 it lies on is the way it was cut)
   std::optional<double> advance_reach_m;
+  //! The R of the wraps that saw the bracket and the reach (set by feedback_step with them)
+  std::optional<double> advance_bracket_radius_m;
 };
 
 struct FeedbackStep {
@@ -92,12 +96,19 @@ bool reach_short_of(double advance_m, const std::optional<double>& reach_m);
 //! at most). Precondition: step_m > 0.
 double advance_toward_reach(double asked_m, const std::optional<double>& reach_m, double step_m);
 
-//! `state` for the feedback on a wrap the L′/R search laid at `radius_used_m`: that R, and when it
-//! is not the R asked (the search steps by millimetres: 5 down, 2 up) the advance's bracket and
-//! the arm's reach dropped, as when R moves (feedback_step), having been seen on another helix (a
-//! light-yarn variant: the search laid R 18.8 mm for 23.8 after an unwrap, and a bound from 23.8
-//! held a to 1 mm steps while three turns went back 14–18 mm).
-FeedbackState on_radius_used(const FeedbackState& state, double radius_used_m);
+//! `state` for the feedback on a wrap laid at `radius_used_m` (also what a wrap about to be
+//! planned at the R asked may use): that R, with the advance's bracket and the arm's reach dropped
+//! as seen on another helix unless `radius_used_m` is the R they were seen at, or the R asked
+//! within `rope_diameter_m` of it. A laid R off the asked one (the search steps by millimetres:
+//! 5 down, 2 up) is another helix (a light-yarn variant: the search laid R 18.8 mm for 23.8 after
+//! an unwrap, and a bound from 23.8 held a to 1 mm steps while three turns went back 14–18 mm);
+//! the R the bracket was seen at, laid again where the feedback asked another that the arm cannot
+//! lay, is not (the right arm's hold, 60 mm deep: a turn sprang at R 21 mm on a 17 mm rod, R 17
+//! was asked and 21 laid, and a swung between −13 and +24.5 mm for 8 wraps, its bracket dropped
+//! each time).
+FeedbackState on_radius_used(const FeedbackState& state,
+                             double radius_used_m,
+                             double rope_diameter_m);
 
 //! One update from the wrap just done with `state`'s R and a. `rope_diameter_m` sets t_R.
 FeedbackStep feedback_step(const ControllerConfig& config,

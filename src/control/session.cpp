@@ -501,8 +501,10 @@ class Runner {
     std::string retry;
     // an advance whose spiral the arm cannot lay even from the drape (its end meets the rod or
     // the other arm): the nearest one toward 0 that it can, in a_unreachable_step_mm steps, from
-    // the reach an earlier wrap found (the feedback's bound that way) when that lies between
-    const std::optional<double> reach = r_.feedback.advance_reach_m;
+    // the reach an earlier wrap found (the feedback's bound that way) when that lies between,
+    // and when it was found on this helix
+    const std::optional<double> reach =
+        on_radius_used(r_.feedback, r_.feedback.radius_m, est_.rope.diameter_m).advance_reach_m;
     bool cut = false;
     while (!motion && motion.error().code == ErrorCode::kUnreachable && w.advance_m != 0 &&
            s_.controller.a_unreachable_step_m > 0) {
@@ -595,7 +597,7 @@ class Runner {
     w.crossed = q->crossed;
     w.went_back = q->went_back;
     // the feedback acts on the R the wrap used (the search may have moved it)
-    FeedbackState used = on_radius_used(r_.feedback, w.radius_m);
+    FeedbackState used = on_radius_used(r_.feedback, w.radius_m, est_.rope.diameter_m);
     used.advance_m = w.advance_m;  // and the a it laid
     if (cut) {
       used.advance_reach_m = w.advance_m;

@@ -66,7 +66,8 @@ std::string session_to_json(const SessionRecord& r) {
                    {"advance_stopped", r.feedback.advance_stopped},
                    {"advance_open_m", opt(r.feedback.advance_open_m)},
                    {"advance_back_m", opt(r.feedback.advance_back_m)},
-                   {"advance_reach_m", opt(r.feedback.advance_reach_m)}};
+                   {"advance_reach_m", opt(r.feedback.advance_reach_m)},
+                   {"advance_bracket_radius_m", opt(r.feedback.advance_bracket_radius_m)}};
   j["wraps_since_unwrap"] = r.wraps_since_unwrap;
   j["unwraps"] = r.unwraps;
   j["captures"] = r.captures;
@@ -131,6 +132,9 @@ Result<SessionRecord> session_from_json(const std::string& text) {
     // absent in the session files of the version before it: no reach found
     if (fb.contains("advance_reach_m"))
       r.feedback.advance_reach_m = opt_in(fb.at("advance_reach_m"));
+    // absent before the bracket kept its R: on_radius_used takes the R asked for it
+    if (fb.contains("advance_bracket_radius_m"))
+      r.feedback.advance_bracket_radius_m = opt_in(fb.at("advance_bracket_radius_m"));
     r.wraps_since_unwrap = j.at("wraps_since_unwrap").get<int>();
     r.unwraps = j.at("unwraps").get<int>();
     r.captures = j.at("captures").get<int>();

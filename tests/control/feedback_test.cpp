@@ -261,17 +261,50 @@ TEST(Feedback, EvidenceAgainstABracketBoundReplacesIt) {
 // radial rule had moved R to 19 mm, where every turn at -30 to -21 mm went back
 TEST(Feedback, TheBracketIsDroppedWhenTheRadialRuleMovesR) {
   const ControllerConfig c;
-  const FeedbackState s = bracketed(c, 0.0, -0.015, 0.020);
+  const FeedbackState s = bracketed(c, 0.0, -0.005, 0.020);
   const FeedbackStep moved = feedback_step(c, kRod, kRope, s, {0.020, 0.3, false});  // h 20 mm
-  EXPECT_LT(moved.next.radius_m, s.radius_m);
-  EXPECT_FALSE(moved.next.advance_open_m.has_value());
-  EXPECT_FALSE(moved.next.advance_back_m.has_value());
+  EXPECT_LT(moved.next.radius_m, s.radius_m - kRope);
+  // the law's step to -12 mm, outside the bracket, is not bisected: the bracket is another R's
   EXPECT_NEAR(moved.next.advance_m, -0.04 * 0.3, 1e-12);
+  ASSERT_TRUE(moved.next.advance_bracket_radius_m.has_value());
+  EXPECT_DOUBLE_EQ(*moved.next.advance_bracket_radius_m, s.radius_m);
+  const FeedbackState laid = on_radius_used(moved.next, moved.next.radius_m, kRope);
+  EXPECT_FALSE(laid.advance_open_m.has_value());
+  EXPECT_FALSE(laid.advance_back_m.has_value());
+  EXPECT_FALSE(laid.advance_bracket_radius_m.has_value());
   // R moves by 3.5 mm, half a rope diameter: the same helix within a strand, the bracket holds
   const FeedbackStep near = feedback_step(c, kRod, kRope, s, {0.014, 0.3, false});
   EXPECT_NEAR(near.next.radius_m, s.radius_m - 0.0035, 1e-12);
-  EXPECT_TRUE(near.next.advance_back_m.has_value());
-  EXPECT_NEAR(*near.next.advance_open_m, 0.0, 1e-12);
+  EXPECT_NEAR(near.next.advance_m, 0.5 * (-0.005 + 0.0), 1e-12);  // -12 mm bisected
+  const FeedbackState near_laid = on_radius_used(near.next, near.next.radius_m, kRope);
+  EXPECT_TRUE(near_laid.advance_back_m.has_value());
+  EXPECT_NEAR(*near_laid.advance_open_m, 0.0, 1e-12);
+}
+
+// the right arm's hold 60 mm deep, rod2_rope3 (17 mm rod, d 3.2 mm): a turn sprang at R 21 mm, R
+// 17 mm was asked, the search laid 21 mm again, and with the bracket dropped each time a swung
+// between -13 and +24.5 mm for 8 wraps
+TEST(Feedback, ABracketIsKeptWhenTheSearchLaysTheRItWasSeenAtAgain) {
+  const ControllerConfig c;
+  constexpr double rod = 0.017, d = 0.0032;
+  FeedbackState s = initial_feedback_state(c, rod);
+  s.radius_m = 0.021;
+  s.advance_m = 0.0245;
+  s.advance_back_m = -0.013;
+  const FeedbackStep sprung = feedback_step(c, rod, d, s, {0.004, 0.9, false, false, 0.040});
+  ASSERT_TRUE(sprung.sprung) << sprung.note;
+  EXPECT_NEAR(sprung.next.radius_m, rod, 1e-12);  // 5 mm down, at R's lower bound
+  EXPECT_NE(sprung.note.find("holds only where R 21 mm is laid again"), std::string::npos)
+      << sprung.note;
+  const FeedbackState again = on_radius_used(sprung.next, 0.021, d);
+  EXPECT_DOUBLE_EQ(again.radius_m, 0.021);
+  ASSERT_TRUE(again.advance_back_m && again.advance_open_m);
+  EXPECT_NEAR(*again.advance_open_m, 0.0245, 1e-12);
+  // the next turn goes back at the law's a: the bracket's middle, not another +d step outside it
+  const FeedbackStep back = feedback_step(c, rod, d, again, {0.004, 0.6, true, true, -0.013});
+  EXPECT_NEAR(back.next.advance_m, 0.5 * (sprung.next.advance_m + 0.0245), 1e-12) << back.note;
+  // laid at the R asked instead, the bracket is gone
+  EXPECT_FALSE(on_radius_used(sprung.next, rod, d).advance_open_m.has_value());
 }
 
 // rod1_rope3 with κ_y 30: every wrap at a = 40 mm went back and a stayed at its bound
@@ -339,10 +372,11 @@ TEST(Feedback, TheArmsReachIsDroppedWithTheBracketWhenRMoves) {
   s.advance_reach_m = -0.025;
   const FeedbackStep moved =
       feedback_step(c, kRod, kRope, s, {0.020, 0.3, false});  // h 20 mm: R -9.5 mm
-  EXPECT_FALSE(moved.next.advance_reach_m.has_value());
+  EXPECT_FALSE(on_radius_used(moved.next, moved.next.radius_m, kRope).advance_reach_m);
   const FeedbackStep kept = feedback_step(c, kRod, kRope, s, {0.005, 0.3, false});
-  ASSERT_TRUE(kept.next.advance_reach_m.has_value());
-  EXPECT_NEAR(*kept.next.advance_reach_m, -0.025, 1e-12);
+  const FeedbackState laid = on_radius_used(kept.next, kept.next.radius_m, kRope);
+  ASSERT_TRUE(laid.advance_reach_m.has_value());
+  EXPECT_NEAR(*laid.advance_reach_m, -0.025, 1e-12);
 }
 
 // the session's next try after a spiral it could not lay: the reach an earlier wrap found when
@@ -407,12 +441,12 @@ TEST(Feedback, ABracketSeenAtAnotherRThanTheSearchLaidIsDropped) {
   s.advance_open_m = -0.0137;
   s.advance_back_m = -0.0201;
   s.advance_reach_m = -0.025;
-  const FeedbackState moved = on_radius_used(s, 0.0188);
+  const FeedbackState moved = on_radius_used(s, 0.0188, 0.0069);
   EXPECT_DOUBLE_EQ(moved.radius_m, 0.0188);
   EXPECT_FALSE(moved.advance_open_m);
   EXPECT_FALSE(moved.advance_back_m);
   EXPECT_FALSE(moved.advance_reach_m);
-  const FeedbackState same = on_radius_used(s, 0.0238);
+  const FeedbackState same = on_radius_used(s, 0.0238, 0.0069);
   EXPECT_TRUE(same.advance_open_m && same.advance_back_m && same.advance_reach_m);
 }
 
