@@ -300,7 +300,8 @@ TEST(Feedback, ABracketIsKeptWhenTheSearchLaysTheRItWasSeenAtAgain) {
   EXPECT_DOUBLE_EQ(again.radius_m, 0.021);
   ASSERT_TRUE(again.advance_back_m && again.advance_open_m);
   EXPECT_NEAR(*again.advance_open_m, 0.0245, 1e-12);
-  // the next turn goes back at the law's a: the bracket's middle, not another +d step outside it
+  // the next turn goes back at the law's a: a goes to the bracket's middle, where with the bracket
+  // dropped it would have stepped forward by how far the turn went back (13 mm)
   const FeedbackStep back = feedback_step(c, rod, d, again, {0.004, 0.6, true, true, -0.013});
   EXPECT_NEAR(back.next.advance_m, 0.5 * (sprung.next.advance_m + 0.0245), 1e-12) << back.note;
   // laid at the R asked instead, the bracket is gone
