@@ -48,10 +48,15 @@ FeedbackState on_radius_used(const FeedbackState& state,
                              double radius_used_m,
                              double rope_diameter_m) {
   constexpr double kSameR = 1e-4;  // the search's steps are millimetres
+  // a laid R within half a rope of the bracket's is its helix: the search's climb in 2 mm steps
+  // laid 21 mm where the bracket was seen at 20.5 (paracord, d 3.2 mm); its 5 mm step down from
+  // 23.8 to 18.8 mm (light yarn, d 6.9 mm) is another
+  constexpr double kSameHelixRopeDiameters = 0.5;
   FeedbackState s = state;
   // session files before the bracket's R: their bracket was kept for the R asked
   const double seen_at = state.advance_bracket_radius_m.value_or(state.radius_m);
-  const bool seen_here = std::abs(radius_used_m - seen_at) <= kSameR;
+  const bool seen_here =
+      std::abs(radius_used_m - seen_at) <= kSameHelixRopeDiameters * rope_diameter_m;
   const bool as_asked = std::abs(radius_used_m - state.radius_m) <= kSameR;
   const bool near = std::abs(radius_used_m - seen_at) <= rope_diameter_m;
   if (!seen_here && !(as_asked && near)) drop_advance_bracket(s);

@@ -98,14 +98,13 @@ double advance_toward_reach(double asked_m, const std::optional<double>& reach_m
 
 //! `state` for the feedback on a wrap laid at `radius_used_m` (also what a wrap about to be
 //! planned at the R asked may use): that R, with the advance's bracket and the arm's reach dropped
-//! as seen on another helix unless `radius_used_m` is the R they were seen at, or the R asked
-//! within `rope_diameter_m` of it. A laid R off the asked one (the search steps by millimetres:
-//! 5 down, 2 up) is another helix (a light-yarn variant: the search laid R 18.8 mm for 23.8 after
-//! an unwrap, and a bound from 23.8 held a to 1 mm steps while three turns went back 14–18 mm);
-//! the R the bracket was seen at, laid again where the feedback asked another that the arm cannot
-//! lay, is not (the right arm's hold, 60 mm deep: a turn sprang at R 21 mm on a 17 mm rod, R 17
-//! was asked and 21 laid, and a swung between −13 and +24.5 mm for 8 wraps, its bracket dropped
-//! each time).
+//! as seen on another helix unless `radius_used_m` lies within half `rope_diameter_m` of the R they
+//! were seen at, or is the R asked and within `rope_diameter_m` of it. The search's own steps
+//! (5 mm down, 2 up) can lay either: 18.8 mm for 23.8 after an unwrap is another helix (a light
+//! yarn, d 6.9 mm: a bound from 23.8 held a to 1 mm steps while three turns went back 14–18 mm);
+//! 21 mm where 17 was asked, next to a bracket seen at 20.5, is the bracket's (the right arm's
+//! hold 60 mm deep, paracord on a 17 mm rod: with the bracket dropped each time, a swung between
+//! −13 and +24.5 mm for 8 wraps).
 FeedbackState on_radius_used(const FeedbackState& state,
                              double radius_used_m,
                              double rope_diameter_m);

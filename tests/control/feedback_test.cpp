@@ -281,20 +281,20 @@ TEST(Feedback, TheBracketIsDroppedWhenTheRadialRuleMovesR) {
   EXPECT_NEAR(*near_laid.advance_open_m, 0.0, 1e-12);
 }
 
-// the right arm's hold 60 mm deep, rod2_rope3 (17 mm rod, d 3.2 mm): a turn sprang at R 21 mm, R
-// 17 mm was asked, the search laid 21 mm again, and with the bracket dropped each time a swung
-// between -13 and +24.5 mm for 8 wraps
+// the right arm's hold 60 mm deep, rod2_rope3 (17 mm rod, d 3.2 mm): a turn sprang at R 20.5 mm,
+// R 17 mm was asked, the search climbing in 2 mm steps laid 21 mm, and with the bracket dropped
+// each time a swung between -13 and +24.5 mm for 8 wraps
 TEST(Feedback, ABracketIsKeptWhenTheSearchLaysTheRItWasSeenAtAgain) {
   const ControllerConfig c;
   constexpr double rod = 0.017, d = 0.0032;
   FeedbackState s = initial_feedback_state(c, rod);
-  s.radius_m = 0.021;
+  s.radius_m = 0.0205;
   s.advance_m = 0.0245;
   s.advance_back_m = -0.013;
   const FeedbackStep sprung = feedback_step(c, rod, d, s, {0.004, 0.9, false, false, 0.040});
   ASSERT_TRUE(sprung.sprung) << sprung.note;
   EXPECT_NEAR(sprung.next.radius_m, rod, 1e-12);  // 5 mm down, at R's lower bound
-  EXPECT_NE(sprung.note.find("holds only where R 21 mm is laid again"), std::string::npos)
+  EXPECT_NE(sprung.note.find("holds only where R 20.5 mm is laid again"), std::string::npos)
       << sprung.note;
   const FeedbackState again = on_radius_used(sprung.next, 0.021, d);
   EXPECT_DOUBLE_EQ(again.radius_m, 0.021);
@@ -304,8 +304,9 @@ TEST(Feedback, ABracketIsKeptWhenTheSearchLaysTheRItWasSeenAtAgain) {
   // dropped it would have stepped forward by how far the turn went back (13 mm)
   const FeedbackStep back = feedback_step(c, rod, d, again, {0.004, 0.6, true, true, -0.013});
   EXPECT_NEAR(back.next.advance_m, 0.5 * (sprung.next.advance_m + 0.0245), 1e-12) << back.note;
-  // laid at the R asked instead, the bracket is gone
+  // laid at the R asked instead, or more than half a rope from 20.5 mm, the bracket is gone
   EXPECT_FALSE(on_radius_used(sprung.next, rod, d).advance_open_m.has_value());
+  EXPECT_FALSE(on_radius_used(sprung.next, 0.0225, d).advance_open_m.has_value());
 }
 
 // rod1_rope3 with κ_y 30: every wrap at a = 40 mm went back and a stayed at its bound
