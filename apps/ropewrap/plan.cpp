@@ -147,15 +147,16 @@ int run_plan(const PlanArgs& a) {
     rod = r.value();
   }
   planning::RodModel rod_model{rod.center, rod.axis, rod.radius_m, rod.length_m};
-  // the right arm holds where the session's would (config/default.yaml, the scenario's overrides)
+  // the session's planner options (config/default.yaml, the scenario's overrides): the L' range,
+  // the R ceiling, the right arm's hold, the padding
   auto controller =
       control::load_controller_config(data_path("config/default.yaml"), sc->controller);
   if (!controller) return report_failure(controller.error());
-  planning::WrapPlannerOptions options;
-  options.hold = control::hold_options(controller.value());
-  options.collision_padding_m = controller.value().collision_padding_m;
-  auto planner = planning::WrapPlanner::create(
-      data_path("robots/yumi/yumi.urdf"), data_path("robots/yumi/home.yaml"), rod_model, options);
+  auto planner =
+      planning::WrapPlanner::create(data_path("robots/yumi/yumi.urdf"),
+                                    data_path("robots/yumi/home.yaml"),
+                                    rod_model,
+                                    control::planner_options(controller.value(), rod.radius_m));
   if (!planner) return report_failure(planner.error());
   const Pose& T_world_rod = planner->T_world_rod();
   planning::SpiralParams start;

@@ -7,6 +7,8 @@
 #include <set>
 #include <sstream>
 
+#include "planning/wrap_planner.hpp"
+
 namespace ropewrap::control {
 namespace {
 
@@ -167,10 +169,14 @@ Result<ControllerConfig> load_controller_config(
   return c;
 }
 
-planning::HoldOptions hold_options(const ControllerConfig& config) {
-  planning::HoldOptions o;
-  o.below_rod_m = config.hold_below_rod_m;
-  o.along_rod_m = config.hold_along_rod_m;
+planning::WrapPlannerOptions planner_options(const ControllerConfig& config, double rod_radius_m) {
+  planning::WrapPlannerOptions o;
+  o.feasibility.lprime_max_m = config.lprime_max_m;
+  o.feasibility.lprime_min_m = config.lprime_min_m;
+  o.feasibility.radius_ceiling_m = config.R0_rod_radii * rod_radius_m;
+  o.hold.below_rod_m = config.hold_below_rod_m;
+  o.hold.along_rod_m = config.hold_along_rod_m;
+  o.collision_padding_m = config.collision_padding_m;
   return o;
 }
 

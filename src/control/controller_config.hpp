@@ -8,7 +8,10 @@
 #include <string>
 
 #include "core/result.hpp"
-#include "planning/fixed_section_hold.hpp"
+
+namespace ropewrap::planning {
+struct WrapPlannerOptions;
+}
 
 namespace ropewrap::control {
 
@@ -69,8 +72,11 @@ struct ControllerConfig {
 Result<ControllerConfig> load_controller_config(
     const std::filesystem::path& path, const std::map<std::string, std::string>& overrides = {});
 
-//! The right arm's hold where `config` places it (hold_below_rod_m, hold_along_rod_m), the
-//! planner's other hold options at their defaults: what the session and `ropewrap plan` plan.
-planning::HoldOptions hold_options(const ControllerConfig& config);
+//! The planner's options as `config` sets them on a rod of `rod_radius_m`, what the session and
+//! `ropewrap plan` plan with: the L′ range, R's ceiling for the search's climb (R0_rod_radii · r:
+//! the radial feedback may ask for an R the arm cannot lay), the right arm's hold
+//! (hold_below_rod_m, hold_along_rod_m) and the collision padding; the rest at the planner's
+//! defaults.
+planning::WrapPlannerOptions planner_options(const ControllerConfig& config, double rod_radius_m);
 
 }  // namespace ropewrap::control

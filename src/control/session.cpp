@@ -89,14 +89,7 @@ class Runner {
 
  private:
   planning::WrapPlannerOptions planner_options() const {
-    planning::WrapPlannerOptions o;
-    o.feasibility.lprime_max_m = s_.controller.lprime_max_m;
-    o.feasibility.lprime_min_m = s_.controller.lprime_min_m;
-    // the radial feedback may ask for an R the arm cannot lay: climb back toward R's bound
-    o.feasibility.radius_ceiling_m = s_.controller.R0_rod_radii * est_.rod.radius_m;
-    o.hold = hold_options(s_.controller);
-    o.collision_padding_m = s_.controller.collision_padding_m;
-    return o;
+    return control::planner_options(s_.controller, est_.rod.radius_m);
   }
 
   void progress(int wrap, const std::string& phase) const {

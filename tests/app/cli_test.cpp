@@ -31,6 +31,18 @@ class Cli : public testing::TempDirTest {
                      << "position_m: [1.05, 0.02, 0.48], look_at_m: [0.45, 0.02, 0.40]}\n";
     return p;
   }
+  // a 120 mm rod whose +y end lies beyond the wrap, so that the wrist clears it
+  fs::path write_clear_rod_scenario(const std::string& rope_line) {
+    const fs::path p = write_scenario(rope_line, "[0.45, -0.04, 0.40]");
+    std::string yaml;
+    {
+      std::ifstream in(p);
+      yaml.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    yaml.replace(yaml.find("length_mm: 280"), 14, "length_mm: 120");
+    std::ofstream(p) << yaml;
+    return p;
+  }
 };
 
 TEST_F(Cli, UnknownPresetExitsWithBadInputAndWritesNothing) {
@@ -153,15 +165,7 @@ TEST_F(Cli, PerceiveRejectsACameraYamlWithNaNAsBadInput) {
 }
 
 TEST_F(Cli, PlanWritesTheLeftArmTrajectoryAndAPlotForAFeasibleRod) {
-  // a 120 mm rod whose +y end lies beyond the wrap, so that the wrist clears it
-  const auto s = write_scenario("rope: {preset: yarn_light}", "[0.45, -0.04, 0.40]");
-  std::string yaml;
-  {
-    std::ifstream in(s);
-    yaml.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
-  yaml.replace(yaml.find("length_mm: 280"), 14, "length_mm: 120");
-  std::ofstream(s) << yaml;
+  const auto s = write_clear_rod_scenario("rope: {preset: yarn_light}");
   const CliRun r =
       run("plan --scenario " + s.string() + " --start-y-mm 30 --out " + (dir_ / "p").string());
   ASSERT_EQ(r.code, 0) << r.output;
@@ -195,6 +199,19 @@ TEST_F(Cli, PlanWritesTheLeftArmTrajectoryAndAPlotForAFeasibleRod) {
   EXPECT_EQ(spiral[0]["time_s"].get<double>(), 0.0);
   for (double v : spiral[0]["velocities"].get<std::vector<double>>()) EXPECT_EQ(v, 0.0);
   EXPECT_TRUE(fs::exists(dir_ / "p" / "gripper_path.png"));
+}
+
+// the scenario's controller map reaches the plan as it reaches the session: on the rod where only
+// L' = 60 mm plans, an L' range up to 55 mm plans nothing (the planner's own range laid 60 mm)
+TEST_F(Cli, PlanSearchesOnlyTheScenariosLPrimeRange) {
+  const auto s =
+      write_clear_rod_scenario("rope: {preset: yarn_light}\ncontroller: {Lprime_max_mm: 55}");
+  const CliRun r =
+      run("plan --scenario " + s.string() + " --start-y-mm 30 --out " + (dir_ / "p").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("R 31.5 mm, L' 55 mm"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("L' 60 mm"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "p"));
 }
 
 TEST_F(Cli, PlanForTheRodTheArmCannotClearSaysWhyAndWritesNothing) {

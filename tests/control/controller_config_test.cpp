@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "core/data_paths.hpp"
+#include "planning/wrap_planner.hpp"
 #include "testing/temp_dir.hpp"
 
 namespace ropewrap::control {
@@ -41,6 +42,27 @@ TEST(ControllerConfig, ScenarioOverridesReplaceKeys) {
   ASSERT_TRUE(c.ok()) << c.error().brief();
   EXPECT_NEAR(c->a0_m, 0.0125, 1e-12);
   EXPECT_EQ(c->max_wraps, 4);
+}
+
+// the session and `ropewrap plan` plan with the same options (plan had kept the planner's
+// L' range and no R ceiling whatever the scenario's controller map said)
+TEST(ControllerConfig, ThePlannersOptionsCarryTheSearchRangeTheCeilingTheHoldAndThePadding) {
+  auto c = load_controller_config(data_path("config/default.yaml"),
+                                  {{"Lprime_min_mm", "25"},
+                                   {"Lprime_max_mm", "45"},
+                                   {"hold_below_rod_mm", "55"},
+                                   {"hold_along_rod_mm", "12"},
+                                   {"collision_padding_mm", "5"},
+                                   {"R0_rod_radii", "1.4"}});
+  ASSERT_TRUE(c.ok()) << c.error().brief();
+  const planning::WrapPlannerOptions o = planner_options(c.value(), 0.017);
+  EXPECT_NEAR(o.feasibility.lprime_min_m, 0.025, 1e-12);
+  EXPECT_NEAR(o.feasibility.lprime_max_m, 0.045, 1e-12);
+  EXPECT_NEAR(o.feasibility.radius_ceiling_m, 1.4 * 0.017, 1e-12);
+  EXPECT_NEAR(o.hold.below_rod_m, 0.055, 1e-12);
+  EXPECT_NEAR(o.hold.along_rod_m, 0.012, 1e-12);
+  EXPECT_NEAR(o.collision_padding_m, 0.005, 1e-12);
+  EXPECT_EQ(o.tip_link, planning::WrapPlannerOptions{}.tip_link);  // the rest: the planner's
 }
 
 TEST(ControllerConfig, AnUnknownKeyIsNamed) {
