@@ -422,8 +422,12 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame,
       const bool hanging_is_rightmost =
           !front.empty() && !followed.joined_below_rod &&
           followed.column >= front[0].start - 0.5 * d;  // false for NaN
+      // beyond: more than 0.9 d right of the section's column below the rod, which slants away
+      // from its own face strand (a light-yarn turn that went back 15.8 mm: its section 3.5 px
+      // right of its face strand, the previous turn 11.5 px right of the section, d 12 px)
       const bool beyond = !hanging.empty() && !front.empty() &&
-                          front[0].centre() > hanging[0].centre() + d && !hanging_is_rightmost;
+                          front[0].centre() > hanging[0].centre() + 0.9 * d &&
+                          !hanging_is_rightmost;
       // Where the section meets another strand below the rod and the front row's rightmost run
       // is touching strands, the section continues the one it hangs under: left of the middle
       // between the run's two rightmost strands, the last turn lies beside the previous one on
@@ -462,19 +466,22 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame,
           // section standing for the last turn and the face's rightmost run for the previous one
           // (the row rule measured between two earlier turns: +2 mm where the last turn lay 27
           // mm on the fixed section's side). A turn laid exactly over the previous one reads -d.
-          // The last turn is placed where it crosses the front row, at the single strand there
-          // nearest the hanging section if one lies within d of it: the section slants, and its
-          // column below the rod read a turn that went back 44 mm as 46.
+          // The last turn is placed where it crosses the front row, at the strand there nearest
+          // the hanging section if one lies within d of it: the section slants, and its column
+          // below the rod read a turn that went back 44 mm as 46. Not the rightmost run, which
+          // is the previous turn; of a run of touching strands, its right one (the turn above,
+          // beside an earlier one, read the previous turn as the last: -d, -7.2 mm).
           const double hang = hanging[0].centre();
-          Run last = hanging[0];
+          double last = hang;
           double nearest = d;
-          for (const Run& run : front) {
-            if (std::abs(run.centre() - hang) <= nearest && run.length() <= cfg.contact_runs * d) {
-              nearest = std::abs(run.centre() - hang);
-              last = run;
+          for (std::size_t i = 1; i < front.size(); ++i) {
+            const double strand = right_strand_centre(front[i], strand_px, merged_px);
+            if (std::abs(strand - hang) <= nearest) {
+              nearest = std::abs(strand - hang);
+              last = strand;
             }
           }
-          out.gap_m = -(front[0].centre() - last.centre() + d) * scale;
+          out.gap_m = -(front[0].centre() - last + d) * scale;
         } else {
           // the run's strand nearest the section (k strands left of its rightmost)
           const int k = std::clamp(

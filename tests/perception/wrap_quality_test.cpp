@@ -413,6 +413,39 @@ TEST_F(TightYarnWrap, AHangingSectionThatJoinsAnotherStrandBelowTheRodIsATurnTha
       << q->crossing_note;
 }
 
+// A turn that went back between an earlier turn, which it touches, and the previous one, whose
+// end joins its section below the rod (seed-4 variant_4_0: the truth's front gap -15.8 mm, read as
+// 1.3 mm). Its section slants toward the previous turn below the rod, so that the previous turn's
+// strand on the face lies less than d right of the section's column there; the gap is the last
+// turn's face strand's (the right one of the touching pair), not the previous turn's (-d).
+TEST_F(TightYarnWrap, ASectionSlantingTowardThePreviousTurnUnderItIsATurnThatWentBack) {
+  const auto& [after, rod, rope, tight] = *shared_;
+  auto [painted, rope_colour, w, top, right] = canvas();
+  const double d = rope.diameter_px;
+  const int last = static_cast<int>(tight.valley_px.x + 3 * w), earlier = last - w;
+  const int slant = static_cast<int>(std::lround(0.3 * d));
+  // the previous turn 0.95 d right of the section's column below the rod
+  const int previous = last + slant + static_cast<int>(std::lround(0.95 * d));
+  const int edge = static_cast<int>(std::lround(0.5 * (rod.outline_px[2].y + rod.outline_px[3].y)));
+  ASSERT_LT(previous + w, right);
+  const cv::Point bent(last + slant, static_cast<int>(edge + 4 * d));
+  cv::line(painted.color, {earlier, top}, {earlier, edge}, rope_colour, w - 2);
+  cv::line(painted.color, {last, top}, {last, edge}, rope_colour, w - 2);
+  cv::line(painted.color, {last, edge}, bent, rope_colour, w - 2);
+  cv::line(painted.color, bent, {bent.x, painted.color.rows - 1}, rope_colour, w - 2);
+  const cv::Point junction(last + slant / 2, static_cast<int>(edge + 2 * d));
+  cv::line(
+      painted.color, {previous, top}, {previous, static_cast<int>(edge + d)}, rope_colour, w - 2);
+  cv::line(painted.color, {previous, static_cast<int>(edge + d)}, junction, rope_colour, w - 2);
+  auto q = check_wrap(painted, rod, rope, WrapQualityConfig{}, nullptr, &clamp_);
+  ASSERT_TRUE(q.ok()) << q.error().brief();
+  EXPECT_TRUE(q->went_back) << "gap " << m_to_mm(q->gap_m) << " mm";
+  EXPECT_TRUE(q->crossed);
+  const double scale = rod.front_scale_m_per_px(painted.intrinsics.fx);
+  EXPECT_NEAR(q->gap_m, -((previous - last) + d) * scale, 0.25 * rope.diameter_m)
+      << q->crossing_note;
+}
+
 // A last turn laid back beside the previous one, between it and an earlier turn (generated
 // light-yarn variants at a = -3.3 and -5.3 mm: their front passes 1 d on the fixed section's
 // side of the previous turn, touching it; the truth's front gap -14.1 mm, read as 0.01 and 0.8
