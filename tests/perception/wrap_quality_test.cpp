@@ -204,16 +204,24 @@ class TightYarnWrap : public ::testing::Test {
                       nullptr,
                       &clamp_);
   }
-  // `q` read a last turn whose front pass lies one strand w on the fixed section's side of the
-  // previous turn: gone back (crossed), gap -(w + d)
-  static void expect_laid_one_strand_back(const Result<WrapQuality>& q, const Canvas& c) {
+  // `q` read on `frame` a last turn whose front pass lies `back_px` on the fixed section's side
+  // of the previous turn's: gone back (crossed), gap -(back_px + d) within `tolerance_d` d
+  static void expect_gone_back(const Result<WrapQuality>& q,
+                               const RgbdFrame& frame,
+                               double back_px,
+                               double tolerance_d) {
     const auto& [after, rod, rope, tight] = *shared_;
     ASSERT_TRUE(q.ok()) << q.error().brief();
     EXPECT_TRUE(q->went_back) << "gap " << m_to_mm(q->gap_m) << " mm";
     EXPECT_TRUE(q->crossed);
-    const double scale = rod.front_scale_m_per_px(c.frame.intrinsics.fx);
-    EXPECT_NEAR(q->gap_m, -(c.w + rope.diameter_px) * scale, 0.5 * rope.diameter_m)
+    const double scale = rod.front_scale_m_per_px(frame.intrinsics.fx);
+    EXPECT_NEAR(q->gap_m, -(back_px + rope.diameter_px) * scale, tolerance_d * rope.diameter_m)
         << q->crossing_note;
+  }
+  // `q` read a last turn whose front pass lies one strand w on the fixed section's side of the
+  // previous turn: gone back (crossed), gap -(w + d)
+  static void expect_laid_one_strand_back(const Result<WrapQuality>& q, const Canvas& c) {
+    expect_gone_back(q, c.frame, c.w, 0.5);
   }
   static Shared* shared_;
   static HeldSection clamp_;  //!< the clamp's fixed section, as the session gives it
@@ -403,14 +411,11 @@ TEST_F(TightYarnWrap, AHangingSectionThatJoinsAnotherStrandBelowTheRodIsATurnTha
   }
   cv::line(painted.color, junction, slanted, rope_colour, w - 2);
   cv::line(painted.color, slanted, {slanted.x, painted.color.rows - 1}, rope_colour, w - 2);
-  auto q = check_wrap(painted, rod, rope, WrapQualityConfig{}, nullptr, &clamp_);
-  ASSERT_TRUE(q.ok()) << q.error().brief();
-  EXPECT_TRUE(q->went_back) << "gap " << m_to_mm(q->gap_m) << " mm";
-  EXPECT_TRUE(q->crossed);
   // the last turn's front pass 1.5 w on the fixed section's side of the previous turn: -(1.5 w + d)
-  const double scale = rod.front_scale_m_per_px(painted.intrinsics.fx);
-  EXPECT_NEAR(q->gap_m, -((previous - last) + d) * scale, 0.5 * rope.diameter_m)
-      << q->crossing_note;
+  expect_gone_back(check_wrap(painted, rod, rope, WrapQualityConfig{}, nullptr, &clamp_),
+                   painted,
+                   previous - last,
+                   0.5);
 }
 
 // A turn that went back between an earlier turn, which it touches, and the previous one, whose
@@ -437,13 +442,10 @@ TEST_F(TightYarnWrap, ASectionSlantingTowardThePreviousTurnUnderItIsATurnThatWen
   cv::line(
       painted.color, {previous, top}, {previous, static_cast<int>(edge + d)}, rope_colour, w - 2);
   cv::line(painted.color, {previous, static_cast<int>(edge + d)}, junction, rope_colour, w - 2);
-  auto q = check_wrap(painted, rod, rope, WrapQualityConfig{}, nullptr, &clamp_);
-  ASSERT_TRUE(q.ok()) << q.error().brief();
-  EXPECT_TRUE(q->went_back) << "gap " << m_to_mm(q->gap_m) << " mm";
-  EXPECT_TRUE(q->crossed);
-  const double scale = rod.front_scale_m_per_px(painted.intrinsics.fx);
-  EXPECT_NEAR(q->gap_m, -((previous - last) + d) * scale, 0.25 * rope.diameter_m)
-      << q->crossing_note;
+  expect_gone_back(check_wrap(painted, rod, rope, WrapQualityConfig{}, nullptr, &clamp_),
+                   painted,
+                   previous - last,
+                   0.25);
 }
 
 // A last turn laid back beside the previous one, between it and an earlier turn (generated
