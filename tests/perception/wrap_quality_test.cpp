@@ -145,6 +145,15 @@ class TightYarnWrap : public ::testing::Test {
     c.rope_colour = cv::Scalar(red[0], red[1], red[2]);
     return c;
   }
+  // the wrap check on `frame` with the tight wrap's estimates and the clamp's section
+  static Result<WrapQuality> check(const RgbdFrame& frame) {
+    return check_wrap(frame, shared_->rod, shared_->rope, WrapQualityConfig{}, nullptr, &clamp_);
+  }
+  // the row of the rod's lower edge, midway between its lower corners
+  static int lower_edge() {
+    const RodEstimate& rod = shared_->rod;
+    return static_cast<int>(std::lround(0.5 * (rod.outline_px[2].y + rod.outline_px[3].y)));
+  }
   // the first image row wholly below the rod's lower edge
   static int first_row_below_rod() {
     const RodEstimate& rod = shared_->rod;
@@ -169,8 +178,7 @@ class TightYarnWrap : public ::testing::Test {
     const double d = rope.diameter_px;
     RgbdFrame painted = c.frame;
     painted.color = c.frame.color.clone();
-    const int edge =
-        static_cast<int>(std::lround(0.5 * (rod.outline_px[2].y + rod.outline_px[3].y)));
+    const int edge = lower_edge();
     const cv::Point below(joining_x, static_cast<int>(edge + d));
     const cv::Point junction(section_x, static_cast<int>(edge + 2.5 * d));
     cv::line(painted.color,
@@ -184,9 +192,7 @@ class TightYarnWrap : public ::testing::Test {
   }
   // `painted` with one more turn's strand down the rod's face at `x`, ending at its lower edge
   static RgbdFrame paint_face_strand(const Canvas& c, RgbdFrame painted, int x) {
-    const auto& [after, rod, rope, tight] = *shared_;
-    const int edge =
-        static_cast<int>(std::lround(0.5 * (rod.outline_px[2].y + rod.outline_px[3].y)));
+    const int edge = lower_edge();
     painted.color = painted.color.clone();
     cv::line(painted.color, {x, c.top}, {x, edge}, c.rope_colour, c.w - 2);
     return painted;
@@ -372,7 +378,7 @@ TEST_F(TightYarnWrap, AHangingSectionSlantingBackUnderTheRodIsNotATurnThatWentBa
   auto [painted, rope_colour, w, top, right] = canvas();
   const double d = rope.diameter_px;
   const int x = static_cast<int>(tight.valley_px.x + 5 * w);
-  const int edge = static_cast<int>(std::lround(0.5 * (rod.outline_px[2].y + rod.outline_px[3].y)));
+  const int edge = lower_edge();
   ASSERT_LT(x + w, right);
   cv::line(painted.color, {x, top}, {x, edge}, rope_colour, w - 2);
   cv::line(painted.color,
@@ -401,7 +407,7 @@ TEST_F(TightYarnWrap, AHangingSectionThatJoinsAnotherStrandBelowTheRodIsATurnTha
   const double d = rope.diameter_px;
   const int last = static_cast<int>(tight.valley_px.x + 3 * w);
   const int previous = last + static_cast<int>(std::lround(1.5 * w));
-  const int edge = static_cast<int>(std::lround(0.5 * (rod.outline_px[2].y + rod.outline_px[3].y)));
+  const int edge = lower_edge();
   ASSERT_LT(previous + w, right);
   const cv::Point junction((last + previous) / 2, static_cast<int>(edge + 2.5 * d));
   const cv::Point slanted(static_cast<int>(junction.x - d), static_cast<int>(edge + 8 * d));
@@ -412,10 +418,7 @@ TEST_F(TightYarnWrap, AHangingSectionThatJoinsAnotherStrandBelowTheRodIsATurnTha
   cv::line(painted.color, junction, slanted, rope_colour, w - 2);
   cv::line(painted.color, slanted, {slanted.x, painted.color.rows - 1}, rope_colour, w - 2);
   // the last turn's front pass 1.5 w on the fixed section's side of the previous turn: -(1.5 w + d)
-  expect_gone_back(check_wrap(painted, rod, rope, WrapQualityConfig{}, nullptr, &clamp_),
-                   painted,
-                   previous - last,
-                   0.5);
+  expect_gone_back(check(painted), painted, previous - last, 0.5);
 }
 
 // A turn that went back between an earlier turn, which it touches, and the previous one, whose
@@ -431,21 +434,16 @@ TEST_F(TightYarnWrap, ASectionSlantingTowardThePreviousTurnUnderItIsATurnThatWen
   const int slant = static_cast<int>(std::lround(0.3 * d));
   // the previous turn 0.95 d right of the section's column below the rod
   const int previous = last + slant + static_cast<int>(std::lround(0.95 * d));
-  const int edge = static_cast<int>(std::lround(0.5 * (rod.outline_px[2].y + rod.outline_px[3].y)));
+  const int edge = lower_edge();
   ASSERT_LT(previous + w, right);
   const cv::Point bent(last + slant, static_cast<int>(edge + 4 * d));
-  cv::line(painted.color, {earlier, top}, {earlier, edge}, rope_colour, w - 2);
-  cv::line(painted.color, {last, top}, {last, edge}, rope_colour, w - 2);
-  cv::line(painted.color, {last, edge}, bent, rope_colour, w - 2);
-  cv::line(painted.color, bent, {bent.x, painted.color.rows - 1}, rope_colour, w - 2);
   const cv::Point junction(last + slant / 2, static_cast<int>(edge + 2 * d));
-  cv::line(
-      painted.color, {previous, top}, {previous, static_cast<int>(edge + d)}, rope_colour, w - 2);
-  cv::line(painted.color, {previous, static_cast<int>(edge + d)}, junction, rope_colour, w - 2);
-  expect_gone_back(check_wrap(painted, rod, rope, WrapQualityConfig{}, nullptr, &clamp_),
-                   painted,
-                   previous - last,
-                   0.25);
+  const std::vector<std::vector<cv::Point>> strands{
+      {{earlier, top}, {earlier, edge}},
+      {{last, top}, {last, edge}, bent, {bent.x, painted.color.rows - 1}},
+      {{previous, top}, {previous, static_cast<int>(edge + d)}, junction}};
+  cv::polylines(painted.color, strands, false, rope_colour, w - 2);
+  expect_gone_back(check(painted), painted, previous - last, 0.25);
 }
 
 // A last turn laid back beside the previous one, between it and an earlier turn (generated
