@@ -240,48 +240,62 @@ struct ExperimentArgs {
   std::uint64_t variant_seed{1};
 };
 
-int run_experiment(const ExperimentArgs& a, const std::string& self) {
-  std::vector<std::string> names{
-      "rod1_rope1", "rod1_rope2", "rod1_rope3", "rod2_rope1", "rod2_rope2", "rod2_rope3"};
-  std::vector<fs::path> scenarios;
-  std::vector<Scenario> parsed;  // each session's scene, for the acceptance measures
-  for (const auto& n : names) {
-    scenarios.push_back(data_path("scenarios/paper/" + n + ".yaml"));
-    auto sc = load_scenario(scenarios.back());
-    if (!sc) return report_failure(sc.error());
-    parsed.push_back(std::move(sc).value());
+// One session of the experiment: its folder's name, the scenario file it runs and the parsed
+// scene the acceptance measures read.
+struct ExperimentScene {
+  std::string name;
+  fs::path file;
+  Scenario scene;
+};
+
+// The paper's six scenes, then `variants` generated ones (their files written to
+// OUT/variants/, each named by its scene's `name:`).
+Result<std::vector<ExperimentScene>> experiment_scenes(const ExperimentArgs& a) {
+  std::vector<ExperimentScene> scenes;
+  for (const char* n :
+       {"rod1_rope1", "rod1_rope2", "rod1_rope3", "rod2_rope1", "rod2_rope2", "rod2_rope3"}) {
+    const fs::path file = data_path(std::string("scenarios/paper/") + n + ".yaml");
+    auto sc = load_scenario(file);
+    if (!sc) return sc.error();
+    scenes.push_back({n, file, std::move(sc).value()});
   }
   std::error_code ec;
   const fs::path variants_dir = fs::path(a.out) / "variants";
   const fs::path first_dir = a.variants > 0 ? variants_dir : fs::path(a.out);
   fs::create_directories(first_dir, ec);
   if (ec)
-    return report_failure(make_error(ErrorCode::kIoError,
-                                     "cannot create " + first_dir.string() + ": " + ec.message()));
+    return make_error(ErrorCode::kIoError,
+                      "cannot create " + first_dir.string() + ": " + ec.message());
   for (int i = 0; i < a.variants; ++i) {
     const std::string yaml = variant_scenario_yaml(a.variant_seed, i);
     auto sc = parse_scenario(yaml, "variant " + std::to_string(i));
-    if (!sc) return report_failure(sc.error());
+    if (!sc) return sc.error();
     const fs::path file = variants_dir / (sc->name + ".yaml");
-    if (Status st = write_file_atomically(file, yaml); !st) return report_failure(st.error());
-    names.push_back(sc->name);
-    scenarios.push_back(file);
-    parsed.push_back(std::move(sc).value());
+    if (Status st = write_file_atomically(file, yaml); !st) return st.error();
+    std::string name = sc->name;
+    scenes.push_back({std::move(name), file, std::move(sc).value()});
   }
+  return scenes;
+}
+
+int run_experiment(const ExperimentArgs& a, const std::string& self) {
+  auto loaded = experiment_scenes(a);
+  if (!loaded) return report_failure(loaded.error());
+  const std::vector<ExperimentScene>& scenes = loaded.value();
   std::atomic<std::size_t> next{0};
   std::mutex print;
   auto worker = [&] {
-    for (std::size_t i = next++; i < names.size(); i = next++) {
-      const fs::path& sc = scenarios[i];
-      const fs::path out = fs::path(a.out) / names[i];
+    for (std::size_t i = next++; i < scenes.size(); i = next++) {
+      const ExperimentScene& sc = scenes[i];
+      const fs::path out = fs::path(a.out) / sc.name;
       std::ostringstream cmd;
-      cmd << "'" << self << "' sim --quiet --scenario '" << sc.string() << "' --out '"
+      cmd << "'" << self << "' sim --quiet --scenario '" << sc.file.string() << "' --out '"
           << out.string() << "'";
       if (a.max_wraps > 0) cmd << " --max-wraps " << a.max_wraps;
-      cmd << " > '" << (fs::path(a.out) / (names[i] + ".out")).string() << "' 2>&1";
+      cmd << " > '" << (fs::path(a.out) / (sc.name + ".out")).string() << "' 2>&1";
       const int rc = std::system(cmd.str().c_str());
       std::lock_guard<std::mutex> lock(print);
-      std::cerr << "experiment: " << names[i] << " finished (exit " << rc / 256 << ")\n";
+      std::cerr << "experiment: " << sc.name << " finished (exit " << rc / 256 << ")\n";
     }
   };
   std::vector<std::thread> pool;
@@ -306,14 +320,14 @@ int run_experiment(const ExperimentArgs& a, const std::string& self) {
         "per wrap |\n|---|---|---|\n";
   bool all = true;
   std::vector<report::ExperimentSession> sessions;
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    const std::string& n = names[i];
+  for (const ExperimentScene& sc : scenes) {
+    const std::string& n = sc.name;
     // the acceptance measures read the session's own record (its times per wrap included); a
     // session without one counts as one that did not converge
     report::ExperimentSession session{n, {}, 0};
-    session.rod_radius_m = parsed[i].rod.radius_m;
-    session.rod_length_m = parsed[i].rod.length_m;
-    session.rope_bending_stiffness_Nm2 = parsed[i].rope.properties.bending_stiffness_Nm2;
+    session.rod_radius_m = sc.scene.rod.radius_m;
+    session.rod_length_m = sc.scene.rod.length_m;
+    session.rope_bending_stiffness_Nm2 = sc.scene.rope.properties.bending_stiffness_Nm2;
     auto text = read_text(fs::path(a.out) / n / "result.json");
     if (!text) {
       md << "| " << n << " | no result | | | | | |\n";
