@@ -5,10 +5,11 @@
 #include <map>
 #include <sstream>
 
+#include "report/acceptance.hpp"
+
 namespace ropewrap::report {
 namespace {
 
-constexpr double kTightGapD = 0.5, kTightSagD = 1.5, kAgreeD = 0.5;
 constexpr double kComputationTargetMs = 50, kWallTargetS = 20;
 
 double median(std::vector<double> v) {
@@ -20,21 +21,6 @@ double median(std::vector<double> v) {
 
 double max_of(const std::vector<double>& v) {
   return v.empty() ? 0 : *std::max_element(v.begin(), v.end());
-}
-
-bool within(const std::optional<double>& x, double limit) { return x && *x <= limit; }
-
-bool tight(const control::WrapRecord& last, double d) {
-  if (!last.truth) return false;
-  const control::TruthSample& t = *last.truth;
-  return within(t.gap_at_front_m, kTightGapD * d) && within(t.gap_m, kTightGapD * d) &&
-         within(t.sag_m, kTightSagD * d) && !t.crossed;
-}
-
-bool agrees(const control::WrapRecord& w, double d) {
-  const control::TruthSample& t = *w.truth;
-  return t.gap_at_front_m && t.sag_m && std::abs(w.gap_m - *t.gap_at_front_m) <= kAgreeD * d &&
-         std::abs(w.height_m - *t.sag_m) <= kAgreeD * d;
 }
 
 // Whether, on each rod, the stiffest rope's sessions learnt an a below every other session's.
@@ -89,7 +75,7 @@ ExperimentSummary summarise_experiment(const std::vector<ExperimentSession>& ses
       ++s.converged;
       s.most_wraps_to_converge =
           std::max(s.most_wraps_to_converge, r.wraps_to_converge.value_or(0));
-      if (tight(r.wraps.back(), d)) {
+      if (tight_by_truth(r.wraps.back(), d)) {
         ++s.tight;
       } else {
         s.not_tight.push_back(e.name);
@@ -101,7 +87,7 @@ ExperimentSummary summarise_experiment(const std::vector<ExperimentSession>& ses
       ++s.wraps;
       if (w.truth) {
         ++s.wraps_with_truth;
-        if (agrees(w, d)) {
+        if (agrees_with_truth(w, d)) {
           ++s.wraps_agreeing;
         } else {
           s.disagreeing.push_back(e.name + " wrap " + std::to_string(w.index));
@@ -128,11 +114,11 @@ std::string experiment_summary_markdown(const ExperimentSummary& s) {
     << "| measure | target | measured |\n|---|---|---|\n"
     << "| sessions converged (both stop rules) | all | " << of(s.converged, s.sessions) << " |\n"
     << "| wraps to converge, at most | 5 (goal 4) | " << s.most_wraps_to_converge << " |\n"
-    << "| converged and tight by the truth: last turn's gap <= " << kTightGapD
-    << " d at the front and over the turn, sag <= " << kTightSagD
+    << "| converged and tight by the truth: last turn's gap <= " << kTightGapRopeDiameters
+    << " d at the front and over the turn, sag <= " << kTightSagRopeDiameters
     << " d, no crossing | all converged | " << of(s.tight, s.converged) << " |\n"
-    << "| perception's gap and h within " << kAgreeD << " d of the truth | 90 % of wraps | "
-    << of(s.wraps_agreeing, s.wraps_with_truth);
+    << "| perception's gap and h within " << kAgreeRopeDiameters
+    << " d of the truth | 90 % of wraps | " << of(s.wraps_agreeing, s.wraps_with_truth);
   if (s.wraps_with_truth > 0) m << " (" << 100.0 * s.wraps_agreeing / s.wraps_with_truth << " %)";
   m << " |\n"
     << "| on each rod, the stiffest rope's learnt a below the other ropes' (the paper: the "
