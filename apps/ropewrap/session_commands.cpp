@@ -53,7 +53,11 @@ Result<std::string> read_text(const fs::path& p) {
 }
 
 report::ScenarioTruth scenario_truth(const Scenario& sc) {
-  return {sc.rod.radius_m, sc.rod.center_m, sc.rod.axis(), sc.rope.properties.diameter_m};
+  return {sc.rod.radius_m,
+          sc.rod.length_m,
+          sc.rod.center_m,
+          sc.rod.axis(),
+          sc.rope.properties.diameter_m};
 }
 
 // The output folder's files after a checkpoint: result.json and report.html from the record.

@@ -29,6 +29,15 @@ std::string html_escape(const std::string& s) {
   return out;
 }
 
+std::string fixed_text(double v, int decimals) {
+  if (!std::isfinite(v)) return "";
+  std::ostringstream o;
+  o.setf(std::ios::fixed);
+  o.precision(decimals);
+  o << v;
+  return o.str();
+}
+
 std::string svg_line_plot(const std::string& title,
                           const std::string& y_label,
                           const std::vector<PlotSeries>& series) {

@@ -9,6 +9,10 @@ namespace ropewrap::report {
 //! `s` with & < > " escaped.
 std::string html_escape(const std::string& s);
 
+//! `v` with `decimals` digits after the point ("18.67"); "" for NaN or infinity (a table's empty
+//! cell).
+std::string fixed_text(double v, int decimals);
+
 struct PlotSeries {
   std::string name;
   std::string color;           //!< CSS colour

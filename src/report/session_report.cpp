@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "report/acceptance.hpp"
 #include "report/html.hpp"
 
 namespace ropewrap::report {
@@ -55,6 +56,33 @@ json timing(const control::SessionRecord& r) {
           {"execution_per_wrap", mean_execution_ms(r.wraps)}};
 }
 
+//! "0.06 mm (0.01 d)": a length [m] in mm and in rope diameters `d`.
+std::string mm_and_d(double v, double d) {
+  return fixed_text(1e3 * v, 2) + " mm (" + fixed_text(v / d, 2) + " d)";
+}
+
+//! What the truth says of the last wrap, against the acceptance's tolerances.
+std::string last_wrap_verdict(const control::WrapRecord& w, double d) {
+  if (!w.truth) return "";
+  const control::TruthSample& t = *w.truth;
+  std::ostringstream o;
+  o << "<p>The last turn (wrap " << w.index << ") by the simulator's truth: gap "
+    << (t.gap_at_front_m ? mm_and_d(*t.gap_at_front_m, d) : std::string("unknown"))
+    << " at the front and " << (t.gap_m ? mm_and_d(*t.gap_m, d) : std::string("unknown"))
+    << " over the turn, sag " << (t.sag_m ? mm_and_d(*t.sag_m, d) : std::string("unknown")) << ", "
+    << (t.crossed ? "crossed" : "no crossing") << ": <b>"
+    << (tight_by_truth(w, d) ? "tight" : "not tight") << "</b> (gap at most "
+    << fixed_text(kTightGapRopeDiameters, 1) << " d, sag at most "
+    << fixed_text(kTightSagRopeDiameters, 1) << " d, no crossing).</p>\n";
+  return o.str();
+}
+
+//! "<figure>…</figure>" of `dir`/`file` with `caption`.
+std::string figure(const std::string& dir, const std::string& file, const std::string& caption) {
+  return "<figure><img src=\"" + dir + "/" + file + "\" alt=\"" + dir + " " + file +
+         "\"><figcaption>" + caption + "</figcaption></figure>";
+}
+
 }  // namespace
 
 std::string result_json(const control::SessionRecord& r, const ScenarioTruth& t) {
@@ -99,6 +127,7 @@ std::string result_json(const control::SessionRecord& r, const ScenarioTruth& t)
   j["truth"] = {{"rod_radius_mm", 1e3 * t.rod_radius_m},
                 {"rod_center_m", {t.rod_center_m.x(), t.rod_center_m.y(), t.rod_center_m.z()}},
                 {"rod_axis", {t.rod_axis.x(), t.rod_axis.y(), t.rod_axis.z()}},
+                {"rod_length_mm", 1e3 * t.rod_length_m},
                 {"rope_diameter_mm", 1e3 * t.rope_diameter_m}};
   j["timing_ms"] = timing(r);
   j["unwraps"] = r.unwraps;
@@ -106,8 +135,8 @@ std::string result_json(const control::SessionRecord& r, const ScenarioTruth& t)
 }
 
 std::string session_report_html(const control::SessionRecord& r, const ScenarioTruth& t) {
+  const double d = t.rope_diameter_m;
   std::ostringstream h;
-  h.precision(4);
   h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>ropewrap: "
     << html_escape(r.scenario)
     << "</"
@@ -121,12 +150,23 @@ std::string session_report_html(const control::SessionRecord& r, const ScenarioT
     << (r.wraps_to_converge ? " after " + std::to_string(*r.wraps_to_converge) + " wraps"
                             : std::string())
     << ". Stop reason: " << html_escape(r.stop_reason) << ". Unwraps: " << r.unwraps << ".</p>\n";
+  int with_truth = 0, agreeing = 0;
+  for (const auto& w : r.wraps) {
+    with_truth += w.truth.has_value();
+    agreeing += agrees_with_truth(w, d);
+  }
+  if (!r.wraps.empty()) h << last_wrap_verdict(r.wraps.back(), d);
+  if (with_truth > 0) {
+    h << "<p>Perception's gap and h within " << fixed_text(kAgreeRopeDiameters, 1)
+      << " d of the truth on " << agreeing << " of " << with_truth << " wraps.</p>\n";
+  }
   h << "<table><tr><th>quantity</th><th>estimated</th><th>truth</th></tr>"
-    << "<tr><td>rod radius [mm]</td><td>" << 1e3 * r.rod_radius_m << "</td><td>"
-    << 1e3 * t.rod_radius_m << "</td></tr>"
-    << "<tr><td>rod length [mm]</td><td>" << 1e3 * r.rod_length_m << "</td><td></td></tr>"
-    << "<tr><td>rope diameter [mm]</td><td>" << 1e3 * r.rope_diameter_m << "</td><td>"
-    << 1e3 * t.rope_diameter_m << "</td></tr></table>\n";
+    << "<tr><td>rod radius [mm]</td><td>" << fixed_text(1e3 * r.rod_radius_m, 2) << "</td><td>"
+    << fixed_text(1e3 * t.rod_radius_m, 2) << "</td></tr>"
+    << "<tr><td>rod length [mm]</td><td>" << fixed_text(1e3 * r.rod_length_m, 1) << "</td><td>"
+    << fixed_text(1e3 * t.rod_length_m, 1) << "</td></tr>"
+    << "<tr><td>rope diameter [mm]</td><td>" << fixed_text(1e3 * r.rope_diameter_m, 2)
+    << "</td><td>" << fixed_text(1e3 * d, 2) << "</td></tr></table>\n";
 
   std::vector<double> a, R, qa, h_meas, h_true, g_meas, g_true;
   for (const auto& w : r.wraps) {
@@ -151,24 +191,27 @@ std::string session_report_html(const control::SessionRecord& r, const ScenarioT
     << "</div>\n";
 
   h << "<h2>Wraps</h2><table><tr><th>wrap</th><th>a [mm]</th><th>R [mm]</th><th>L′ [mm]</th><th>h "
-       "[mm]</th>"
-       "<th>q_a</th><th>gap [mm]</th><th>true sag [mm]</th><th>true gap [mm]</th><th>crossed "
-       "(meas/true)</th>"
-       "<th>grasp [ms]</th><th>motion [ms]</th><th>feedback [ms]</th><th>robot time "
-       "[s]</th><th>sim wall [s]</th>"
-       "<th>controller</th></tr>\n";
+       "[mm]</th><th>q_a</th><th>gap [mm]</th><th>true sag [mm]</th><th>true gap at the front "
+       "[mm]</th><th>true gap over the turn [mm]</th><th>crossed (meas/true)</th><th>agrees "
+       "with the truth</th><th>grasp [ms]</th><th>motion [ms]</th><th>feedback "
+       "[ms]</th><th>robot time [s]</th><th>sim wall [s]</th><th>controller</th></tr>\n";
   for (const auto& w : r.wraps) {
+    const bool truth = w.truth.has_value();
     h << "<tr><td>" << w.index << (w.unwrapped_before ? " (unwrapped)" : "") << "</td><td>"
-      << 1e3 * w.advance_m << "</td><td>" << 1e3 * w.radius_m << "</td><td>" << 1e3 * w.lprime_m
-      << "</td><td>" << 1e3 * w.height_m << "</td><td>" << w.q_a << "</td><td>" << 1e3 * w.gap_m
-      << "</td><td>" << (w.truth && w.truth->sag_m ? std::to_string(1e3 * *w.truth->sag_m) : "")
-      << "</td><td>"
-      << (w.truth && w.truth->gap_at_front_m ? std::to_string(1e3 * *w.truth->gap_at_front_m) : "")
-      << "</td><td>" << (w.crossed ? "yes" : "no") << " / "
-      << (w.truth ? (w.truth->crossed ? "yes" : "no") : "") << "</td><td>" << w.grasp_ms
-      << "</td><td>" << w.motion_ms << "</td><td>" << w.feedback_ms << "</td><td>"
-      << (w.execution_s ? std::to_string(*w.execution_s) : "") << "</td><td>" << w.sim_wall_s
-      << "</td><td style=\"text-align:left\">" << html_escape(w.note) << "</td></tr>\n";
+      << fixed_text(1e3 * w.advance_m, 2) << "</td><td>" << fixed_text(1e3 * w.radius_m, 1)
+      << "</td><td>" << fixed_text(1e3 * w.lprime_m, 0) << "</td><td>"
+      << fixed_text(1e3 * w.height_m, 2) << "</td><td>" << fixed_text(w.q_a, 3) << "</td><td>"
+      << fixed_text(1e3 * w.gap_m, 2) << "</td><td>"
+      << (truth ? fixed_text(nan_or_mm(w.truth->sag_m), 2) : "") << "</td><td>"
+      << (truth ? fixed_text(nan_or_mm(w.truth->gap_at_front_m), 2) : "") << "</td><td>"
+      << (truth ? fixed_text(nan_or_mm(w.truth->gap_m), 2) : "") << "</td><td>"
+      << (w.crossed ? "yes" : "no") << " / " << (truth ? (w.truth->crossed ? "yes" : "no") : "")
+      << "</td><td>" << (truth ? (agrees_with_truth(w, d) ? "yes" : "no") : "") << "</td><td>"
+      << fixed_text(w.grasp_ms, 1) << "</td><td>" << fixed_text(w.motion_ms, 1) << "</td><td>"
+      << fixed_text(w.feedback_ms, 1) << "</td><td>"
+      << (w.execution_s ? fixed_text(*w.execution_s, 1) : "") << "</td><td>"
+      << fixed_text(w.sim_wall_s, 1) << "</td><td style=\"text-align:left\">" << html_escape(w.note)
+      << "</td></tr>\n";
   }
   h << "</table>\n";
 
@@ -177,8 +220,9 @@ std::string session_report_html(const control::SessionRecord& r, const ScenarioT
        "[ms]</th><th>speed-up</th></tr>\n";
   for (const PaperTime& p : kPaperTimes) {
     const double ours = tm.at(p.step).get<double>();
-    h << "<tr><td>" << p.step << "</td><td>" << ours << "</td><td>" << p.ms << "</td><td>"
-      << (ours > 0 ? p.ms / ours : 0) << "×</td></tr>\n";
+    h << "<tr><td>" << p.step << "</td><td>" << fixed_text(ours, 1) << "</td><td>"
+      << fixed_text(p.ms, 0) << "</td><td>" << (ours > 0 ? fixed_text(p.ms / ours, 1) : "")
+      << "×</td></tr>\n";
   }
   if (tm.at("execution_per_wrap").is_number()) {
     // the paper's figure is its computation and its motions together: so is this row
@@ -186,22 +230,27 @@ std::string session_report_html(const control::SessionRecord& r, const ScenarioT
                         tm.at("grasp_selection").get<double>() +
                         tm.at("motion_generation").get<double>() + tm.at("feedback").get<double>();
     h << "<tr><td>one wrap's execution (computation + the robot's time for its motions)</td><td>"
-      << ours << "</td><td>" << kPaperWrapExecutionMs << " (Rod1 × Rope1)</td><td>"
-      << kPaperWrapExecutionMs / ours << "×</td></tr>\n";
+      << fixed_text(ours, 0) << "</td><td>" << fixed_text(kPaperWrapExecutionMs, 0)
+      << " (Rod1 × Rope1)</td><td>" << fixed_text(kPaperWrapExecutionMs / ours, 1)
+      << "×</td></tr>\n";
   }
-  h << "<tr><td>simulated wrap (wall)</td><td>" << tm.at("sim_wall_per_wrap").get<double>()
-    << "</td><td></td><td></td></tr></table>\n";
+  h << "<tr><td>simulated wrap (wall)</td><td>"
+    << fixed_text(tm.at("sim_wall_per_wrap").get<double>(), 0) << "</td><td></td><td></td></tr>"
+    << "</table>\n";
 
-  h << "<h2>Frames</h2>\n<figure><img src=\"initial/color.png\" "
-       "alt=\"initial\"><figcaption>initial drape (rod and "
-       "rope estimated here)</figcaption></figure>\n";
+  h << "<h2>Frames</h2>\n"
+    << figure("initial", "color.png", "initial drape (rod and rope estimated here)") << "\n";
   for (const auto& w : r.wraps) {
-    const std::string d = control::wrap_frame_name(w.index);
-    h << "<div><figure><img src=\"" << d << "/color.png\" alt=\"" << d
-      << "\"><figcaption>after wrap " << w.index << "</figcaption></figure><figure><img src=\"" << d
-      << "/debug/wrap_overlay.png\" alt=\"" << d
-      << " overlay\"><figcaption>wrap quality overlay (valley, last wrap, "
-         "gap)</figcaption></figure></div>\n";
+    const std::string dir = control::wrap_frame_name(w.index);
+    h << "<div>";
+    if (w.unwrapped_before) {
+      h << figure(dir + "_unwrapped",
+                  "color.png",
+                  "before wrap " + std::to_string(w.index) + ": the rope laid back on its drape");
+    }
+    h << figure(dir, "color.png", "after wrap " + std::to_string(w.index))
+      << figure(dir, "debug/wrap_overlay.png", "wrap quality overlay (valley, last wrap, gap)")
+      << "</div>\n";
   }
   h << "</body></html>\n";
   return h.str();

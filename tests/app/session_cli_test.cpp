@@ -97,6 +97,7 @@ TEST_F(SessionCli, ASessionWritesTheResultKeysTheReportAndEveryWrapsFrames) {
   EXPECT_EQ(j["scenario"], "rod1_rope1");
   EXPECT_NEAR(j["rod_estimate"]["radius_mm"].get<double>(), 21.0, 0.5);
   EXPECT_NEAR(j["rope_estimate"]["diameter_mm"].get<double>(), 7.0, 1.0);
+  EXPECT_EQ(j["truth"]["rod_length_mm"].get<double>(), 120.0);
   ASSERT_GE(j["wraps"].size(), 1u);
   const auto& w = j["wraps"][0];
   for (const char* k : {"index",
