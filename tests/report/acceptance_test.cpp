@@ -4,21 +4,15 @@
 
 #include <gtest/gtest.h>
 
+#include "report/truth_wrap.hpp"
+
 namespace ropewrap::report {
 namespace {
 
 constexpr double kD = 0.004;  // the rope's true diameter: tolerances 2 mm (0.5 d) and 6 mm (1.5 d)
 
 control::WrapRecord wrap(double front_m, double over_turn_m, double sag_m) {
-  control::WrapRecord w;
-  w.gap_m = front_m;
-  w.height_m = sag_m;
-  control::TruthSample t;
-  t.gap_at_front_m = front_m;
-  t.gap_m = over_turn_m;
-  t.sag_m = sag_m;
-  w.truth = t;
-  return w;
+  return testing::truth_wrap(front_m, over_turn_m, sag_m, front_m, sag_m);
 }
 
 TEST(Acceptance, ALastTurnIsTightWithinHalfARopeAtTheFrontAndOverTheTurnWithoutACrossing) {

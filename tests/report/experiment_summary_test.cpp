@@ -6,6 +6,8 @@
 
 #include <tuple>
 
+#include "report/truth_wrap.hpp"
+
 namespace ropewrap::report {
 namespace {
 
@@ -18,18 +20,11 @@ control::WrapRecord wrap(double gap_m,
                          double measured_h_m,
                          double computation_ms,
                          double wall_s) {
-  control::WrapRecord w;
-  w.gap_m = measured_gap_m;
-  w.height_m = measured_h_m;
+  control::WrapRecord w = testing::truth_wrap(front_m, gap_m, sag_m, measured_gap_m, measured_h_m);
   w.grasp_ms = 0.25 * computation_ms;
   w.motion_ms = 0.5 * computation_ms;
   w.feedback_ms = 0.25 * computation_ms;
   w.sim_wall_s = wall_s;
-  control::TruthSample t;
-  t.gap_m = gap_m;
-  t.gap_at_front_m = front_m;
-  t.sag_m = sag_m;
-  w.truth = t;
   return w;
 }
 

@@ -4,27 +4,24 @@
 
 #include <gtest/gtest.h>
 
+#include "report/truth_wrap.hpp"
+
 namespace ropewrap::report {
 namespace {
 
 constexpr double kD = 0.004;  // the rope's true diameter: tolerances 2 mm (0.5 d) and 6 mm (1.5 d)
 
 control::WrapRecord wrap(int index, double front_m, double over_turn_m, double sag_m) {
-  control::WrapRecord w;
+  // perception within 0.5 mm of the truth's front gap and sag
+  control::WrapRecord w =
+      testing::truth_wrap(front_m, over_turn_m, sag_m, front_m + 0.0005, sag_m - 0.000333);
   w.index = index;
   w.advance_m = 0.02;
   w.radius_m = 0.0315;
   w.lprime_m = 0.06;
-  w.gap_m = front_m + 0.0005;     // perception within 0.5 mm of the truth
-  w.height_m = sag_m - 0.000333;  // and of the sag
   w.q_a = 0.1234;
   w.execution_s = 18.667;
   w.sim_wall_s = 11.04;
-  control::TruthSample t;
-  t.gap_at_front_m = front_m;
-  t.gap_m = over_turn_m;
-  t.sag_m = sag_m;
-  w.truth = t;
   return w;
 }
 
