@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <opencv2/aruco.hpp>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
@@ -16,9 +17,31 @@ struct Plane {
   Eigen::Vector3d point;
 };
 
+//! Least-squares plane through `pts` (the smallest principal axis of their scatter), its normal
+//! toward the camera at the origin. Precondition: pts.size() >= 3.
+Plane fit_plane(const std::vector<Eigen::Vector3d>& pts) {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& p : pts) mean += p;
+  mean /= static_cast<double>(pts.size());
+  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
+  for (const auto& p : pts) C += (p - mean) * (p - mean).transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
+  Eigen::Vector3d n = es.eigenvectors().col(0);
+  return Plane{n.dot(mean) > 0 ? Eigen::Vector3d(-n) : n, mean};
+}
+
 //! Plane fitted to the depth inside the marker's quiet zone, in the camera frame; empty when
-//! fewer than 30 pixels there have depth.
-std::optional<Plane> depth_plane(const RgbdFrame& frame, const std::vector<cv::Point2f>& corners) {
+//! fewer than 30 pixels there have depth or fewer than half lie on the plane. Whatever stands in
+//! front of part of the zone is left out: the points within one marker size of the median depth are
+//! fitted, then twice those within `inlier_m` of the last plane (a heavy yarn riding over the rod
+//! poked into the zone's lower edge: 5524 points from 0.575 to 0.947 m, a plane fitted to all of
+//! them came out 42° off and put the camera 0.6 m from where it was). Written here: OpenCV's core
+//! has no robust plane fit, and the zone's few thousand points need no RANSAC.
+std::optional<Plane> depth_plane(const RgbdFrame& frame,
+                                 const std::vector<cv::Point2f>& corners,
+                                 double marker_size_m) {
+  constexpr double inlier_m = 0.01;  // a few sigma of the D415 depth noise at ~1 m
+  constexpr std::size_t min_points = 30;
   cv::Point2f centre(0, 0);
   for (const auto& c : corners) centre += 0.25f * c;
   std::vector<cv::Point> quad;
@@ -32,15 +55,30 @@ std::optional<Plane> depth_plane(const RgbdFrame& frame, const std::vector<cv::P
       if (z > 0) pts.push_back(frame.intrinsics.unproject(u, v, z));
     }
   }
-  if (pts.size() < 30) return std::nullopt;
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const auto& p : pts) mean += p;
-  mean /= static_cast<double>(pts.size());
-  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
-  for (const auto& p : pts) C += (p - mean) * (p - mean).transpose();
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
-  Eigen::Vector3d n = es.eigenvectors().col(0);
-  return Plane{n.dot(mean) > 0 ? Eigen::Vector3d(-n) : n, mean};
+  if (pts.size() < min_points) return std::nullopt;
+  std::vector<double> z;
+  for (const auto& p : pts) z.push_back(p.z());
+  std::nth_element(z.begin(), z.begin() + static_cast<long>(z.size() / 2), z.end());
+  const double median_z = z[z.size() / 2];
+  std::vector<Eigen::Vector3d> kept;
+  for (const auto& p : pts) {
+    if (std::abs(p.z() - median_z) <= marker_size_m) kept.push_back(p);
+  }
+  if (kept.size() < min_points) return std::nullopt;
+  Plane plane = fit_plane(kept);
+  std::size_t near_count = 0;
+  for (int pass = 0; pass < 2; ++pass) {
+    std::vector<Eigen::Vector3d> near;
+    for (const auto& p : pts) {
+      if (std::abs(plane.normal.dot(p - plane.point)) <= inlier_m) near.push_back(p);
+    }
+    near_count = near.size();
+    if (near_count < min_points) return std::nullopt;
+    plane = fit_plane(near);
+  }
+  // most of the zone must be the marker's face, or the plane is not the marker's
+  if (2 * near_count < pts.size()) return std::nullopt;
+  return plane;
 }
 
 }  // namespace
@@ -96,7 +134,7 @@ Result<CameraLocalisation> localise_camera(const RgbdFrame& frame,
         ErrorCode::kNotVisible,
         "marker id " + std::to_string(marker.id) + " seen but its pose did not solve");
   }
-  const auto face = depth_plane(frame, corners[found]);
+  const auto face = depth_plane(frame, corners[found], marker.size_m);
   int best = 0;
   double best_score = -1e9;
   for (int i = 0; i < n; ++i) {

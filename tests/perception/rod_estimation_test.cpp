@@ -123,6 +123,46 @@ TEST(CameraLocalisation, MarkerAndDepthPlaceTheCameraWithinTwoMillimetres) {
   }
 }
 
+// A heavy yarn riding over the rod poked into the marker's quiet zone (seed-8 variant_8_1): 23
+// of its 5524 depth pixels lay 0.35 m in front of the marker, and the plane fitted to all of them
+// put the camera 0.6 m off and the rod 42 degrees askew. Here a few of the zone's pixels below
+// the marker are set that near.
+TEST(CameraLocalisation, DepthInFrontOfPartOfTheMarkersZoneDoesNotTiltItsPlane) {
+  const Scenario sc = testing::paper_scenario("rod1_rope1");
+  auto world = testing::settled_world(sc);
+  ASSERT_TRUE(world);
+  auto marker = load_fiducial_marker(data_path("robots/yumi/marker.yaml"));
+  ASSERT_TRUE(marker.ok());
+  auto frame = world->capture(1);
+  ASSERT_TRUE(frame.ok());
+  RgbdFrame f = frame.value();
+  auto clear = localise_camera(f, marker.value(), testing::world_marker_pose());
+  ASSERT_TRUE(clear.ok()) << clear.error().brief();
+  // a 6 x 6 px patch under the marker's bottom edge, inside the 1.25x zone the plane is read in
+  const auto& c = clear->marker_corners_px;
+  const int u0 = static_cast<int>(0.5 * (c[2].x + c[3].x)) - 3;
+  const int v0 = static_cast<int>(std::max(c[2].y, c[3].y)) + 2;
+  const double near_m = f.depth_m(u0, v0) - 0.35;
+  int painted = 0;
+  for (int v = v0; v < v0 + 6; ++v) {
+    for (int u = u0; u < u0 + 6; ++u) {
+      f.depth.at<std::uint16_t>(v, u) =
+          static_cast<std::uint16_t>(std::lround(near_m / f.depth_scale_m));
+      ++painted;
+    }
+  }
+  ASSERT_EQ(painted, 36);
+  auto cam = localise_camera(f, marker.value(), testing::world_marker_pose());
+  ASSERT_TRUE(cam.ok()) << cam.error().brief();
+  // where the unoccluded frame put it (within 2 mm and 0.3 deg of the truth, test above), to half
+  // a millimetre (the 36 pixels the patch took from the marker's face)
+  const Pose& without = clear->T_world_camera;
+  EXPECT_LT((cam->T_world_camera.translation() - without.translation()).norm(), 5e-4);
+  const Eigen::AngleAxisd dR(without.linear().transpose() * cam->T_world_camera.linear());
+  EXPECT_LT(dR.angle(), deg_to_rad(0.02));
+  EXPECT_EQ(cam->source, "marker+depth");
+}
+
 TEST(CameraLocalisation, MissingMarkerIsNotVisibleAndNamesTheIdsSeen) {
   const Scenario sc = testing::paper_scenario("rod1_rope1");
   auto drape = testing::drape_frame(sc, 1);
