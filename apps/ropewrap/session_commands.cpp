@@ -276,8 +276,7 @@ Result<std::vector<ExperimentScene>> experiment_scenes(const ExperimentArgs& a) 
     if (!sc) return sc.error();
     const fs::path file = variants_dir / (sc->name + ".yaml");
     if (Status st = write_file_atomically(file, yaml); !st) return st.error();
-    std::string name = sc->name;
-    scenes.push_back({std::move(name), file, std::move(sc).value()});
+    scenes.push_back({sc->name, file, std::move(sc).value()});  // braced: left to right
   }
   return scenes;
 }
