@@ -102,11 +102,16 @@ INSTANTIATE_TEST_SUITE_P(Poses,
                                            Tilted{"pitched5", {5, 0, 0}}),
                          [](const auto& info) { return info.param.name; });
 
+//! The settled Rod1 x Rope1 drape, whose frames the localisation tests read, and the robot's
+//! marker; null / an error when either cannot be made.
+std::pair<std::unique_ptr<sim::SimWorld>, Result<FiducialMarker>> marker_scene() {
+  return {testing::settled_world(testing::paper_scenario("rod1_rope1")),
+          load_fiducial_marker(data_path("robots/yumi/marker.yaml"))};
+}
+
 TEST(CameraLocalisation, MarkerAndDepthPlaceTheCameraWithinTwoMillimetres) {
-  const Scenario sc = testing::paper_scenario("rod1_rope1");
-  auto world = testing::settled_world(sc);
+  auto [world, marker] = marker_scene();
   ASSERT_TRUE(world);
-  auto marker = load_fiducial_marker(data_path("robots/yumi/marker.yaml"));
   ASSERT_TRUE(marker.ok());
   for (std::uint64_t seed : {1, 2, 3}) {
     auto frame = world->capture(seed);
@@ -128,10 +133,8 @@ TEST(CameraLocalisation, MarkerAndDepthPlaceTheCameraWithinTwoMillimetres) {
 // put the camera 0.6 m off and the rod 42 degrees askew. Here a few of the zone's pixels below
 // the marker are set that near.
 TEST(CameraLocalisation, DepthInFrontOfPartOfTheMarkersZoneDoesNotTiltItsPlane) {
-  const Scenario sc = testing::paper_scenario("rod1_rope1");
-  auto world = testing::settled_world(sc);
+  auto [world, marker] = marker_scene();
   ASSERT_TRUE(world);
-  auto marker = load_fiducial_marker(data_path("robots/yumi/marker.yaml"));
   ASSERT_TRUE(marker.ok());
   auto frame = world->capture(1);
   ASSERT_TRUE(frame.ok());
