@@ -253,7 +253,7 @@ TEST_F(TightYarnWrap, ALoopHangingUnderTheRodIsTheValley) {
                       static_cast<int>(0.8 * rope.diameter_px));
   cv::ellipse(
       looped.color, centre, axes, 0, 0, 360, cv::Scalar(red[0], red[1], red[2]), cv::FILLED);
-  auto loop = check_wrap(looped, rod, rope, WrapQualityConfig{}, nullptr, &clamp_);
+  auto loop = check(looped);
   ASSERT_TRUE(loop.ok()) << loop.error().brief();
   EXPECT_GT(loop->height_m, 0.014) << "tight turn " << m_to_mm(tight.height_m) << " mm";
   EXPECT_LT(loop->height_m, 0.020);
@@ -264,7 +264,7 @@ TEST_F(TightYarnWrap, ALoopHangingUnderTheRodIsTheValley) {
 // paracord turn that went back).
 TEST_F(TightYarnWrap, ALastTurnHiddenBelowTheRodReadsARopeRadius) {
   const auto& [after, rod, rope, tight] = *shared_;
-  auto q = check_wrap(wiped_below_rod(), rod, rope, WrapQualityConfig{}, nullptr, &clamp_);
+  auto q = check(wiped_below_rod());
   ASSERT_TRUE(q.ok()) << q.error().brief();
   EXPECT_NEAR(q->height_m, 0.5 * rope.diameter_m, 1e-4)
       << "tight turn " << m_to_mm(tight.height_m) << " mm";
@@ -288,7 +288,7 @@ TEST_F(TightYarnWrap, AGapIsMeasuredFromTheRightStrandOfTwoTouchingTurns) {
   const int last = x0 + 2 * w + gap_px;
   cv::rectangle(
       painted.color, cv::Rect(last, top, w, painted.color.rows - top), rope_colour, cv::FILLED);
-  auto q = check_wrap(painted, rod, rope, WrapQualityConfig{}, nullptr, &clamp_);
+  auto q = check(painted);
   ASSERT_TRUE(q.ok()) << q.error().brief();
   EXPECT_FALSE(q->went_back) << q->crossing_note;
   // centre spacing gap_px + w, minus d (w is d rounded to a pixel)
@@ -318,7 +318,7 @@ TEST_F(TightYarnWrap, ALastTurnLaidOntoThePreviousOneLeavesNoGap) {
                 cv::Rect(x0 + 3 * w, top, pair, painted.color.rows - top),
                 rope_colour,
                 cv::FILLED);
-  auto q = check_wrap(painted, rod, rope, WrapQualityConfig{}, nullptr, &clamp_);
+  auto q = check(painted);
   ASSERT_TRUE(q.ok()) << q.error().brief();
   EXPECT_FALSE(q->went_back) << q->crossing_note;
   EXPECT_LT(q->gap_m, 0.1 * rope.diameter_m)
@@ -386,7 +386,7 @@ TEST_F(TightYarnWrap, AHangingSectionSlantingBackUnderTheRodIsNotATurnThatWentBa
            {static_cast<int>(x - 3 * d), static_cast<int>(edge + 8 * d)},
            rope_colour,
            w - 2);
-  auto q = check_wrap(painted, rod, rope, WrapQualityConfig{}, nullptr, &clamp_);
+  auto q = check(painted);
   ASSERT_TRUE(q.ok()) << q.error().brief();
   EXPECT_FALSE(q->went_back) << q->crossing_note;
   EXPECT_GT(q->gap_m, 2 * rope.diameter_m)
@@ -457,8 +457,7 @@ TEST_F(TightYarnWrap, AHangingSectionUnderTheLeftOfTwoTouchingTurnsIsATurnThatWe
   const Canvas c = canvas();
   const int last = static_cast<int>(tight.valley_px.x + 3 * c.w), previous = last + c.w;
   ASSERT_LT(previous + c.w, c.right);
-  auto q = check_wrap(
-      paint_touching_turns(c, last, previous), rod, rope, WrapQualityConfig{}, nullptr, &clamp_);
+  auto q = check(paint_touching_turns(c, last, previous));
   expect_laid_one_strand_back(q, c);
 }
 
@@ -470,8 +469,7 @@ TEST_F(TightYarnWrap, AHangingSectionUnderTheRightOfTwoTouchingTurnsIsATightTurn
   const Canvas c = canvas();
   const int previous = static_cast<int>(tight.valley_px.x + 3 * c.w), last = previous + c.w;
   ASSERT_LT(last + c.w, c.right);
-  auto q = check_wrap(
-      paint_touching_turns(c, last, previous), rod, rope, WrapQualityConfig{}, nullptr, &clamp_);
+  auto q = check(paint_touching_turns(c, last, previous));
   ASSERT_TRUE(q.ok()) << q.error().brief();
   EXPECT_FALSE(q->went_back) << q->crossing_note;
   EXPECT_LT(q->gap_m, 0.1 * rope.diameter_m) << "the two turns touch";
