@@ -29,7 +29,9 @@ nlohmann::json section(const SectionPoint& s) {
           {"from_depth", s.from_depth},
           {"extrapolated", s.extrapolated},
           {"line_length_mm", m_to_mm(s.line_length_m)},
-          {"line_px_count", s.line_px.size()}};
+          {"line_px_count", s.line_px.size()},
+          {"end_px", s.line_px.empty() ? nlohmann::json() : px(cv::Point2f(s.line_px.back()))},
+          {"end_m", vec(s.end_world)}};
 }
 
 }  // namespace

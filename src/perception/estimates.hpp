@@ -72,6 +72,7 @@ struct SectionPoint {
   bool from_depth{false};    //!< true: depth; false: rod-tangent plane
   bool extrapolated{false};  //!< the line ended before l_gp and was extended
   double line_length_m{0};
+  Eigen::Vector3d end_world{0, 0, 0};  //!< the line's last pixel, placed as its other points
 };
 
 //! The hanging sections' skeleton lines in a frame, each from the rod's lower edge downward.

@@ -107,6 +107,7 @@ SectionPoint point_along(const RgbdFrame& frame,
       place_line(frame, rod.T_world_camera, plane, rope, line, cfg.depth_tolerance_m);
   SectionPoint out;
   out.line_px = line;
+  if (!pts.empty()) out.end_world = pts.back().p;
   const auto height = [&](const Eigen::Vector3d& p) {
     return (p - rod.center_world).dot(plane.down);
   };
@@ -325,6 +326,17 @@ Result<SectionPoint> point_on_section(const RgbdFrame& frame,
         "a section line of " + std::to_string(line_px.size()) + " px, expected at least 2");
   }
   return point_along(frame, rod, rope, line_px, l_gp_m, cfg);
+}
+
+bool section_too_short(const SectionPoint& point,
+                       double l_gp_m,
+                       int image_rows,
+                       const GraspSelectionConfig& cfg) {
+  const std::vector<cv::Point>& line = point.line_px;
+  if (line.empty() || line.back().y >= image_rows - cfg.image_bottom_margin_px) return false;
+  if (point.extrapolated) return true;
+  return point.end_world.z() > cfg.table_clearance_m &&
+         point.line_length_m - l_gp_m < cfg.min_tail_m;
 }
 
 Result<GraspSelection> select_grasp(const RgbdFrame& frame,

@@ -51,6 +51,16 @@ Result<SectionPoint> point_on_section(const RgbdFrame& frame,
                                       double l_gp_m,
                                       const GraspSelectionConfig& config);
 
+//! Whether the rope of `point`'s section (point_on_section at `l_gp_m` on a frame of
+//! `image_rows` rows) ends in view too short for a pick at l_gp: its line ends above the image's
+//! bottom margin (where the rope does, not the view), and either had to be extended to reach l_gp
+//! or ends less than min_tail_m past it with its end hanging higher than table_clearance_m above
+//! the tabletop (a line ending lower meets the table, which holds the rest of the rope).
+bool section_too_short(const SectionPoint& point,
+                       double l_gp_m,
+                       int image_rows,
+                       const GraspSelectionConfig& config);
+
 //! Both grasp points: find_rope_sections, then point_on_section at each l_gp.
 //! Errors: kInvalidArgument (frame, or l_gp not in (0, 2] m), kNotVisible (no rope line below
 //! the rod of at least min_line_px), and the segmenter's errors.

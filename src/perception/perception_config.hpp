@@ -65,6 +65,14 @@ struct GraspSelectionConfig {
   //! a line ending at least this far above the image's bottom edge ends where the rope does
   //! (the section is shorter than l_gp), not where the camera's view does
   int image_bottom_margin_px{10};
+  //! a section whose end hangs in view less than this far past the grasp point is too short to
+  //! take there: the spiral pulls the rope through the gripper by up to 30 mm, and in the variant
+  //! sessions 7 of the 12 picks read up to 68 mm before such an end lost the rope in the spiral,
+  //! none of the 4 read 93–110 mm before it (docs/design-notes.md)
+  double min_tail_m{0.08};
+  //! a line ending lower than this above the tabletop (world z = 0) ends where the rope reaches
+  //! the table, which holds the rest of it, not at the rope's end
+  double table_clearance_m{0.03};
   //! depth farther than this from the rope plane is ignored; a stiff cord's hanging section
   //! swings ~30-40 mm toward the camera after a wrap (15 mm placed the paracord's pick on the
   //! plane, 30 mm behind the cord)

@@ -198,6 +198,60 @@ TEST(GraspSelection, NoRopeBelowTheRodIsNotVisible) {
   EXPECT_NE(g.error().message.find("no rope line"), std::string::npos) << g.error().brief();
 }
 
+// A rope short enough (0.45 m) to end in the air, seen by a camera aimed lower (look-at z 0.30
+// m): a pick is too near the end 50 mm before it, not 120 mm before it, and one past it needs
+// the extended line. The end is placed where the rope's is.
+TEST(GraspSelection, ASectionEndingInViewJustPastTheGraspPointIsTooShort) {
+  Scenario sc = testing::paper_scenario("rod1_rope1");
+  sc.rope.properties.length_m = 0.45;
+  sc.camera.look_at_m.z() = 0.30;
+  const auto e = testing::estimated_drape(sc, sc.seed);
+  ASSERT_TRUE(e);
+  const auto& [drape, rod, rope] = *e;
+  const Eigen::Vector3d true_end = drape.world->rope_centreline().back();
+  ASSERT_GT(true_end.z(), 0.05) << "the rope's end should hang in the air";
+  const HueSegmenter segmenter(rope.hue, RopeEstimationConfig{}.gate);
+  const GraspSelectionConfig cfg;
+  auto sections = find_rope_sections(drape.frame, rod, rope, cfg, segmenter);
+  ASSERT_TRUE(sections.ok()) << sections.error().brief();
+  const auto at = [&](double l) {
+    auto p = point_on_section(drape.frame, rod, rope, sections->active_px, l, cfg);
+    EXPECT_TRUE(p.ok()) << p.error().brief();
+    return p.value();
+  };
+  const SectionPoint near_top = at(0.1);
+  const double line = near_top.line_length_m;
+  EXPECT_LT((near_top.end_world - true_end).norm(), 0.015) << near_top.end_world.transpose();
+  const int rows = drape.frame.color.rows;
+  EXPECT_FALSE(section_too_short(at(line - 0.12), line - 0.12, rows, cfg));
+  EXPECT_TRUE(section_too_short(at(line - 0.05), line - 0.05, rows, cfg));
+  const SectionPoint past = at(line + 0.02);
+  EXPECT_TRUE(past.extrapolated);
+  EXPECT_TRUE(section_too_short(past, line + 0.02, rows, cfg));
+}
+
+// A line that ends at the image's bottom edge ends where the view does, and one that ends near
+// the tabletop where the rope meets the table: neither is the rope's end.
+TEST(GraspSelection, ALineEndingAtTheImagesEdgeOrTheTableIsNotTooShort) {
+  const GraspSelectionConfig cfg;
+  const int rows = 720;
+  SectionPoint p;
+  p.line_length_m = 0.25;
+  p.line_px = {{600, 300}, {600, 500}};
+  p.end_world = Eigen::Vector3d(0.47, 0.0, 0.15);
+  EXPECT_TRUE(section_too_short(p, 0.22, rows, cfg));   // 30 mm past the grasp, in the air
+  EXPECT_FALSE(section_too_short(p, 0.15, rows, cfg));  // 100 mm past it
+  p.end_world.z() = 0.5 * cfg.table_clearance_m;
+  EXPECT_FALSE(section_too_short(p, 0.22, rows, cfg));
+  p.extrapolated = true;  // nor does a point past it on the table make the rope longer
+  EXPECT_TRUE(section_too_short(p, 0.26, rows, cfg));
+  p.end_world.z() = 0.15;
+  p.line_px.back().y = rows - cfg.image_bottom_margin_px;
+  EXPECT_FALSE(section_too_short(p, 0.26, rows, cfg));
+  p.extrapolated = false;
+  EXPECT_FALSE(section_too_short(p, 0.22, rows, cfg));
+}
+
 class OnnxLoading : public testing::TempDirTest {};
 
 TEST_F(OnnxLoading, MissingModelSaysNoModel) {
