@@ -159,15 +159,16 @@ class Runner {
     auto g = perception::point_on_section(
         frame_, est_.rod, est_.rope, sections.active_px, l_gp, s_.perception.grasp);
     if (!g) return g.error();
-    // a line extrapolated past a rope end the camera sees (not past the image's edge) means the
-    // active section is shorter than l_gp
-    const auto& line = g->line_px;
-    const int last_row = frame_.color.rows - s_.perception.grasp.image_bottom_margin_px;
-    if (g->extrapolated && !line.empty() && line.back().y < last_row) {
+    // a rope end the camera sees before l_gp, or too near past it for the gripper to keep the
+    // rope through the spiral: the active section ran short
+    const perception::GraspSelectionConfig& c = s_.perception.grasp;
+    if (perception::section_too_short(g.value(), l_gp, frame_.color.rows, c)) {
       std::ostringstream m;
       m.precision(3);
       m << "the active section ends " << m_to_mm(g->line_length_m)
-        << " mm below the rod, short of the " << m_to_mm(l_gp) << " mm the grasp needs";
+        << " mm below the rod, short of the " << m_to_mm(l_gp + c.min_tail_m) << " mm a grasp "
+        << m_to_mm(l_gp) << " mm below it needs (" << m_to_mm(c.min_tail_m)
+        << " mm past it for the gripper)";
       return make_error(ErrorCode::kNotVisible, m.str());
     }
     return g->point_world;
