@@ -117,10 +117,10 @@ struct SessionRun {
   std::vector<double> watched_stops;
 };
 
-//! A paper scenario (rod1_rope1 unless named) for up to `max_wraps` wraps on a
-//! FaultyRobot(misses, lost_in_spiral, watches, lost_count), set up as `ropewrap sim` does it
-//! and then changed by `configure` when given, into `run` (a fatal failure, not a crash, when
-//! the data files do not load: call it in ASSERT_NO_FATAL_FAILURE).
+//! A paper scenario (rod1_rope1 unless named; changed by `edit_scene` when given) for up to
+//! `max_wraps` wraps on a FaultyRobot(misses, lost_in_spiral, watches, lost_count), set up as
+//! `ropewrap sim` does it and then changed by `configure` when given, into `run` (a fatal
+//! failure, not a crash, when the data files do not load: call it in ASSERT_NO_FATAL_FAILURE).
 void faulty_session(int misses,
                     int lost_in_spiral,
                     int max_wraps,
@@ -128,9 +128,11 @@ void faulty_session(int misses,
                     bool watches = false,
                     int lost_count = 1,
                     const std::function<void(SessionSetup&)>& configure = nullptr,
-                    const std::string& scenario = "rod1_rope1") {
+                    const std::string& scenario = "rod1_rope1",
+                    const std::function<void(Scenario&)>& edit_scene = nullptr) {
   auto sc = load_scenario(data_path("scenarios/paper/" + scenario + ".yaml"));
   ASSERT_TRUE(sc.ok()) << sc.error().brief();
+  if (edit_scene) edit_scene(sc.value());
   auto backend = sim::SimBackend::create(sc.value(), sim::SimOptions{});
   ASSERT_TRUE(backend.ok()) << backend.error().brief();
   auto marker = load_fiducial_marker(data_path("robots/yumi/marker.yaml"));
@@ -252,6 +254,24 @@ TEST(Session, ARopeGoneAfterTheSpiralIsUnwrappedAndTheWrapRunAgain) {
   };
   EXPECT_FALSE(at_home(r.executed[withdraw]));
   EXPECT_TRUE(at_home(r.executed[withdraw + 1]));
+}
+
+// A rope short enough (0.53 m) that after the first wrap its end hangs in view 20 mm past the
+// second wrap's grasp point (a camera aimed lower, look-at z 0.30 m, sees it): the session
+// unwraps before that pick, where it had let the spiral pull the end through the gripper.
+TEST(Session, ASectionEndingTooNearPastTheGraspPointIsUnwrappedBeforeThePick) {
+  SessionRun r;
+  const auto short_rope = [](Scenario& sc) {
+    sc.rope.properties.length_m = 0.53;
+    sc.camera.look_at_m.z() = 0.30;
+  };
+  ASSERT_NO_FATAL_FAILURE(faulty_session(0, 0, 2, r, true, 1, nullptr, "rod1_rope1", short_rope));
+  ASSERT_EQ(r.record.wraps.size(), 2u) << r.record.stop_reason;
+  EXPECT_TRUE(logged(r, "wrap 2: not_visible: the active section ends"));
+  EXPECT_TRUE(logged(r, "mm past it for the gripper) -> unwrapping the rope"));
+  EXPECT_TRUE(r.record.wraps[1].unwrapped_before);
+  EXPECT_FALSE(logged(r, "left the gripper"));
+  EXPECT_EQ(r.record.unwraps, 1);
 }
 
 // A robot that watches the gripper in the spiral stops at one of the spiral's stops when the
