@@ -258,7 +258,7 @@ TEST(Session, ARopeGoneAfterTheSpiralIsUnwrappedAndTheWrapRunAgain) {
 
 // A rope short enough (0.53 m) that after the first wrap its end hangs in view 20 mm past the
 // second wrap's grasp point (a camera aimed lower, look-at z 0.30 m, sees it): the session
-// unwraps before that pick, where it had let the spiral pull the end through the gripper.
+// unwraps before that pick; before the rule, the spiral pulled the end through the gripper.
 TEST(Session, ASectionEndingTooNearPastTheGraspPointIsUnwrappedBeforeThePick) {
   SessionRun r;
   const auto short_rope = [](Scenario& sc) {

@@ -243,7 +243,7 @@ TEST(GraspSelection, ALineEndingAtTheImagesEdgeOrTheTableIsNotTooShort) {
   EXPECT_FALSE(section_too_short(p, 0.15, rows, cfg));  // 100 mm past it
   p.end_world.z() = 0.5 * cfg.table_clearance_m;
   EXPECT_FALSE(section_too_short(p, 0.22, rows, cfg));
-  p.extrapolated = true;  // nor does a point past it on the table make the rope longer
+  p.extrapolated = true;  // a line extended to reach l_gp is short wherever it ends in view
   EXPECT_TRUE(section_too_short(p, 0.26, rows, cfg));
   p.end_world.z() = 0.15;
   p.line_px.back().y = rows - cfg.image_bottom_margin_px;
