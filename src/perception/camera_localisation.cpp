@@ -1,6 +1,5 @@
 #include "perception/camera_localisation.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <opencv2/aruco.hpp>
@@ -8,6 +7,8 @@
 #include <opencv2/imgproc.hpp>
 #include <optional>
 #include <sstream>
+
+#include "perception/detail/principal_axes.hpp"
 
 namespace ropewrap::perception {
 namespace {
@@ -20,14 +21,9 @@ struct Plane {
 //! Least-squares plane through `pts` (the smallest principal axis of their scatter), its normal
 //! toward the camera at the origin. Precondition: pts.size() >= 3.
 Plane fit_plane(const std::vector<Eigen::Vector3d>& pts) {
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const auto& p : pts) mean += p;
-  mean /= static_cast<double>(pts.size());
-  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
-  for (const auto& p : pts) C += (p - mean) * (p - mean).transpose();
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
-  Eigen::Vector3d n = es.eigenvectors().col(0);
-  return Plane{n.dot(mean) > 0 ? Eigen::Vector3d(-n) : n, mean};
+  const detail::PrincipalAxes pa = detail::principal_axes(pts);
+  const Eigen::Vector3d n = pa.axes.col(0);
+  return Plane{n.dot(pa.centroid) > 0 ? Eigen::Vector3d(-n) : n, pa.centroid};
 }
 
 //! Plane fitted to the depth inside the marker's quiet zone, in the camera frame; empty when

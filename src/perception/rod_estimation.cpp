@@ -1,6 +1,5 @@
 #include "perception/rod_estimation.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
@@ -9,6 +8,7 @@
 #include "core/units.hpp"
 #include "perception/cylinder_fit.hpp"
 #include "perception/dbscan.hpp"
+#include "perception/detail/principal_axes.hpp"
 #include "perception/hue.hpp"
 #include "perception/inscribed_rectangle.hpp"
 #include "perception/point_cloud.hpp"
@@ -21,19 +21,6 @@ std::string mm(double m) {
   s.precision(3);
   s << m_to_mm(m) << " mm";
   return s.str();
-}
-
-//! Principal direction (largest eigenvector) and centroid of 3-D points.
-void principal_axis(const std::vector<Eigen::Vector3d>& pts,
-                    Eigen::Vector3d& centroid,
-                    Eigen::Vector3d& axis) {
-  centroid.setZero();
-  for (const auto& p : pts) centroid += p;
-  centroid /= static_cast<double>(pts.size());
-  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
-  for (const auto& p : pts) C += (p - centroid) * (p - centroid).transpose();
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
-  axis = es.eigenvectors().col(2);
 }
 
 //! Half the width of a mask's thickest part [px]: the largest distance to its outside, after a
@@ -288,8 +275,8 @@ Result<RodEstimate> estimate_rod(const RgbdFrame& frame,
                           " pixels with depth; expected at least 200");
   }
   // 5. initial cylinder, ICP, robust fit
-  Eigen::Vector3d centroid, axis;
-  principal_axis(p_prime, centroid, axis);
+  const detail::PrincipalAxes spread = detail::principal_axes(p_prime);
+  const Eigen::Vector3d centroid = spread.centroid, axis = spread.axes.col(2);
   const double side_px = std::min(cv::norm(rect[1] - rect[2]), cv::norm(rect[0] - rect[3]));
   const double z_c = (T.inverse() * centroid).z();
   Cylinder init;
