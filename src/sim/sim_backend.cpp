@@ -115,8 +115,7 @@ Result<bool> SimBackend::holding(robot::Arm arm) {
     return world_->right_gripper_closed() &&
            world_->distance_to_rope_end_m(kRightTipLink) <= world_->slot_capture_radius_m();
   }
-  return world_->gripper_closed() &&
-         world_->rope_distance_to_gripper() <= world_->slot_capture_radius_m();
+  return world_->holds_rope();
 }
 
 control::TruthSample SimBackend::truth() const {

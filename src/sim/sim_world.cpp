@@ -533,15 +533,27 @@ double SimWorld::slot_capture_radius_m() const {
   return 0.5 * impl_->scenario.rope.properties.diameter_m + 0.006;
 }
 
+bool SimWorld::holds_rope() const {
+  return impl_->gripper_closed && impl_->pads_touch &&
+         rope_distance_to_gripper() <= slot_capture_radius_m();
+}
+
 Status SimWorld::check_rope_held(const std::string& what) const {
+  if (holds_rope()) return {};
   const double dist = rope_distance_to_gripper();
   const double limit = slot_capture_radius_m();
-  if (dist <= limit) return {};
   std::ostringstream m;
   m.precision(3);
-  m << what << ": nearest rope point " << m_to_mm(dist)
-    << " mm from the slot centre at t = " << time_s() << " s, expected <= " << m_to_mm(limit)
-    << " mm";
+  m << what << ": ";
+  if (!impl_->gripper_closed) {
+    m << "the gripper is open";
+  } else if (!impl_->pads_touch) {
+    m << "the fingers closed beside the rope (nearest rope point now " << m_to_mm(dist)
+      << " mm from the slot centre, at t = " << time_s() << " s)";
+  } else {
+    m << "nearest rope point " << m_to_mm(dist) << " mm from the slot centre at t = " << time_s()
+      << " s, expected <= " << m_to_mm(limit) << " mm";
+  }
   return make_error(ErrorCode::kRopeLost, m.str());
 }
 

@@ -83,12 +83,18 @@ class SimWorld {
   //! Distance from the gripper's slot centre to the nearest rope centreline point [m].
   double rope_distance_to_gripper() const;
 
-  //! The rope counts as held while its centreline passes within the slot's half-opening plus a
-  //! 6 mm margin of the slot centre (rope radius + 6 mm).
+  //! A closing slot takes the rope whose centreline passes within this of its centre (rope
+  //! radius + 6 mm), and holds it while it stays there.
   double slot_capture_radius_m() const;
 
-  //! kRopeLost when the rope is not held, the message starting with `what` ("the rope left the
-  //! gripper during the spiral") and naming the distance seen, the time and the limit.
+  //! The gripper holds the rope: it closed with the rope within slot_capture_radius_m() (its
+  //! pads took it) and the rope is still that near. Fingers that closed beside the rope hold
+  //! nothing, also when the swinging section later passes between them.
+  bool holds_rope() const;
+
+  //! kRopeLost when the rope is not held (holds_rope()), the message starting with `what` ("the
+  //! rope left the gripper during the spiral") and naming the distance seen, the time and the
+  //! limit, or that the fingers closed beside the rope.
   Status check_rope_held(const std::string& what) const;
 
   //! The right gripper's state. It has no physics of its own: the rope's end is welded where

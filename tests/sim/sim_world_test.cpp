@@ -152,6 +152,46 @@ TEST(SimWorld, FingersClosedBesideTheRopeDoNotKickIt) {
   EXPECT_GT(w.rope_distance_to_gripper(), w.slot_capture_radius_m()) << "nothing is held";
 }
 
+// Fingers that closed beside the rope hold nothing, also once the section comes between them
+// (a swinging section passing the closed fingers before the robot asks whether it holds: a
+// session took that for a pick and lost the rope a second into the spiral).
+TEST(SimWorld, FingersClosedBesideTheRopeDoNotHoldItWhenItLaterPassesBetweenThem) {
+  auto sc = sweep_scenario("paracord", 0.021);
+  ASSERT_TRUE(sc.ok());
+  auto made = SimWorld::create(sc.value(), physics_only(), InitialGrasp{false});
+  ASSERT_TRUE(made.ok());
+  SimWorld& w = *made.value();
+  ASSERT_TRUE(place_gripper_beside_the_section(w, sc.value()));
+  w.set_gripper_closed(true);
+  ASSERT_TRUE(w.advance(0.05).ok());
+  EXPECT_FALSE(w.holds_rope());
+  // the closed gripper moved onto the section, its slot centred on the rope
+  const auto nodes = w.rope_centreline();
+  const Eigen::Vector3d g = w.gripper_pose().translation();
+  std::size_t i = 0;
+  for (std::size_t k = 0; k + 1 < nodes.size(); ++k) {
+    if ((nodes[k] - g).norm() < (nodes[i] - g).norm()) i = k;
+  }
+  Pose T = w.gripper_pose();
+  T.translation() = nodes[i];
+  w.set_gripper_pose(T);
+  ASSERT_TRUE(w.advance(0.02).ok());
+  ASSERT_LT(w.rope_distance_to_gripper(), w.slot_capture_radius_m());
+  EXPECT_TRUE(w.gripper_closed());
+  EXPECT_FALSE(w.holds_rope());
+  const Status held = w.check_rope_held("after the pick");
+  ASSERT_FALSE(held.ok());
+  EXPECT_EQ(held.error().code, ErrorCode::kRopeLost);
+  EXPECT_NE(held.error().message.find("closed beside the rope"), std::string::npos)
+      << held.error().message;
+  // opened and closed again there, the slot takes it
+  w.set_gripper_closed(false);
+  w.set_gripper_closed(true);
+  ASSERT_TRUE(w.advance(0.05).ok());
+  EXPECT_TRUE(w.holds_rope());
+  EXPECT_TRUE(w.check_rope_held("after the pick").ok());
+}
+
 // A state saved with the fingers closed beside the rope restores them so: closed, without
 // contact, and the world continues bit for bit.
 TEST(SimWorld, AStateSavedWithTheFingersClosedBesideTheRopeRestoresThem) {
