@@ -11,7 +11,6 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -393,17 +392,17 @@ TEST_F(SessionCli, TheExperimentRunsTheSixPaperScenesAndWritesTheTablesAndTheAcc
       md.find("| 90 % of wraps | " + std::to_string(agreeing) + " of " + std::to_string(wraps)),
       std::string::npos)
       << md;
-  // on each rod the paracord (Rope3, the stiffest) against the yarns that converged
+  // on each rod the stiffest rope that converged (Rope3, the paracord, then Rope2, the chenille)
+  // against the others that converged
   int compared = 0, ordered = 0;
   for (const std::string rod : {"rod1", "rod2"}) {
-    const auto paracord = learnt.find(rod + "_rope3");
-    std::optional<double> yarns;
-    for (const std::string yarn : {"_rope1", "_rope2"}) {
-      if (learnt.count(rod + yarn)) yarns = std::min(yarns.value_or(1e9), learnt[rod + yarn]);
+    std::vector<double> a;  // the converged sessions' a, Rope1 to Rope3
+    for (const std::string rope : {"_rope1", "_rope2", "_rope3"}) {
+      if (learnt.count(rod + rope)) a.push_back(learnt[rod + rope]);
     }
-    if (paracord == learnt.end() || !yarns) continue;
+    if (a.size() < 2) continue;
     ++compared;
-    ordered += paracord->second < *yarns ? 1 : 0;
+    ordered += a.back() < *std::min_element(a.begin(), a.end() - 1) ? 1 : 0;
   }
   EXPECT_NE(md.find("| every rod | " + std::to_string(ordered) + " of " + std::to_string(compared) +
                     " rods |"),

@@ -227,9 +227,14 @@ TEST(Session, APickThatMissesTwiceStopsTheSessionAsRopeLost) {
       << r.record.stop_reason;
 }
 
+//! A first advance that leaves a gap (35 mm), so that the session goes on to a second wrap
+//! whatever the first one's turn does at the paper's 20 mm (rod1_rope1 converges in 1 or 2).
+void first_wrap_open(SessionSetup& s) { s.controller.a0_m = 0.035; }
+
 TEST(Session, ARopeGoneAfterTheSpiralIsUnwrappedAndTheWrapRunAgain) {
   SessionRun r;
-  ASSERT_NO_FATAL_FAILURE(faulty_session(0, 2, 2, r));  // the second wrap's spiral
+  ASSERT_NO_FATAL_FAILURE(
+      faulty_session(0, 2, 2, r, false, 1, first_wrap_open));  // the second wrap's spiral
   ASSERT_EQ(r.record.wraps.size(), 2u) << r.record.stop_reason;
   EXPECT_EQ(r.record.stop_reason.find("rope_lost"), std::string::npos) << r.record.stop_reason;
   EXPECT_TRUE(logged(
@@ -278,7 +283,7 @@ TEST(Session, ASectionEndingTooNearPastTheGraspPointIsUnwrappedBeforeThePick) {
 // rope goes, and the arm goes home from there: no rest of the spiral, slide or withdrawal.
 TEST(Session, ARopeGoneInAWatchedSpiralStopsTheArmInItAndGoesHomeFromThere) {
   SessionRun r;
-  ASSERT_NO_FATAL_FAILURE(faulty_session(0, 2, 2, r, true));
+  ASSERT_NO_FATAL_FAILURE(faulty_session(0, 2, 2, r, true, 1, first_wrap_open));
   ASSERT_EQ(r.record.wraps.size(), 2u) << r.record.stop_reason;
   EXPECT_EQ(r.record.stop_reason.find("rope_lost"), std::string::npos) << r.record.stop_reason;
   EXPECT_TRUE(logged(r, "wrap 2: the rope left the gripper in the spiral: the arm stopped at"));
