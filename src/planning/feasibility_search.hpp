@@ -33,7 +33,11 @@ struct FeasibilityOptions {
   double radius_ceiling_m{0};  //!< climb up to this R when nothing below is feasible (0: never)
   double radius_up_step_m{0.002};
   WrapPathOptions path;
-  TimingOptions timing;
+  TimingOptions timing;  //!< the spiral and every motion that handles the rope
+  //! The moves in free space, the gripper empty and away from the rope (the approach to the
+  //! pick's entry, the ways home after a lost rope, the right arm's approach to its hold): at the
+  //! URDF's velocity limits, as the paper's YuMi ran ("100 % speed")
+  TimingOptions free_space_timing{1.0};
   double collision_step_rad{0.03};  //!< trajectories are collision-checked at least this densely
   //! Further test of a candidate that passed (e.g. the pick and release motions around it):
   //! the reason it is rejected, or nothing to accept it.

@@ -66,8 +66,8 @@ Result<FixedSectionHold> plan_fixed_section_hold(const IkSolver& ik,
       }
       // the pick line's first configuration is reached from home in joint space
       std::vector<Eigen::VectorXd> pick_knots(line->begin() + 1, line->end());
-      auto approach =
-          detail::timed_free(ik, collisions, "hold approach", {q_start, pick_knots.front()}, fo);
+      auto approach = detail::timed_free(
+          ik, collisions, "hold approach", {q_start, pick_knots.front()}, detail::free_space(fo));
       if (!approach) {
         out.rejected.push_back(label.str() + approach.error().message);
         continue;

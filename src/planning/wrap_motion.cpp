@@ -10,6 +10,7 @@
 
 namespace ropewrap::planning {
 
+using detail::free_space;
 using detail::solve_poses;
 using detail::timed_free;
 
@@ -107,8 +108,10 @@ Result<WrapMotion> plan_aux_motions(const IkSolver& ik,
                          wp.wrist_start_rad);
   if (!grasp) return grasp.error();
   grasp->pop_back();
-  if (Status s = add("approach", {q_start, grasp->front()}, GripperCommand::kNone); !s)
-    return s.error();
+  // the empty gripper to the pick's entry, away from the rope: at the free-space speed
+  auto approach = timed_free(ik, collisions, "approach", {q_start, grasp->front()}, free_space(o));
+  if (!approach) return approach.error();
+  out.segments.push_back({"approach", std::move(approach).value(), GripperCommand::kNone});
   if (Status s = add("pick", grasp.value(), GripperCommand::kClose); !s) return s.error();
   if (Status s = add("connect", connect.value(), GripperCommand::kNone); !s) return s.error();
   out.segments.push_back({"spiral", spiral.trajectory, GripperCommand::kNone});
@@ -142,7 +145,7 @@ Result<WrapMotion> plan_aux_motions(const IkSolver& ik,
                           required);
   if (!away) return away.error();
   if (Status s = add("withdraw", away.value(), GripperCommand::kNone); !s) return s.error();
-  if (auto direct = timed_free(ik, collisions, "home", {away->back(), q_start}, o)) {
+  if (auto direct = timed_free(ik, collisions, "home", {away->back(), q_start}, free_space(o))) {
     out.home_after_withdraw = std::move(direct).value();
   }
   const auto align =
@@ -159,7 +162,9 @@ Result<WrapMotion> plan_aux_motions(const IkSolver& ik,
       ik, "align", align_path, away->back(), fixed_at(w_last), wi, wp.max_joint_step_rad);
   if (!push) return push.error();
   if (Status s = add("align", push.value(), GripperCommand::kNone, stops); !s) return s.error();
-  // back to the start configuration, out of the camera's view of the hanging section
+  // back to the start configuration, out of the camera's view of the hanging section, at the
+  // rope's speed: the way home is also the pushed section's time to settle before the frame
+  // (at the free-space speed, seeds 1–14 missed 7 picks instead of 3)
   if (Status s = add("home", {push->back(), q_start}, GripperCommand::kNone); !s) return s.error();
   return out;
 }
@@ -206,7 +211,7 @@ Result<std::vector<JointTrajectory>> plan_spiral_exit(const IkSolver& ik,
     return {};
   };
   for (const double t : from) {
-    auto home = timed_free(ik, collisions, "home", {position_at(spiral, t), q_home}, o);
+    auto home = timed_free(ik, collisions, "home", {position_at(spiral, t), q_home}, free_space(o));
     if (!home) continue;
     if (t < stop_s) {
       if (Status st = back_along_spiral_to(t); !st) return st.error();

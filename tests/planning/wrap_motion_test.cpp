@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -86,6 +87,37 @@ TEST(WrapMotion, SegmentsJoinUpAreCollisionFreeAndCommandTheGripper) {
   const Pose at_grasp = w.arm.fk(m->segments[1].trajectory.points.back().q);
   EXPECT_LT((at_grasp.translation() - grasp).norm(), 1e-4);
   EXPECT_GT(m->duration_s(), m->segments[3].trajectory.duration_s());
+}
+
+// The empty gripper's moves away from the rope (the approach to the pick's entry, the way home
+// after a lost rope) run up to the free-space limits (the URDF's velocities, 6 rad/s²), the
+// moves that handle the rope at half of them, and so does the way home after the alignment push
+// (the pushed section settles meanwhile): each one's largest joint speed or acceleration, as a
+// fraction of its limit.
+TEST(WrapMotion, FreeSpaceMovesRunAtTheFullLimitsAndTheOthersAtHalf) {
+  const PlannedWrap& w = planned();
+  ASSERT_TRUE(w.motion.ok()) << w.motion.error().brief();
+  const FeasibilityOptions o;
+  ASSERT_DOUBLE_EQ(o.free_space_timing.speed_scale, 1.0);
+  ASSERT_DOUBLE_EQ(o.timing.speed_scale, 0.5);
+  const Eigen::VectorXd vmax = w.arm.max_velocity();
+  const auto peak = [&](const JointTrajectory& t) {
+    double f = 0;
+    for (const auto& p : t.points) {
+      f = std::max({f,
+                    p.qd.cwiseAbs().cwiseQuotient(vmax).maxCoeff(),
+                    p.qdd.cwiseAbs().maxCoeff() / o.timing.max_acceleration_rad_s2});
+    }
+    return f;
+  };
+  for (const auto& s : w.motion->segments) {
+    const bool free = s.name == "approach";
+    const double f = peak(s.trajectory);
+    EXPECT_LE(f, (free ? 1.0 : 0.5) + 1e-6) << s.name;
+    EXPECT_GT(f, free ? 0.9 : 0.45) << s.name;  // each as fast as its limit lets it
+  }
+  ASSERT_TRUE(w.motion->home_after_withdraw.has_value());
+  EXPECT_GT(peak(*w.motion->home_after_withdraw), 0.9);
 }
 
 // For a wrap whose rope left the gripper in the spiral: home from where the withdrawal ends,

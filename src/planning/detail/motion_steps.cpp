@@ -85,4 +85,10 @@ Result<JointTrajectory> timed_free(const IkSolver& ik,
   return joined;
 }
 
+FeasibilityOptions free_space(const FeasibilityOptions& o) {
+  FeasibilityOptions out = o;
+  out.timing = o.free_space_timing;
+  return out;
+}
+
 }  // namespace ropewrap::planning::detail

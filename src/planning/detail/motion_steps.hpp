@@ -46,4 +46,7 @@ Result<JointTrajectory> timed_free(const IkSolver& ik,
                                    const FeasibilityOptions& o,
                                    const std::vector<std::size_t>& stops = {});
 
+//! `o` with its free-space timing as the timing: for timed_free of a move in free space.
+FeasibilityOptions free_space(const FeasibilityOptions& o);
+
 }  // namespace ropewrap::planning::detail
