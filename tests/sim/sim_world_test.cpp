@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <opencv2/aruco.hpp>
 
@@ -130,16 +131,23 @@ TEST(SimWorld, SameScenarioGivesTheSameTrajectory) {
   return ::testing::AssertionSuccess();
 }
 
+// The paracord's drape on the 21 mm rod with the open gripper beside its hanging section
+// (place_gripper_beside_the_section); nothing when that cannot be set up.
+std::unique_ptr<SimWorld> paracord_with_the_gripper_beside_the_section() {
+  auto sc = sweep_scenario("paracord", 0.021);
+  if (!sc.ok()) return nullptr;
+  auto made = SimWorld::create(sc.value(), physics_only(), InitialGrasp{false});
+  if (!made.ok() || !place_gripper_beside_the_section(*made.value(), sc.value())) return nullptr;
+  return std::move(made).value();
+}
+
 // A pick that closes beside the hanging rope (the section had swung out of the slot's capture
 // radius) must not kick it: real fingers sweep past or nudge it, while pads switched on inside
 // the rope threw a paracord section's end 50 mm in 0.2 s and set it swinging.
 TEST(SimWorld, FingersClosedBesideTheRopeDoNotKickIt) {
-  auto sc = sweep_scenario("paracord", 0.021);
-  ASSERT_TRUE(sc.ok());
-  auto made = SimWorld::create(sc.value(), physics_only(), InitialGrasp{false});
-  ASSERT_TRUE(made.ok());
-  SimWorld& w = *made.value();
-  ASSERT_TRUE(place_gripper_beside_the_section(w, sc.value()));
+  const auto made = paracord_with_the_gripper_beside_the_section();
+  ASSERT_TRUE(made);
+  SimWorld& w = *made;
   const auto placed = w.rope_centreline();
   w.set_gripper_closed(true);
   ASSERT_TRUE(w.advance(0.2).ok());
@@ -156,12 +164,9 @@ TEST(SimWorld, FingersClosedBesideTheRopeDoNotKickIt) {
 // (a swinging section passing the closed fingers before the robot asks whether it holds: a
 // session took that for a pick and lost the rope a second into the spiral).
 TEST(SimWorld, FingersClosedBesideTheRopeDoNotHoldItWhenItLaterPassesBetweenThem) {
-  auto sc = sweep_scenario("paracord", 0.021);
-  ASSERT_TRUE(sc.ok());
-  auto made = SimWorld::create(sc.value(), physics_only(), InitialGrasp{false});
-  ASSERT_TRUE(made.ok());
-  SimWorld& w = *made.value();
-  ASSERT_TRUE(place_gripper_beside_the_section(w, sc.value()));
+  const auto made = paracord_with_the_gripper_beside_the_section();
+  ASSERT_TRUE(made);
+  SimWorld& w = *made;
   w.set_gripper_closed(true);
   ASSERT_TRUE(w.advance(0.05).ok());
   EXPECT_FALSE(w.holds_rope());
