@@ -33,7 +33,8 @@ struct FeasibilityOptions {
   double radius_ceiling_m{0};  //!< climb up to this R when nothing below is feasible (0: never)
   double radius_up_step_m{0.002};
   WrapPathOptions path;
-  TimingOptions timing;  //!< the spiral and every motion that handles the rope
+  //! The spiral, the motions that handle the rope, and the way home after the alignment push
+  TimingOptions timing;
   //! The moves in free space, the gripper empty and away from the rope (the approach to the
   //! pick's entry, the ways home after a lost rope, the right arm's approach to its hold): at the
   //! URDF's velocity limits, as the paper's YuMi ran ("100 % speed")
