@@ -22,6 +22,7 @@
 #include "core/scenario_variants.hpp"
 #include "exit_codes.hpp"
 #include "report/experiment_summary.hpp"
+#include "report/html.hpp"
 #include "report/session_report.hpp"
 #include "sim/sim_backend.hpp"
 
@@ -229,8 +230,9 @@ int run_sim(const SimArgs& a) {
     return report_failure(s.error());
   }
   if (Status s = write_outputs(dir, final, sc.value()); !s) return report_failure(s.error());
-  std::cout << "sim: " << sc->name << ": " << final.stop_reason << " after " << final.wraps.size()
-            << " wraps; report " << (dir / "report.html").string() << "\n";
+  std::cout << "sim: " << sc->name << ": " << final.stop_reason << " after "
+            << report::count_text(final.wraps.size(), "wrap") << "; report "
+            << (dir / "report.html").string() << "\n";
   return final.converged ? 0 : 1;
 }
 

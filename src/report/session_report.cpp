@@ -147,8 +147,9 @@ std::string session_report_html(const control::SessionRecord& r, const ScenarioT
        "svg{margin:6px}</style></head><body>\n";
   h << "<h1>ropewrap session: " << html_escape(r.scenario) << " (seed " << r.seed << ")</h1>\n";
   h << "<p><b>" << (r.converged ? "Converged" : "Not converged") << "</b>"
-    << (r.wraps_to_converge ? " after " + std::to_string(*r.wraps_to_converge) + " wraps"
-                            : std::string())
+    << (r.wraps_to_converge
+            ? " after " + count_text(static_cast<std::size_t>(*r.wraps_to_converge), "wrap")
+            : std::string())
     << ". Stop reason: " << html_escape(r.stop_reason) << ". Unwraps: " << r.unwraps << ".</p>\n";
   int with_truth = 0, agreeing = 0;
   for (const auto& w : r.wraps) {

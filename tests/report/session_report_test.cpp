@@ -72,6 +72,15 @@ TEST(SessionReport, CountsTheWrapsWherePerceptionAgreedWithTheTruth) {
   EXPECT_TRUE(contains(page, "within 0.5 d of the truth on 1 of 2 wraps")) << page;
 }
 
+TEST(SessionReport, CountsTheWrapsToConvergeInTheSingularForOne) {
+  EXPECT_TRUE(contains(session_report_html(record({wrap(1, 0.0004, 0.0012, 0.0036)}), truth()),
+                       "<b>Converged</b> after 1 wrap."));
+  EXPECT_TRUE(contains(
+      session_report_html(record({wrap(1, 0.010, 0.008, 0.003), wrap(2, 0.0004, 0.0012, 0.0036)}),
+                          truth()),
+      "<b>Converged</b> after 2 wraps."));
+}
+
 TEST(SessionReport, WritesNumbersWithFixedDecimalsAndTheRodsTrueLength) {
   const std::string page = session_report_html(record({wrap(1, 0.0004, 0.0012, 0.0036)}), truth());
   EXPECT_TRUE(contains(page, "<td>rod length [mm]</td><td>118.7</td><td>120.0</td>")) << page;
