@@ -1,12 +1,12 @@
 #include "perception/grasp_selection.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
 #include "core/units.hpp"
+#include "perception/detail/principal_axes.hpp"
 #include "perception/rope_estimation.hpp"
 #include "perception/skeleton.hpp"
 
@@ -138,12 +138,11 @@ SectionPoint point_along(const RgbdFrame& frame,
   const std::size_t n = n_all > 16 ? n_all - 8 : n_all;
   const std::size_t k0 =
       n > static_cast<std::size_t>(cfg.extrapolate_fit_px) ? n - cfg.extrapolate_fit_px : 0;
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (std::size_t k = k0; k < n; ++k) mean += pts[k].p / static_cast<double>(n - k0);
-  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
-  for (std::size_t k = k0; k < n; ++k) C += (pts[k].p - mean) * (pts[k].p - mean).transpose();
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
-  Eigen::Vector3d dir = es.eigenvectors().col(2);
+  std::vector<Eigen::Vector3d> fitted;  // not empty: a section's line has min_line_px pixels
+  for (std::size_t k = k0; k < n; ++k) fitted.push_back(pts[k].p);
+  const detail::PrincipalAxes fit = detail::principal_axes(fitted);
+  const Eigen::Vector3d& mean = fit.centroid;
+  Eigen::Vector3d dir = fit.axes.col(2);
   if (!dir.allFinite() || n - k0 < 3) dir = plane.down;
   if (dir.dot(pts[n - 1].p - pts[k0].p) < 0) dir = -dir;
   // from the fitted line's point level with the last used pixel
