@@ -442,14 +442,36 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame,
       const double run_px = !front.empty() && front[0].length() > merged_px
                                 ? static_cast<double>(front[0].length())
                                 : 0;
-      const int touching = run_px == 0                         ? 0
+      // Two single strands at most d/2 apart count as such a pair where the section hangs
+      // straight down over the 2 d above the row it is looked for in: two light-yarn turns that
+      // went back 14-16 mm between two earlier ones on a small-in-frame rod (d 11 px) left 1-px
+      // seams between the three at the front row, their sections 0.7-0.8 d left of the
+      // rightmost, and read as tight (0.2, 1.7 mm; one "converged"). A tight turn's section
+      // slanting back onto the previous turn's end lies there too, but its right edge still
+      // moves (0.5 d over those rows, on two generated variants' turns; 0-0.2 d on the two above).
+      const auto right_edge = [&](int v) {
+        const auto runs = runs_right_to_left(valley_mask, v, u_lo, u_hi);
+        return runs.empty() ? std::numeric_limits<double>::quiet_NaN()
+                            : static_cast<double>(runs[0].end - 1);
+      };
+      const bool seams =
+          run_px == 0 && front.size() >= 2 &&
+          front[0].centre() - right_strand_centre(front[1], strand_px, merged_px) <= 1.5 * d &&
+          std::abs(right_edge(probe) - right_edge(static_cast<int>(std::lround(probe - 2 * d)))) <=
+              0.25 * d;  // false for NaN
+      const int touching = seams                               ? 2
+                           : run_px == 0                       ? 0
                            : run_px <= 2 * strand_px + 0.5 * d ? 2
                            : strand_px >= cfg.count_strands_min_px
                                ? std::max(3, static_cast<int>(std::lround(run_px / strand_px)))
                                : 0;
-      const double pitch_px = touching ? (run_px - strand_px) / (touching - 1) : 0;
-      const double rightmost_px =
-          touching ? right_strand_centre(front[0], strand_px, merged_px) : 0;
+      const double pitch_px =
+          seams      ? front[0].centre() - right_strand_centre(front[1], strand_px, merged_px)
+          : touching ? (run_px - strand_px) / (touching - 1)
+                     : 0;
+      const double rightmost_px = seams      ? front[0].centre()
+                                  : touching ? right_strand_centre(front[0], strand_px, merged_px)
+                                             : 0;
       const bool beside_on_fixed_side = !hanging.empty() && followed.joined_below_rod &&
                                         touching > 0 &&
                                         hanging[0].centre() < rightmost_px - 0.5 * pitch_px;
@@ -489,8 +511,9 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame,
               1,
               touching - 1);
           m << "the hanging section at column " << hanging[0].centre() << " continues strand "
-            << k + 1 << " from the right of the " << touching << " touching strands at columns "
-            << front[0].start << "-" << front[0].end - 1
+            << k + 1 << " from the right of the " << touching
+            << (seams ? " strands (seams between them)" : " touching strands") << " at columns "
+            << (seams ? front[1].start : front[0].start) << "-" << front[0].end - 1
             << " on the rod's face: the last wrap went back beside the previous one";
           // last turn minus previous turn minus d, the run's rightmost strand being the previous
           // turn (a pair: the run's width less one strand)

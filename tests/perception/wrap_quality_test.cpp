@@ -210,6 +210,28 @@ class TightYarnWrap : public ::testing::Test {
                       nullptr,
                       &clamp_);
   }
+  // `c`'s frame with three turns down the rod's face and seams between them: the last turn's
+  // strand at `last`, its section slanting by `slant_d` d (toward larger columns for > 0) over
+  // the `slant_rows_d` d below the rod, then straight down, an earlier turn's strand at
+  // `earlier`, and the previous turn's at `previous`, whose end joins the section 2 d below the
+  // rod.
+  static RgbdFrame paint_turns_with_seams(
+      const Canvas& c, int earlier, int previous, int last, double slant_d, double slant_rows_d) {
+    const double d = shared_->rope.diameter_px;
+    const int edge = lower_edge();
+    const cv::Point bent(static_cast<int>(std::lround(last + slant_d * d)),
+                         static_cast<int>(edge + slant_rows_d * d));
+    const cv::Point junction(static_cast<int>(std::lround(last + slant_d * d * 2 / slant_rows_d)),
+                             static_cast<int>(edge + 2 * d));
+    RgbdFrame painted = c.frame;
+    painted.color = c.frame.color.clone();
+    const std::vector<std::vector<cv::Point>> strands{
+        {{earlier, c.top}, {earlier, edge}},
+        {{last, c.top}, {last, edge}, bent, {bent.x, painted.color.rows - 1}},
+        {{previous, c.top}, {previous, static_cast<int>(edge + d)}, junction}};
+    cv::polylines(painted.color, strands, false, c.rope_colour, c.w - 2);
+    return painted;
+  }
   // `q` read on `frame` a last turn whose front pass lies `back_px` on the fixed section's side
   // of the previous turn's: gone back (crossed), gap -(back_px + d) within `tolerance_d` d
   static void expect_gone_back(const Result<WrapQuality>& q,
@@ -501,6 +523,53 @@ TEST_F(TightYarnWrap, AHangingSectionUnderTheRightOfThreeTouchingTurnsIsATightTu
   ASSERT_TRUE(q.ok()) << q.error().brief();
   EXPECT_FALSE(q->went_back) << q->crossing_note;
   EXPECT_LT(q->gap_m, 0.1 * rope.diameter_m) << "the three turns touch";
+}
+
+// A last turn laid back between two earlier ones with seams between the three at the front row
+// (a light-yarn variant on a small-in-frame rod, d 11 px: its turn went back 14 mm, the strands 1
+// px apart, its section 0.82 d left of the rightmost strand; read as 0.2 mm and "converged" on a
+// crossed turn). Two single strands at most d/2 apart count as a pair of touching ones.
+TEST_F(TightYarnWrap, ASectionUnderTheMiddleOfThreeTurnsWithSeamsIsATurnThatWentBack) {
+  const auto& [after, rod, rope, tight] = *shared_;
+  const Canvas c = canvas();
+  const int pitch = c.w + 1;  // seams of about 2 px between strands painted w - 2 wide
+  const int earlier = static_cast<int>(tight.valley_px.x + 3 * c.w), last = earlier + pitch,
+            previous = last + pitch;
+  ASSERT_LT(previous + c.w, c.right);
+  // its section slanting 0.3 d toward the previous turn over 4 d, as on the variants' frames
+  const RgbdFrame painted = paint_turns_with_seams(c, earlier, previous, last, 0.3, 4);
+  expect_gone_back(check(painted), painted, previous - last, 0.5);
+}
+
+// Its mirror image, the section under the rightmost of the three, is a tight turn.
+TEST_F(TightYarnWrap, ASectionUnderTheRightOfThreeTurnsWithSeamsIsATightTurn) {
+  const auto& [after, rod, rope, tight] = *shared_;
+  const Canvas c = canvas();
+  const int pitch = c.w + 1;
+  const int earlier = static_cast<int>(tight.valley_px.x + 3 * c.w), previous = earlier + pitch,
+            last = previous + pitch;
+  ASSERT_LT(last + c.w, c.right);
+  auto q = check(paint_turns_with_seams(c, earlier, previous, last, -0.3, 4));
+  ASSERT_TRUE(q.ok()) << q.error().brief();
+  EXPECT_FALSE(q->went_back) << q->crossing_note;
+  EXPECT_LT(q->gap_m, 0.25 * rope.diameter_m) << "seams of a quarter rope or less";
+}
+
+// So is a rightmost turn whose section slants back onto the previous turn's end and still slants
+// where the hanging section is looked for (generated variants' tight turns: sections 0.5-0.9 d
+// left of the rightmost strand there, read as gone back 21-22 mm by the pair rule alone).
+TEST_F(TightYarnWrap, ASectionSlantingBackFromTheRightmostOfThreeTurnsWithSeamsIsATightTurn) {
+  const auto& [after, rod, rope, tight] = *shared_;
+  const Canvas c = canvas();
+  const int pitch = c.w + 1;
+  const int earlier = static_cast<int>(tight.valley_px.x + 3 * c.w), previous = earlier + pitch,
+            last = previous + pitch;
+  ASSERT_LT(last + c.w, c.right);
+  // 0.8 d over 5 d: at 4 d below the rod 0.64 d left of its face strand, past the pair's middle
+  auto q = check(paint_turns_with_seams(c, earlier, previous, last, -0.8, 5));
+  ASSERT_TRUE(q.ok()) << q.error().brief();
+  EXPECT_FALSE(q->went_back) << q->crossing_note;
+  EXPECT_LT(q->gap_m, 0.25 * rope.diameter_m) << "seams of a quarter rope or less";
 }
 
 // A last turn that went back past the held section (seed-7 variant_7_2, a paracord on a 16 mm
