@@ -454,9 +454,12 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame,
         return runs.empty() ? std::numeric_limits<double>::quiet_NaN()
                             : static_cast<double>(runs[0].end - 1);
       };
+      const double seam_pitch_px =
+          run_px == 0 && front.size() >= 2
+              ? front[0].centre() - right_strand_centre(front[1], strand_px, merged_px)
+              : std::numeric_limits<double>::infinity();
       const bool seams =
-          run_px == 0 && front.size() >= 2 &&
-          front[0].centre() - right_strand_centre(front[1], strand_px, merged_px) <= 1.5 * d &&
+          seam_pitch_px <= 1.5 * d &&
           std::abs(right_edge(probe) - right_edge(static_cast<int>(std::lround(probe - 2 * d)))) <=
               0.25 * d;  // false for NaN
       const int touching = seams                               ? 2
@@ -465,10 +468,9 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame,
                            : strand_px >= cfg.count_strands_min_px
                                ? std::max(3, static_cast<int>(std::lround(run_px / strand_px)))
                                : 0;
-      const double pitch_px =
-          seams      ? front[0].centre() - right_strand_centre(front[1], strand_px, merged_px)
-          : touching ? (run_px - strand_px) / (touching - 1)
-                     : 0;
+      const double pitch_px = seams      ? seam_pitch_px
+                              : touching ? (run_px - strand_px) / (touching - 1)
+                                         : 0;
       const double rightmost_px = seams      ? front[0].centre()
                                   : touching ? right_strand_centre(front[0], strand_px, merged_px)
                                              : 0;
