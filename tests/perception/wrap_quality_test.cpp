@@ -528,7 +528,9 @@ TEST_F(TightYarnWrap, AHangingSectionUnderTheRightOfThreeTouchingTurnsIsATightTu
 // A last turn laid back between two earlier ones with seams between the three at the front row
 // (a light-yarn variant on a small-in-frame rod, d 11 px: its turn went back 14 mm, the strands 1
 // px apart, its section 0.82 d left of the rightmost strand; read as 0.2 mm and "converged" on a
-// crossed turn). Two single strands at most d/2 apart count as a pair of touching ones.
+// crossed turn). Two single strands at most d/2 apart count as a pair of touching ones where
+// the section hangs straight (its right edge here moves 0.15 d over the 2 d above the row it is
+// looked for in).
 TEST_F(TightYarnWrap, ASectionUnderTheMiddleOfThreeTurnsWithSeamsIsATurnThatWentBack) {
   const auto& [after, rod, rope, tight] = *shared_;
   const Canvas c = canvas();
