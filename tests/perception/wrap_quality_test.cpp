@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <opencv2/imgproc.hpp>
 
 #include "core/units.hpp"
@@ -231,6 +232,23 @@ class TightYarnWrap : public ::testing::Test {
         {{previous, c.top}, {previous, static_cast<int>(edge + d)}, junction}};
     cv::polylines(painted.color, strands, false, c.rope_colour, c.w - 2);
     return painted;
+  }
+  // Three columns left to right, 3 strands right of the tight wrap's valley, a strand and a
+  // pixel apart: strands painted w - 2 wide there leave seams of about 2 px.
+  static std::array<int, 3> columns_with_seams(const Canvas& c) {
+    const int first = static_cast<int>(shared_->tight.valley_px.x + 3 * c.w);
+    return {first, first + c.w + 1, first + 2 * (c.w + 1)};
+  }
+  // Three turns with seams (paint_turns_with_seams), the last one the rightmost, its section
+  // slanting by `slant_d` d over `slant_rows_d` d: read as a tight turn, not one that went back.
+  static void expect_tight_rightmost_of_three_with_seams(double slant_d, double slant_rows_d) {
+    const Canvas c = canvas();
+    const auto [earlier, previous, last] = columns_with_seams(c);
+    ASSERT_LT(last + c.w, c.right);
+    auto q = check(paint_turns_with_seams(c, earlier, previous, last, slant_d, slant_rows_d));
+    ASSERT_TRUE(q.ok()) << q.error().brief();
+    EXPECT_FALSE(q->went_back) << q->crossing_note;
+    EXPECT_LT(q->gap_m, 0.25 * shared_->rope.diameter_m) << "seams of a quarter rope or less";
   }
   // `q` read on `frame` a last turn whose front pass lies `back_px` on the fixed section's side
   // of the previous turn's: gone back (crossed), gap -(back_px + d) within `tolerance_d` d
@@ -532,11 +550,8 @@ TEST_F(TightYarnWrap, AHangingSectionUnderTheRightOfThreeTouchingTurnsIsATightTu
 // the section hangs straight (its right edge here moves 0.15 d over the 2 d above the row it is
 // looked for in).
 TEST_F(TightYarnWrap, ASectionUnderTheMiddleOfThreeTurnsWithSeamsIsATurnThatWentBack) {
-  const auto& [after, rod, rope, tight] = *shared_;
   const Canvas c = canvas();
-  const int pitch = c.w + 1;  // seams of about 2 px between strands painted w - 2 wide
-  const int earlier = static_cast<int>(tight.valley_px.x + 3 * c.w), last = earlier + pitch,
-            previous = last + pitch;
+  const auto [earlier, last, previous] = columns_with_seams(c);
   ASSERT_LT(previous + c.w, c.right);
   // its section slanting 0.3 d toward the previous turn over 4 d, as on the variants' frames
   const RgbdFrame painted = paint_turns_with_seams(c, earlier, previous, last, 0.3, 4);
@@ -545,33 +560,15 @@ TEST_F(TightYarnWrap, ASectionUnderTheMiddleOfThreeTurnsWithSeamsIsATurnThatWent
 
 // Its mirror image, the section under the rightmost of the three, is a tight turn.
 TEST_F(TightYarnWrap, ASectionUnderTheRightOfThreeTurnsWithSeamsIsATightTurn) {
-  const auto& [after, rod, rope, tight] = *shared_;
-  const Canvas c = canvas();
-  const int pitch = c.w + 1;
-  const int earlier = static_cast<int>(tight.valley_px.x + 3 * c.w), previous = earlier + pitch,
-            last = previous + pitch;
-  ASSERT_LT(last + c.w, c.right);
-  auto q = check(paint_turns_with_seams(c, earlier, previous, last, -0.3, 4));
-  ASSERT_TRUE(q.ok()) << q.error().brief();
-  EXPECT_FALSE(q->went_back) << q->crossing_note;
-  EXPECT_LT(q->gap_m, 0.25 * rope.diameter_m) << "seams of a quarter rope or less";
+  expect_tight_rightmost_of_three_with_seams(-0.3, 4);
 }
 
 // So is a rightmost turn whose section slants back onto the previous turn's end and still slants
 // where the hanging section is looked for (generated variants' tight turns: sections 0.5-0.9 d
 // left of the rightmost strand there, read as gone back 21-22 mm by the pair rule alone).
 TEST_F(TightYarnWrap, ASectionSlantingBackFromTheRightmostOfThreeTurnsWithSeamsIsATightTurn) {
-  const auto& [after, rod, rope, tight] = *shared_;
-  const Canvas c = canvas();
-  const int pitch = c.w + 1;
-  const int earlier = static_cast<int>(tight.valley_px.x + 3 * c.w), previous = earlier + pitch,
-            last = previous + pitch;
-  ASSERT_LT(last + c.w, c.right);
   // 0.8 d over 5 d: at 4 d below the rod 0.64 d left of its face strand, past the pair's middle
-  auto q = check(paint_turns_with_seams(c, earlier, previous, last, -0.8, 5));
-  ASSERT_TRUE(q.ok()) << q.error().brief();
-  EXPECT_FALSE(q->went_back) << q->crossing_note;
-  EXPECT_LT(q->gap_m, 0.25 * rope.diameter_m) << "seams of a quarter rope or less";
+  expect_tight_rightmost_of_three_with_seams(-0.8, 5);
 }
 
 // A last turn that went back past the held section (seed-7 variant_7_2, a paracord on a 16 mm
