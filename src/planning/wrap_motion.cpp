@@ -58,14 +58,22 @@ Result<WrapMotion> plan_aux_motions(const IkSolver& ik,
   };
   WrapMotion out;
   out.spiral = spiral;
-  const auto add = [&](const std::string& name,
-                       const std::vector<Eigen::VectorXd>& knots,
-                       GripperCommand after,
-                       const std::vector<std::size_t>& stops = {}) -> Status {
-    auto t = timed_free(ik, collisions, name, knots, o, stops);
+  // a segment timed by `timing` (o, or free_space(o) for the empty gripper away from the rope)
+  const auto add_timed = [&](const FeasibilityOptions& timing,
+                             const std::string& name,
+                             const std::vector<Eigen::VectorXd>& knots,
+                             GripperCommand after,
+                             const std::vector<std::size_t>& stops) -> Status {
+    auto t = timed_free(ik, collisions, name, knots, timing, stops);
     if (!t) return t.error();
     out.segments.push_back({name, std::move(t).value(), after});
     return Status{};
+  };
+  const auto add = [&](const std::string& name,
+                       const std::vector<Eigen::VectorXd>& knots,
+                       GripperCommand after,
+                       const std::vector<std::size_t>& stops = {}) {
+    return add_timed(o, name, knots, after, stops);
   };
   const PickPoses pick = pick_poses(T_world_rod, spiral.spiral, wp.samples, p_world_grasp, aux);
   // Pick and connection are solved backwards from the spiral's first configuration so that
@@ -109,9 +117,10 @@ Result<WrapMotion> plan_aux_motions(const IkSolver& ik,
   if (!grasp) return grasp.error();
   grasp->pop_back();
   // the empty gripper to the pick's entry, away from the rope: at the free-space speed
-  auto approach = timed_free(ik, collisions, "approach", {q_start, grasp->front()}, free_space(o));
-  if (!approach) return approach.error();
-  out.segments.push_back({"approach", std::move(approach).value(), GripperCommand::kNone});
+  if (Status s = add_timed(
+          free_space(o), "approach", {q_start, grasp->front()}, GripperCommand::kNone, {});
+      !s)
+    return s.error();
   if (Status s = add("pick", grasp.value(), GripperCommand::kClose); !s) return s.error();
   if (Status s = add("connect", connect.value(), GripperCommand::kNone); !s) return s.error();
   out.segments.push_back({"spiral", spiral.trajectory, GripperCommand::kNone});
