@@ -449,6 +449,7 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame,
       // rightmost, and read as tight (0.2, 1.7 mm; one "converged"). A tight turn's section
       // slanting back onto the previous turn's end lies there too, but its right edge still
       // moves (0.5 d over those rows, on two generated variants' turns; 0-0.2 d on the two above).
+      // the rightmost rope column of row v, as `hanging` holds it for the probe's row
       const auto right_edge = [&](int v) {
         const auto runs = runs_right_to_left(valley_mask, v, u_lo, u_hi);
         return runs.empty() ? std::numeric_limits<double>::quiet_NaN()
@@ -459,8 +460,8 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame,
               ? front[0].centre() - right_strand_centre(front[1], strand_px, merged_px)
               : std::numeric_limits<double>::infinity();
       const bool seams =
-          seam_pitch_px <= 1.5 * d &&
-          std::abs(right_edge(probe) - right_edge(static_cast<int>(std::lround(probe - 2 * d)))) <=
+          seam_pitch_px <= 1.5 * d && !hanging.empty() &&
+          std::abs(hanging[0].end - 1 - right_edge(static_cast<int>(std::lround(probe - 2 * d)))) <=
               0.25 * d;  // false for NaN
       const int touching = seams                               ? 2
                            : run_px == 0                       ? 0
