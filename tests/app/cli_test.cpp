@@ -214,6 +214,18 @@ TEST_F(Cli, PlanSearchesOnlyTheScenariosLPrimeRange) {
   EXPECT_FALSE(fs::exists(dir_ / "p"));
 }
 
+TEST_F(Cli, SimWrapWithTheArmSearchesOnlyTheScenariosLPrimeRange) {
+  // with the planner's own range (up to 60 mm) this scene lays R 21, L' 60 mm
+  const auto s =
+      write_clear_rod_scenario("rope: {preset: yarn_light}\ncontroller: {Lprime_max_mm: 55}");
+  const CliRun r =
+      run("sim-wrap --arm --scenario " + s.string() + " --out " + (dir_ / "w").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("R 21 mm, L' 55 mm"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("L' 60 mm"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "w"));
+}
+
 TEST_F(Cli, PlanForTheRodTheArmCannotClearSaysWhyAndWritesNothing) {
   const auto s = write_scenario("rope: {preset: yarn_light}");
   const CliRun r = run("plan --scenario " + s.string() + " --out " + (dir_ / "p").string());
