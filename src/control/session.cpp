@@ -76,8 +76,9 @@ class Runner {
       const int n = static_cast<int>(r_.wraps.size()) + 1;
       if (n > s_.controller.max_wraps) {
         r_.finished = true;
-        r_.stop_reason =
-            "max_wraps: " + std::to_string(s_.controller.max_wraps) + " wraps without convergence";
+        const int limit = s_.controller.max_wraps;
+        r_.stop_reason = "max_wraps: " + std::to_string(limit) + (limit == 1 ? " wrap" : " wraps") +
+                         " without convergence";
         break;
       }
       auto wrap = one_wrap(n);
