@@ -8,8 +8,8 @@ q_a_zero: 0.13              # q_a below this counts as 0: a gap under 0.15 d (ev
 crossed_max_q_a: 0.25       # perception's crossing flag with q_a >= this is read as a gap (stiff ropes)
 steady_max_q_a: 0.333       # a steady q_a above this (gap wider than d/2: q_a = g / (g + d)) is not a learnt advance
 bracket_resolution_rope_diameters: 0.5  # a gap up to steady_max_q_a at an a within 0.5 d above one whose turn went back: learnt there
-sprung_gap_excess_rope_diameters: 2  # a gap wider than max(a, 0) + 2 d: the turn sprang off a loose helix,
-R_sprung_step_mm: 5         # and R steps down by 5 mm (the paper's R step for an infeasible path); so does a first spiral on the drape that lost the rope
+sprung_gap_excess_rope_diameters: 2  # a gap wider than max(a, 0) + 2 d: the turn sprang off a loose helix, and R goes to R_min
+R_retry_step_mm: 5          # a first spiral on the drape that lost the rope runs again with R 5 mm smaller (the paper's R step for an infeasible path)
 a0_mm: 20                   # first advance
 R0_rod_radii: 1.5           # first R = 1.5 r_rod (also R's upper bound)
 R_min_rod_radii: 1.0        # R's lower bound (the authors' code had none)

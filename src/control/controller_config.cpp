@@ -30,7 +30,7 @@ const std::vector<Key>& keys() {
        [](ControllerConfig& c, double v) { c.bracket_resolution_rope_diameters = v; }},
       {"sprung_gap_excess_rope_diameters",
        [](ControllerConfig& c, double v) { c.sprung_gap_excess_rope_diameters = v; }},
-      {"R_sprung_step_mm", [](ControllerConfig& c, double v) { c.R_sprung_step_m = 1e-3 * v; }},
+      {"R_retry_step_mm", [](ControllerConfig& c, double v) { c.R_retry_step_m = 1e-3 * v; }},
       {"a0_mm", [](ControllerConfig& c, double v) { c.a0_m = 1e-3 * v; }},
       {"R0_rod_radii", [](ControllerConfig& c, double v) { c.R0_rod_radii = v; }},
       {"R_min_rod_radii", [](ControllerConfig& c, double v) { c.R_min_rod_radii = v; }},
@@ -92,8 +92,8 @@ Status validate(const ControllerConfig& c, const std::string& source) {
     bad << "bracket_resolution_rope_diameters must lie in [0, 2]; ";
   if (!(c.sprung_gap_excess_rope_diameters > 0))
     bad << "sprung_gap_excess_rope_diameters must be > 0; ";
-  if (!(c.R_sprung_step_m >= 0 && c.R_sprung_step_m <= 0.02))
-    bad << "R_sprung_step_mm must lie in [0, 20]; ";
+  if (!(c.R_retry_step_m >= 0 && c.R_retry_step_m <= 0.02))
+    bad << "R_retry_step_mm must lie in [0, 20]; ";
   if (!(c.R_min_rod_radii >= 1 && c.R_min_rod_radii <= c.R0_rod_radii && c.R0_rod_radii <= 3)) {
     bad << "expected 1 <= R_min_rod_radii <= R0_rod_radii <= 3; ";
   }

@@ -28,9 +28,9 @@ struct ControllerConfig {
   double bracket_resolution_rope_diameters{0.5};
   //! A gap wider than max(a, 0) + this many rope diameters is a turn that sprang off its helix
   double sprung_gap_excess_rope_diameters{2.0};
-  //! R's step down after a turn sprang, and before a spiral on the initial drape that lost the
-  //! rope runs again (the paper's 5 mm R step)
-  double R_sprung_step_m{0.005};
+  //! R's step down before a spiral on the initial drape that lost the rope runs again (the
+  //! paper's 5 mm R step; a turn that sprang sends R to R_min instead: control/feedback.hpp)
+  double R_retry_step_m{0.005};
   double a0_m{0.02};
   double R0_rod_radii{1.5};
   double R_min_rod_radii{1.0};
@@ -65,7 +65,7 @@ struct ControllerConfig {
 //! kInvalidArgument (a value of the wrong type or out of range: gains > 0, 0 < t_a < 1,
 //! R_min <= R0, a_min < a0 < a_max, 0 <= bracket_resolution_rope_diameters <= 2,
 //! 0 < L'min <= L'max, 0 <= collision_padding_mm <= 20, 1 <= max_wraps <= 50,
-//! a sprung-gap excess > 0, 0 <= R_sprung_step_mm <= 20, 0 <= a_unreachable_step_mm <= 20,
+//! a sprung-gap excess > 0, 0 <= R_retry_step_mm <= 20, 0 <= a_unreachable_step_mm <= 20,
 //! 10 <= hold_below_rod_mm <= 200, 0 <= hold_along_rod_mm <= 100,
 //! 0.05 <= repick_look_every_s <= 2, 0.5 <= repick_still_tolerance_mm <= 20,
 //! 0 <= repick_still_max_s <= 30).

@@ -23,9 +23,8 @@ double advance_toward_reach(double asked, const std::optional<double>& reach, do
 }
 
 double radius_one_step_smaller(const ControllerConfig& c, double rod_radius_m, double radius_m) {
-  return std::clamp(radius_m - c.R_sprung_step_m,
-                    c.R_min_rod_radii * rod_radius_m,
-                    c.R0_rod_radii * rod_radius_m);
+  return std::clamp(
+      radius_m - c.R_retry_step_m, c.R_min_rod_radii * rod_radius_m, c.R0_rod_radii * rod_radius_m);
 }
 
 namespace {
@@ -86,15 +85,15 @@ FeedbackStep feedback_step(const ControllerConfig& c,
          << " -> " << 1e3 * out.next.radius_m << " mm";
   }
   // a turn laid farther from the previous one than the spiral's advance can put it sprang off a
-  // helix too loose to hold it (paracord at R = 1.26 r: 47 mm at a = 20 mm, 2.6 mm at R = r)
+  // helix too loose to hold it (paracord at R = 1.26 r: 47 mm at a = 20 mm, 2.6 mm at R = r):
+  // R goes to the tightest helix, R_min (stepped down 5 mm, 25 of 30 paracord sessions sprang
+  // again there)
   const bool sprung =
       !w.crossed && !w.went_back &&
       w.gap_m > std::max(s.advance_m, 0.0) + c.sprung_gap_excess_rope_diameters * rope_diameter_m;
   out.sprung = sprung;
   if (sprung) {
-    // both lie in [R_min, R_max] already
-    out.next.radius_m =
-        std::min(out.next.radius_m, radius_one_step_smaller(c, rod_radius_m, s.radius_m));
+    out.next.radius_m = R_min;
     note << "; the turn sprang (gap " << 1e3 * w.gap_m << " mm at a " << 1e3 * s.advance_m
          << " mm): R -> " << 1e3 * out.next.radius_m << " mm";
   }

@@ -15,8 +15,9 @@
 // convergence; so is a turn that went back or crossed with a already at its upper bound. A
 // steady gap up to half the rope at a bound is learnt there, as anywhere. A turn laid farther from
 // the previous one than the spiral could put it (gap > max(a, 0) + sprung_gap_excess · d) sprang
-// off a helix too loose to hold it: R steps down by R_sprung_step (the paper's 5 mm), the
-// wrap does not converge, and `sprung` tells the session to unwrap it.
+// off a helix too loose to hold it: R goes to its lower bound R_min (the tightest helix; after
+// a 5 mm step most paracord turns sprang again), the wrap does not converge, and `sprung` tells
+// the session to unwrap it.
 // The advance is also bracketed by what the wraps showed: the last a whose turn left an open gap
 // (too large) and the last a whose turn crossed or went back (too small). Between them, a step
 // of the paper's law that would leave the bracket, and every crossing or went-back step (those
@@ -81,9 +82,9 @@ struct FeedbackStep {
 //! The controller's first state: R₀ = R0_rod_radii · r, a₀.
 FeedbackState initial_feedback_state(const ControllerConfig& config, double rod_radius_m);
 
-//! R one R_sprung_step_m (the paper's 5 mm) smaller than `radius_m`, within R's bounds
-//! [R_min_rod_radii, R0_rod_radii] · r: after a turn that sprang, and before a spiral on the
-//! initial drape that lost the rope runs again.
+//! R one R_retry_step_m (the paper's 5 mm) smaller than `radius_m`, within R's bounds
+//! [R_min_rod_radii, R0_rod_radii] · r: before a spiral on the initial drape that lost the rope
+//! runs again.
 double radius_one_step_smaller(const ControllerConfig& config,
                                double rod_radius_m,
                                double radius_m);

@@ -317,11 +317,12 @@ INSTANTIATE_TEST_SUITE_P(
     [](const auto& info) { return info.param.label; });
 
 // The paper's Table III: the stiff cord converged at a negative advance (Rod1: paracord -21.0 mm
-// in 5 wraps, light yarn -2.7 mm). Here: the paracord on Rod1 within the paper's 5 wraps (4:
-// its first turn springs 46 mm off the first feasible R, 26.5 mm, which the sprung-turn rule
-// lowers, and is unwrapped before the second), tight by the simulator's truth, at a negative
-// advance. Whether that lies below the light yarn's depends on the CPU (the yarn laid 5.2 mm on
-// the machines before 2026-12-21, -6.6 mm on that day's: docs/control.md), so it is not asserted.
+// in 5 wraps, light yarn -2.7 mm). Here: the paracord on Rod1 within the paper's 5 wraps (2:
+// its first turn springs 46 mm off the first feasible R, 26.5 mm; the sprung-turn rule sends R
+// to the rod's radius and the turn is unwrapped before the second), tight by the simulator's
+// truth, at a negative advance. Whether that lies below the light yarn's depends on the CPU (the
+// yarn laid 5.2 mm on the machines before 2026-12-21, -6.6 mm on that day's: docs/control.md), so
+// it is not asserted.
 TEST_F(SessionCli, TheParacordOnRod1ConvergesTightAtANegativeAdvanceWithinFiveWraps) {
   const fs::path out = dir_ / "p";
   const auto r =

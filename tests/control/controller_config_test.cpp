@@ -26,7 +26,7 @@ TEST(ControllerConfig, TheDefaultFileHoldsThePapersValues) {
   EXPECT_NEAR(c->lprime_max_m, 0.060, 1e-12);
   EXPECT_EQ(c->steady_max_q_a, 0.333);  // this project's: a steady gap no wider than half the rope
   EXPECT_EQ(c->sprung_gap_excess_rope_diameters, 2.0);  // this project's: a turn that sprang
-  EXPECT_NEAR(c->R_sprung_step_m, 0.005, 1e-12);        // the paper's R step
+  EXPECT_NEAR(c->R_retry_step_m, 0.005, 1e-12);         // the paper's R step
   EXPECT_NEAR(c->a_unreachable_step_m, 0.005, 1e-12);   // this project's: an a the arm cannot lay
   EXPECT_NEAR(c->hold_below_rod_m,
               0.040,
@@ -84,7 +84,7 @@ TEST(ControllerConfig, OutOfRangeAndNonNumericValuesAreRejected) {
       {"a0_mm", "90", "a0_mm"},
       // a steady-gap limit at or below q_a_zero (0.13) would learn nothing the zero rule does not
       {"steady_max_q_a", "0.05", "steady_max_q_a must lie in (q_a_zero, 1]"},
-      {"R_sprung_step_mm", "-5", "R_sprung_step_mm must lie in [0, 20]"},
+      {"R_retry_step_mm", "-5", "R_retry_step_mm must lie in [0, 20]"},
       {"hold_below_rod_mm", "5", "hold_below_rod_mm must lie in [10, 200]"},
       {"collision_padding_mm", "25", "collision_padding_mm must lie in [0, 20]"},
   };

@@ -293,7 +293,7 @@ TEST(Feedback, ABracketIsKeptWhenTheSearchLaysTheRItWasSeenAtAgain) {
   s.advance_back_m = -0.013;
   const FeedbackStep sprung = feedback_step(c, rod, d, s, {0.004, 0.9, false, false, 0.040});
   ASSERT_TRUE(sprung.sprung) << sprung.note;
-  EXPECT_NEAR(sprung.next.radius_m, rod, 1e-12);  // 5 mm down, at R's lower bound
+  EXPECT_NEAR(sprung.next.radius_m, rod, 1e-12);  // R's lower bound
   EXPECT_NE(sprung.note.find("holds only where R 20.5 mm is laid again"), std::string::npos)
       << sprung.note;
   const FeedbackState again = on_radius_used(sprung.next, 0.021, d);
@@ -399,16 +399,17 @@ TEST(Feedback, AnUnreachableAdvanceTriesTheKnownReachThenStepsTowardZero) {
 }
 
 // rod1_rope3 at R 26.5 mm (1.26 r): a = 20 mm laid the turn 47 mm from the previous one; at R = r
-// the same a leaves 6.5 mm (docs/simulation.md's sweep)
-TEST(Feedback, ATurnFartherOutThanTheAdvanceCanLayItLowersRByTheStep) {
+// the same a leaves 6.5 mm (docs/simulation.md's sweep). Stepped down 5 mm, 25 of 30 paracord
+// sessions sprang again there.
+TEST(Feedback, ATurnFartherOutThanTheAdvanceCanLayItSendsRToItsLowerBound) {
   const ControllerConfig c;
   const double paracord = 0.0032;
   const FeedbackState s = initial_feedback_state(c, kRod);
   const FeedbackStep sprung =
       feedback_step(c, kRod, paracord, s, {0.004, 0.94, false, false, 0.047});
   EXPECT_TRUE(sprung.radial_stop);  // h 4 mm is radially tight: the paper's rule keeps R
-  EXPECT_NEAR(sprung.next.radius_m, 0.0315 - 0.005, 1e-12);
-  EXPECT_NEAR(sprung.next.advance_m, 0.020 - 0.04 * 0.94, 1e-12);  // the gap rule still acts
+  EXPECT_NEAR(sprung.next.radius_m, c.R_min_rod_radii * kRod, 1e-12);  // from R₀ = 31.5 mm
+  EXPECT_NEAR(sprung.next.advance_m, 0.020 - 0.04 * 0.94, 1e-12);      // the gap rule still acts
   EXPECT_NE(sprung.note.find("sprang"), std::string::npos) << sprung.note;
   EXPECT_TRUE(sprung.sprung);  // the session unwraps it before the next wrap
   // 2 d beyond the advance is the limit: 26.3 mm at a = 20 mm is a gap the helix laid
@@ -416,7 +417,7 @@ TEST(Feedback, ATurnFartherOutThanTheAdvanceCanLayItLowersRByTheStep) {
       feedback_step(c, kRod, paracord, s, {0.004, 0.89, false, false, 0.0263});
   EXPECT_NEAR(laid.next.radius_m, s.radius_m, 1e-12);
   EXPECT_FALSE(laid.sprung);
-  // at a negative advance the limit is 2 d itself, and R stops at its lower bound
+  // at a negative advance the limit is 2 d itself
   FeedbackState low = s;
   low.advance_m = -0.008;
   low.radius_m = kRod + 0.002;
