@@ -249,13 +249,16 @@ TEST_F(SessionCli, AnAdvanceTheArmCannotLayMovesTowardZeroUntilItCan) {
   EXPECT_NE(log.find("no spiral at a -40 mm: a -35 mm"), std::string::npos) << log;
 }
 
-// The paracord on the 17 mm rod: its third turn (R 19 mm, a = -30 mm) lies on the fixed
+// The paracord on the 17 mm rod started at a = -25 mm: its first turn lies ~60 mm on the fixed
 // section's side of the earlier ones, where the section then hangs and the next spiral would
-// start; the session takes it off before the next wrap.
+// start; the session takes it off before the next wrap. (From a0 = 20 mm it converges in 2
+// wraps since a sprung turn sends R to the rod's radius, no turn going back on the way.)
 TEST_F(SessionCli, ATurnThatWentBackIsUnwrappedBeforeTheNextWrap) {
+  const fs::path scenario = dir_ / "scenario.yaml";
+  std::ofstream(scenario) << with_controller(file_text(paper("rod2_rope3")), "a0_mm: -25");
   const fs::path out = dir_ / "p";
-  const auto r = testing::run_cli("sim --quiet --scenario " + paper("rod2_rope3") +
-                                  " --max-wraps 4 --out " + out.string());
+  const auto r = testing::run_cli("sim --quiet --scenario " + scenario.string() +
+                                  " --max-wraps 2 --out " + out.string());
   ASSERT_TRUE(r.code == 0 || r.code == 1) << r.output;
   const auto wraps = read_json(out / "session.json")["wraps"];
   std::size_t back = 0;
