@@ -43,6 +43,21 @@ class Cli : public testing::TempDirTest {
     std::ofstream(p) << yaml;
     return p;
   }
+  // The scenario's controller map reaches the left arm's plan as it reaches the session: on the
+  // clear rod, where only L' = 60 mm plans (the planner's own range laid it), `command` (the
+  // scenario and `--out DIR` appended) with an L' range up to 55 mm plans nothing, trying
+  // `first_candidate`, and writes no DIR.
+  void expect_only_the_scenarios_lprime_range_searched(const std::string& command,
+                                                       const std::string& first_candidate) {
+    const auto s =
+        write_clear_rod_scenario("rope: {preset: yarn_light}\ncontroller: {Lprime_max_mm: 55}");
+    const fs::path out = dir_ / "out";
+    const CliRun r = run(command + " --scenario " + s.string() + " --out " + out.string());
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find(first_candidate), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("L' 60 mm"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(out));
+  }
 };
 
 TEST_F(Cli, UnknownPresetExitsWithBadInputAndWritesNothing) {
@@ -201,29 +216,12 @@ TEST_F(Cli, PlanWritesTheLeftArmTrajectoryAndAPlotForAFeasibleRod) {
   EXPECT_TRUE(fs::exists(dir_ / "p" / "gripper_path.png"));
 }
 
-// the scenario's controller map reaches the plan as it reaches the session: on the rod where only
-// L' = 60 mm plans, an L' range up to 55 mm plans nothing (the planner's own range laid 60 mm)
 TEST_F(Cli, PlanSearchesOnlyTheScenariosLPrimeRange) {
-  const auto s =
-      write_clear_rod_scenario("rope: {preset: yarn_light}\ncontroller: {Lprime_max_mm: 55}");
-  const CliRun r =
-      run("plan --scenario " + s.string() + " --start-y-mm 30 --out " + (dir_ / "p").string());
-  EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("R 31.5 mm, L' 55 mm"), std::string::npos) << r.output;
-  EXPECT_EQ(r.output.find("L' 60 mm"), std::string::npos) << r.output;
-  EXPECT_FALSE(fs::exists(dir_ / "p"));
+  expect_only_the_scenarios_lprime_range_searched("plan --start-y-mm 30", "R 31.5 mm, L' 55 mm");
 }
 
 TEST_F(Cli, SimWrapWithTheArmSearchesOnlyTheScenariosLPrimeRange) {
-  // with the planner's own range (up to 60 mm) this scene lays R 21, L' 60 mm
-  const auto s =
-      write_clear_rod_scenario("rope: {preset: yarn_light}\ncontroller: {Lprime_max_mm: 55}");
-  const CliRun r =
-      run("sim-wrap --arm --scenario " + s.string() + " --out " + (dir_ / "w").string());
-  EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("R 21 mm, L' 55 mm"), std::string::npos) << r.output;
-  EXPECT_EQ(r.output.find("L' 60 mm"), std::string::npos) << r.output;
-  EXPECT_FALSE(fs::exists(dir_ / "w"));
+  expect_only_the_scenarios_lprime_range_searched("sim-wrap --arm", "R 21 mm, L' 55 mm");
 }
 
 TEST_F(Cli, PlanForTheRodTheArmCannotClearSaysWhyAndWritesNothing) {
