@@ -18,6 +18,7 @@ function(ropewrap_test stage name)
 endfunction()
 
 ropewrap_test(core camera_model)
+ropewrap_test(core count_text)
 ropewrap_test(core joint_values)
 ropewrap_test(core pose)
 ropewrap_test(core result)

@@ -16,13 +16,13 @@
 #include "control/controller_config.hpp"
 #include "control/session.hpp"
 #include "core/atomic_file.hpp"
+#include "core/count_text.hpp"
 #include "core/data_paths.hpp"
 #include "core/fiducial_marker.hpp"
 #include "core/scenario.hpp"
 #include "core/scenario_variants.hpp"
 #include "exit_codes.hpp"
 #include "report/experiment_summary.hpp"
-#include "report/html.hpp"
 #include "report/session_report.hpp"
 #include "sim/sim_backend.hpp"
 
@@ -231,7 +231,7 @@ int run_sim(const SimArgs& a) {
   }
   if (Status s = write_outputs(dir, final, sc.value()); !s) return report_failure(s.error());
   std::cout << "sim: " << sc->name << ": " << final.stop_reason << " after "
-            << report::count_text(final.wraps.size(), "wrap") << "; report "
+            << count_text(final.wraps.size(), "wrap") << "; report "
             << (dir / "report.html").string() << "\n";
   return final.converged ? 0 : 1;
 }

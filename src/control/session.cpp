@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "control/fixed_section.hpp"
+#include "core/count_text.hpp"
 #include "core/units.hpp"
 #include "perception/camera_localisation.hpp"
 #include "perception/grasp_selection.hpp"
@@ -76,9 +77,9 @@ class Runner {
       const int n = static_cast<int>(r_.wraps.size()) + 1;
       if (n > s_.controller.max_wraps) {
         r_.finished = true;
-        const int limit = s_.controller.max_wraps;
-        r_.stop_reason = "max_wraps: " + std::to_string(limit) + (limit == 1 ? " wrap" : " wraps") +
-                         " without convergence";
+        r_.stop_reason =
+            "max_wraps: " + count_text(static_cast<std::size_t>(s_.controller.max_wraps), "wrap") +
+            " without convergence";
         break;
       }
       auto wrap = one_wrap(n);

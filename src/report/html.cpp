@@ -38,10 +38,6 @@ std::string fixed_text(double v, int decimals) {
   return o.str();
 }
 
-std::string count_text(std::size_t n, const std::string& noun) {
-  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
-}
-
 std::string svg_line_plot(const std::string& title,
                           const std::string& y_label,
                           const std::vector<PlotSeries>& series) {

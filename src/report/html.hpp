@@ -1,7 +1,6 @@
 #pragma once
 // HTML helpers shared by the report pages.
 
-#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -13,9 +12,6 @@ std::string html_escape(const std::string& s);
 //! `v` with `decimals` digits after the point ("18.67"); "" for NaN or infinity (a table's empty
 //! cell).
 std::string fixed_text(double v, int decimals);
-
-//! `n` and `noun`, the noun plural unless n is 1 ("1 wrap", "3 wraps"); `noun` takes an "s".
-std::string count_text(std::size_t n, const std::string& noun);
 
 struct PlotSeries {
   std::string name;

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "core/count_text.hpp"
 #include "report/acceptance.hpp"
 #include "report/html.hpp"
 
