@@ -17,6 +17,18 @@
 
 namespace ropewrap::app {
 namespace fs = std::filesystem;
+
+Result<planning::WrapPlanner> session_planner(const Scenario& scenario,
+                                              const planning::RodModel& rod) {
+  auto controller =
+      control::load_controller_config(data_path("config/default.yaml"), scenario.controller);
+  if (!controller) return controller.error();
+  return planning::WrapPlanner::create(data_path("robots/yumi/yumi.urdf"),
+                                       data_path("robots/yumi/home.yaml"),
+                                       rod,
+                                       control::planner_options(controller.value(), rod.radius_m));
+}
+
 namespace {
 
 struct PlanArgs {
@@ -146,17 +158,7 @@ int run_plan(const PlanArgs& a) {
     if (!r) return report_failure(r.error());
     rod = r.value();
   }
-  planning::RodModel rod_model{rod.center, rod.axis, rod.radius_m, rod.length_m};
-  // the session's planner options (config/default.yaml, the scenario's overrides): the L' range,
-  // the R ceiling, the right arm's hold, the padding
-  auto controller =
-      control::load_controller_config(data_path("config/default.yaml"), sc->controller);
-  if (!controller) return report_failure(controller.error());
-  auto planner =
-      planning::WrapPlanner::create(data_path("robots/yumi/yumi.urdf"),
-                                    data_path("robots/yumi/home.yaml"),
-                                    rod_model,
-                                    control::planner_options(controller.value(), rod.radius_m));
+  auto planner = session_planner(sc.value(), {rod.center, rod.axis, rod.radius_m, rod.length_m});
   if (!planner) return report_failure(planner.error());
   const Pose& T_world_rod = planner->T_world_rod();
   planning::SpiralParams start;

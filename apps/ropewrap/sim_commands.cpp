@@ -8,12 +8,12 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
-#include "control/controller_config.hpp"
 #include "core/atomic_file.hpp"
 #include "core/data_paths.hpp"
 #include "core/scenario.hpp"
 #include "core/units.hpp"
 #include "exit_codes.hpp"
+#include "plan.hpp"
 #include "planning/wrap_planner.hpp"
 #include "report/image_page.hpp"
 #include "sim/arm_wrap.hpp"
@@ -138,16 +138,7 @@ int run_sim_wrap(const WrapArgs& a) {
   if (a.arm) {
     const planning::RodModel rod{
         scenario.rod.center_m, scenario.rod.axis(), scenario.rod.radius_m, scenario.rod.length_m};
-    // the session's planner options, as `ropewrap plan` (config/default.yaml, the scenario's
-    // overrides): the L' range, the R ceiling, the right arm's hold, the padding
-    auto controller =
-        control::load_controller_config(data_path("config/default.yaml"), scenario.controller);
-    if (!controller) return fail(controller.error());
-    auto planner = planning::WrapPlanner::create(
-        data_path("robots/yumi/yumi.urdf"),
-        data_path("robots/yumi/home.yaml"),
-        rod,
-        control::planner_options(controller.value(), scenario.rod.radius_m));
+    auto planner = session_planner(scenario, rod);
     if (!planner) return fail(planner.error());
     auto motion = plan_scripted_arm_wrap(planner.value(), scenario, spiral, w.axial_departure_m());
     if (!motion) return fail(motion.error());
