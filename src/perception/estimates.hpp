@@ -90,8 +90,9 @@ struct GraspSelection {
 };
 
 //! The fixed section where the robot holds it (the right gripper's grasp of
-//! planning/fixed_section_hold.hpp): straight down from where it leaves the rod's back to the
-//! finger tips, world frame [m].
+//! planning/fixed_section_hold.hpp): from where the first frame puts its top, behind the rod
+//! level with its axis, to the finger tips (straight below it, or along the rod, which pulls the
+//! top toward the grasp: check_wrap), world frame [m].
 struct HeldSection {
   Eigen::Vector3d top_world{0, 0, 0};
   Eigen::Vector3d grasp_world{0, 0, 0};

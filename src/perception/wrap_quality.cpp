@@ -140,25 +140,33 @@ struct Strand {
   }
 };
 
-//! Clears the rope pixels of `held`'s image strip (1.5 rope widths each side of its projection)
-//! that do not lie in front of the rod's axis plane less r/2, or have no depth, and the specks
-//! left of it.
+//! Clears the rope pixels of `held`'s image strip that do not lie in front of the rod's axis
+//! plane less r/2, or have no depth, and the specks left of it. The strip: 1.5 rope widths each
+//! side of the triangle between the section's top, the grasp, and the point on the rod level
+//! with the top straight above the grasp — a grasp along the rod pulls the section's top toward
+//! it (by ~10 mm on the paracord held 30 mm along), and the section lies straight between its
+//! top, somewhere on that edge, and the grasp. A grasp straight below the top: a line.
 void drop_held_section(cv::Mat& rope_mask,
                        const RgbdFrame& frame,
                        const RodEstimate& rod,
                        double d_px,
                        const HeldSection& held) {
   const Pose T_camera_world = rod.T_world_camera.inverse();
+  const Eigen::Vector3d axis_world = rod.axis_world.normalized();
+  const Eigen::Vector3d pulled_top_world =
+      held.top_world + axis_world * axis_world.dot(held.grasp_world - held.top_world);
   const Eigen::Vector3d top = T_camera_world * held.top_world,
+                        pulled_top = T_camera_world * pulled_top_world,
                         grasp = T_camera_world * held.grasp_world;
-  if (!(top.z() > 0 && grasp.z() > 0)) return;
-  const Eigen::Vector2d a = frame.intrinsics.project(top), b = frame.intrinsics.project(grasp);
+  if (!(top.z() > 0 && pulled_top.z() > 0 && grasp.z() > 0)) return;
+  std::vector<cv::Point> corners;
+  for (const Eigen::Vector3d& p : {top, pulled_top, grasp}) {
+    const Eigen::Vector2d q = frame.intrinsics.project(p);
+    corners.emplace_back(cvRound(q.x()), cvRound(q.y()));
+  }
   cv::Mat strip = cv::Mat::zeros(rope_mask.size(), CV_8UC1);
-  cv::line(strip,
-           cv::Point(cvRound(a.x()), cvRound(a.y())),
-           cv::Point(cvRound(b.x()), cvRound(b.y())),
-           255,
-           std::max(3, static_cast<int>(std::ceil(3 * d_px))));
+  cv::fillConvexPoly(strip, corners, 255);
+  cv::polylines(strip, corners, true, 255, std::max(3, static_cast<int>(std::ceil(3 * d_px))));
   const Eigen::Vector3d c = T_camera_world * rod.center_world,
                         axis = T_camera_world.linear() * rod.axis_world;
   const Eigen::Vector3d toward_camera = -(c - c.dot(axis) * axis).normalized();

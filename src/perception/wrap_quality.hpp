@@ -40,13 +40,14 @@
 // As in the paper, the advance runs toward the image's right.
 // A fixed section the robot holds below the rod (`held`) hangs behind it, beside the hanging
 // active section in the image, and would be the valley: rope pixels within 1.5 rope widths of
-// its projection are dropped unless their depth puts them in front of the plane through the rod's
-// axis that faces the camera, less r/2 (the last wrap passes under the axis; the section hangs
-// r + d/2 behind it). Without depth (the D415's shadow of the nearer active section) they are
-// dropped too. Only the height and the row 4 d below the rod where the hanging active section
-// is looked for leave them out (on a thin rope that row meets a clamp's section): the gap and
-// crossing checks see the section, and a hanging section that meets it below the rod is a turn
-// that went back to its side.
+// its projection (of the triangle between its top, the grasp and the point level with the top
+// above the grasp: a grasp along the rod pulls the top toward it) are dropped unless their depth
+// puts them in front of the plane through the rod's axis that faces the camera, less r/2 (the last
+// wrap passes under the axis; the section hangs r + d/2 behind it). Without depth (the D415's
+// shadow of the nearer active section) they are dropped too. Only the height and the row 4 d below
+// the rod where the hanging active section is looked for leave them out (on a thin rope that row
+// meets a clamp's section): the gap and crossing checks see the section, and a hanging section that
+// meets it below the rod is a turn that went back to its side.
 
 #include "core/result.hpp"
 #include "core/rgbd_frame.hpp"

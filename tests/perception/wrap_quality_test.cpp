@@ -617,6 +617,45 @@ TEST_F(TightYarnWrap, AHeldSectionIsNotTakenForTheHangingSectionOfATurnThatWentB
   EXPECT_LT(q->gap_m, -(3 * c.w + d) * scale) << "at least the distance to the held section";
 }
 
+// The right arm's grasp 30 mm along the rod (toward its held end) and 80 mm below it pulls the
+// section's top toward it (rod1_rope3 held so: the section left the rod ~10 mm off the straight
+// line from where the first frame put its top, and the wrap check read it as the valley, h
+// 13.6-19.3 mm against a true 1.6-1.8 mm on every wrap). Painted beside the tight wrap, in
+// colour and, behind the rod, in depth, from 25 mm along the rod toward the grasp down to the
+// grasp (the light yarn's strip, 1.5 d each side of the line from the top to the grasp, still
+// covers a section pulled 20 mm; the paracord's, half as wide, did not cover one pulled 10):
+// h, the gap and the verdict are the ones read without it.
+TEST_F(TightYarnWrap, AHeldSectionPulledAlongTheRodTowardItsGraspIsNotTheValley) {
+  const auto& [after, rod, rope, tight] = *shared_;
+  const Canvas c = canvas();
+  const Eigen::Vector3d axis = rod.axis_world.normalized(), up(0, 0, 1);
+  const HeldSection held{clamp_.top_world,
+                         clamp_.top_world - 0.030 * axis - (rod.radius_m + 0.080) * up};
+  const Pose T_camera_world = rod.T_world_camera.inverse();
+  const Eigen::Vector3d pulled_top =
+                            T_camera_world * (held.top_world - 0.025 * axis - rod.radius_m * up),
+                        grasp = T_camera_world * held.grasp_world;
+  const Eigen::Vector2d from = c.frame.intrinsics.project(pulled_top),
+                        to = c.frame.intrinsics.project(grasp);
+  const cv::Point from_px(static_cast<int>(std::lround(from.x())),
+                          static_cast<int>(std::lround(from.y()))),
+      to_px(static_cast<int>(std::lround(to.x())), static_cast<int>(std::lround(to.y())));
+  ASSERT_LT(from_px.x, tight.valley_px.x) << "the pulled section hangs clear of the wrap's";
+  RgbdFrame with_held = c.frame;
+  with_held.depth = c.frame.depth.clone();
+  cv::line(with_held.color, from_px, to_px, c.rope_colour, c.w - 2);
+  cv::line(with_held.depth,
+           from_px,
+           to_px,
+           cv::Scalar(std::lround(pulled_top.z() / c.frame.depth_scale_m)),
+           c.w - 2);
+  auto q = check_wrap(with_held, rod, rope, WrapQualityConfig{}, nullptr, &held);
+  ASSERT_TRUE(q.ok()) << q.error().brief();
+  EXPECT_NEAR(q->height_m, tight.height_m, 0.25 * rope.diameter_m);
+  EXPECT_NEAR(q->gap_m, tight.gap_m, 0.25 * rope.diameter_m) << q->crossing_note;
+  EXPECT_FALSE(q->went_back) << q->crossing_note;
+}
+
 // The arm went round but the rope stayed draped (a generated variant, r = 20.5 mm): one strand
 // on the face must not read as q_a = 0, h = 0, i.e. converged.
 TEST(WrapQuality, TheUnwrappedDrapeIsAFailedWrap) {
