@@ -211,12 +211,13 @@ class TightYarnWrap : public ::testing::Test {
                       nullptr,
                       &clamp_);
   }
-  // `c`'s frame with three turns down the rod's face and seams between them: the last turn's
-  // strand at `last`, its section slanting by `slant_d` d (toward larger columns for > 0) over
-  // the `slant_rows_d` d below the rod, then straight down, an earlier turn's strand at
-  // `earlier`, and the previous turn's at `previous`, whose end joins the section 2 d below the
-  // rod.
-  static RgbdFrame paint_turns_with_seams(
+  // `c`'s frame with three turns down the rod's face, seams between them where their columns lie
+  // a strand and a pixel apart (columns_with_seams), touching where a strand apart
+  // (touching_columns): the last turn's strand at `last`, its section slanting by `slant_d` d
+  // (toward larger columns for > 0) over the `slant_rows_d` d below the rod, then straight down,
+  // an earlier turn's strand at `earlier`, and the previous turn's at `previous`, whose end joins
+  // the section 2 d below the rod.
+  static RgbdFrame paint_three_turns(
       const Canvas& c, int earlier, int previous, int last, double slant_d, double slant_rows_d) {
     const double d = shared_->rope.diameter_px;
     const int edge = lower_edge();
@@ -239,13 +240,20 @@ class TightYarnWrap : public ::testing::Test {
     const int first = static_cast<int>(shared_->tight.valley_px.x + 3 * c.w);
     return {first, first + c.w + 1, first + 2 * (c.w + 1)};
   }
-  // Three turns with seams (paint_turns_with_seams), the last one the rightmost, its section
+  // ... and a strand apart: the three touch
+  static std::array<int, 3> touching_columns(const Canvas& c) {
+    const int first = static_cast<int>(shared_->tight.valley_px.x + 3 * c.w);
+    return {first, first + c.w, first + 2 * c.w};
+  }
+  // Three turns at `columns` (paint_three_turns), the last one the rightmost, its section
   // slanting by `slant_d` d over `slant_rows_d` d: read as a tight turn, not one that went back.
-  static void expect_tight_rightmost_of_three_with_seams(double slant_d, double slant_rows_d) {
+  static void expect_tight_rightmost_of_three(std::array<int, 3> (*columns)(const Canvas&),
+                                              double slant_d,
+                                              double slant_rows_d) {
     const Canvas c = canvas();
-    const auto [earlier, previous, last] = columns_with_seams(c);
+    const auto [earlier, previous, last] = columns(c);
     ASSERT_LT(last + c.w, c.right);
-    auto q = check(paint_turns_with_seams(c, earlier, previous, last, slant_d, slant_rows_d));
+    auto q = check(paint_three_turns(c, earlier, previous, last, slant_d, slant_rows_d));
     ASSERT_TRUE(q.ok()) << q.error().brief();
     EXPECT_FALSE(q->went_back) << q->crossing_note;
     EXPECT_LT(q->gap_m, 0.25 * shared_->rope.diameter_m) << "seams of a quarter rope or less";
@@ -554,13 +562,13 @@ TEST_F(TightYarnWrap, ASectionUnderTheMiddleOfThreeTurnsWithSeamsIsATurnThatWent
   const auto [earlier, last, previous] = columns_with_seams(c);
   ASSERT_LT(previous + c.w, c.right);
   // its section slanting 0.3 d toward the previous turn over 4 d, as on the variants' frames
-  const RgbdFrame painted = paint_turns_with_seams(c, earlier, previous, last, 0.3, 4);
+  const RgbdFrame painted = paint_three_turns(c, earlier, previous, last, 0.3, 4);
   expect_gone_back(check(painted), painted, previous - last, 0.5);
 }
 
 // Its mirror image, the section under the rightmost of the three, is a tight turn.
 TEST_F(TightYarnWrap, ASectionUnderTheRightOfThreeTurnsWithSeamsIsATightTurn) {
-  expect_tight_rightmost_of_three_with_seams(-0.3, 4);
+  expect_tight_rightmost_of_three(columns_with_seams, -0.3, 4);
 }
 
 // So is a rightmost turn whose section slants back onto the previous turn's end and still slants
@@ -568,7 +576,17 @@ TEST_F(TightYarnWrap, ASectionUnderTheRightOfThreeTurnsWithSeamsIsATightTurn) {
 // left of the rightmost strand there, read as gone back 21-22 mm by the pair rule alone).
 TEST_F(TightYarnWrap, ASectionSlantingBackFromTheRightmostOfThreeTurnsWithSeamsIsATightTurn) {
   // 0.8 d over 5 d: at 4 d below the rod 0.64 d left of its face strand, past the pair's middle
-  expect_tight_rightmost_of_three_with_seams(-0.8, 5);
+  expect_tight_rightmost_of_three(columns_with_seams, -0.8, 5);
+}
+
+// And a rightmost turn whose front pass slants, laid against two earlier ones with no seam
+// between them: its section slants on from the rightmost strand, and where it is looked for it
+// hangs under the run's middle (three paracord variants at R = r, a = -17.3 to -17.8 mm: true
+// front gaps -0.3 to -0.7 mm, read as gone back 6-7 mm, each session a wrap longer). Its left edge
+// moves 0.32 d over the 2 d above that row: not a section hanging straight down from the middle
+// strand.
+TEST_F(TightYarnWrap, ASectionSlantingBackFromTheRightmostOfThreeTouchingTurnsIsATightTurn) {
+  expect_tight_rightmost_of_three(touching_columns, -0.8, 5);
 }
 
 // A last turn that went back past the held section (seed-7 variant_7_2, a paracord on a 16 mm
