@@ -32,11 +32,13 @@
 // (the truth's front gap: a turn laid exactly over the previous one reads −d), measured in the
 // row where the rod's front meridian (level with its axis, facing the camera) lies. So does a
 // section that meets another strand below the rod and hangs under a strand of the front row's
-// rightmost run of touching strands (two, or as many as its width holds; or its two
-// rightmost strands where they lie at most d/2 apart and the section hangs straight down over
-// the 2 d above the row where it is looked for) other than its
-// rightmost: it continues that one, the last turn laid back beside the previous one (gap
-// −(its centre's distance from the rightmost strand's + d)).
+// rightmost run of touching strands (two, or as many as its width holds, where the section's
+// left edge stays within d/4 of its place in the row where it is looked for over the 2 d above;
+// or its two rightmost strands where they lie at most d/2 apart and the section's right edge
+// lies within d/4 of its place 2 d above) other than its rightmost: it continues that one, the
+// last turn laid back beside the previous one (gap −(its centre's distance from the rightmost
+// strand's + d)). A tight turn's section slanting on from the rightmost strand passes under the
+// others without hanging straight.
 // As in the paper, the advance runs toward the image's right.
 // A fixed section the robot holds below the rod (`held`) hangs behind it, beside the hanging
 // active section in the image, and would be the valley: rope pixels within 1.5 rope widths of
