@@ -485,17 +485,18 @@ Result<WrapQuality> check_wrap(const RgbdFrame& frame,
                                              : 0;
       // the section hangs straight down from a strand above it: its left edge stays within d/4
       // of the probe row's over the 2 d above (a strand's end that joins it from the right, the
-      // previous turn's where the last one went back, moves only its right edge)
-      bool left_edge_straight = !hanging.empty();
-      for (int v = static_cast<int>(std::lround(probe - 2 * d)); left_edge_straight && v < probe;
-           ++v) {
-        const auto runs = runs_right_to_left(valley_mask, v, u_lo, u_hi);
-        left_edge_straight =
-            !runs.empty() && std::abs(runs[0].start - hanging[0].start) <= 0.25 * d;
-      }
-      const bool beside_on_fixed_side = !hanging.empty() && followed.joined_below_rod &&
-                                        touching > 0 && (seams || left_edge_straight) &&
-                                        hanging[0].centre() < rightmost_px - 0.5 * pitch_px;
+      // previous turn's where the last one went back, moves only its right edge); read only
+      // where the rule below needs it
+      const auto left_edge_straight = [&] {
+        for (int v = static_cast<int>(std::lround(probe - 2 * d)); v < probe; ++v) {
+          const auto runs = runs_right_to_left(valley_mask, v, u_lo, u_hi);
+          if (runs.empty() || std::abs(runs[0].start - hanging[0].start) > 0.25 * d) return false;
+        }
+        return true;
+      };
+      const bool beside_on_fixed_side =
+          !hanging.empty() && followed.joined_below_rod && touching > 0 &&
+          hanging[0].centre() < rightmost_px - 0.5 * pitch_px && (seams || left_edge_straight());
       if (beyond || beside_on_fixed_side) {
         out.crossed = true;
         out.went_back = true;
