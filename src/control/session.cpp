@@ -519,17 +519,23 @@ class Runner {
     const double clock0 = s_.robot->clock_s();
     auto ran = run_motion(motion, w, n, retry);
     if (!ran) return ran.error();
-    if (ran.value() == Ran::kLostInSpiral) {
+    // the section's end passed through the gripper during the spiral: it ran short. After
+    // earlier wraps the unwrap gives it back and the wrap runs again. On the initial drape,
+    // where no unwrap can, the spiral takes less of it: R one step (the paper's 5 mm) smaller,
+    // L = 2πR + L′ shorter — also when the drape's rerun of a later wrap loses it (variant_21_0,
+    // light yarn at R₀ 29.7 mm: its second wrap lost the rope twice at the same R and the
+    // session stopped). Where nothing at or below that R plans, the search climbs, but to one
+    // climb step below the R that lost the rope at most (R₀, its ceiling otherwise, may be that
+    // R itself). A loss at the smaller R stops the session.
+    bool smaller_tried = false;
+    while (ran.value() == Ran::kLostInSpiral) {
       const std::string why =
           "the rope left the left gripper during the spiral (wrap " + std::to_string(n) + ")";
-      // the section's end passed through the gripper during the spiral: it ran short. After
-      // earlier wraps the unwrap gives it back; on the initial drape, where no unwrap can, the
-      // spiral takes less of it: R one step (the paper's 5 mm) smaller, L = 2πR + L′ shorter.
-      // Where nothing at or below that R plans, the search climbs, but to one climb step below
-      // the R that lost the rope at most (R₀, its ceiling otherwise, may be that R itself)
+      if (smaller_tried)
+        return make_error(ErrorCode::kRopeLost, why + ", again after unwrapping the rope");
+      const bool on_drape = r_.wraps_since_unwrap == 0;
       const double R_laid = motion->spiral.spiral.radius_m;
       const double R_less = radius_one_step_smaller(s_.controller, est_.rod.radius_m, R_laid);
-      const bool on_drape = r_.wraps_since_unwrap == 0;
       if (on_drape && !(R_less < R_laid - 1e-9)) {
         return make_error(ErrorCode::kRopeLost,
                           why + ", on the initial drape at R " + mm_text(R_laid) +
@@ -537,6 +543,7 @@ class Runner {
       }
       if (Status st = unwrap(w, why); !st) return st.error();
       if (on_drape) {
+        smaller_tried = true;
         r_.feedback.radius_m = R_less;
         const double ceiling = R_laid - planner_options().feasibility.radius_up_step_m;
         motion = plan_again(w, ceiling);
@@ -555,16 +562,13 @@ class Runner {
         motion = plan_again(w);
       }
       if (!motion) return motion.error();
+      append_note(retry,
+                  on_drape ? "the rope left the gripper during the spiral on the initial drape: "
+                             "reset, R one step smaller, planned again"
+                           : "the rope left the gripper during the spiral: unwrapped, planned "
+                             "again");
       ran = run_motion(motion, w, n, retry);
       if (!ran) return ran.error();
-      if (ran.value() == Ran::kLostInSpiral) {
-        return make_error(ErrorCode::kRopeLost, why + ", again after unwrapping the rope");
-      }
-      append_note(
-          retry,
-          on_drape ? "the rope left the gripper during the spiral on the initial drape: reset, R "
-                     "one step smaller, planned again"
-                   : "the rope left the gripper during the spiral: unwrapped, planned again");
     }
     w.radius_m = motion->spiral.spiral.radius_m;
     w.lprime_m = motion->spiral.spiral.lprime_m;

@@ -9,8 +9,9 @@
 // sprang off its helix (the next spiral would start from its loose coil), the rope is unwrapped
 // to its initial drape through Robot::reset_rope, keeping what was learnt, and the log says so.
 // A rope that leaves the gripper in a spiral laid on the initial drape, which no unwrap
-// lengthens, is tried once more from the drape with R one R_retry_step_m smaller (where
-// nothing plans there, the search climbs, but stays below the R that lost the rope).
+// lengthens (a first wrap, or a later wrap's rerun after its unwrap), is tried once more from
+// the drape with R one R_retry_step_m smaller (where nothing plans there, the search climbs,
+// but stays below the R that lost the rope); a loss at that R stops the session.
 // An advance no spiral can lay even then moves toward 0 by the controller's
 // a_unreachable_step_m until one can; the wrap records, and the feedback uses, the a it laid.
 //

@@ -381,6 +381,38 @@ TEST(Session, ARopeGoneInTheFirstSpiralAgainWithTheSmallerRStopsTheSessionAsRope
       << r.record.stop_reason;
 }
 
+// A later wrap's loss unwraps, and the wrap's rerun starts on the drape: when it loses the rope
+// again there, the drape's rule takes over, R one step smaller (variant_21_0, light yarn at
+// R₀: its second wrap lost the rope twice at the same R, and the session stopped).
+TEST(Session, ALaterWrapLosingTheRopeAgainOnTheDrapeRunsOnceMoreWithASmallerR) {
+  SessionRun r;
+  ASSERT_NO_FATAL_FAILURE(faulty_session(0, 2, 2, r, false, 2, first_wrap_open));
+  ASSERT_EQ(r.record.wraps.size(), 2u) << r.record.stop_reason;
+  EXPECT_EQ(r.record.stop_reason.find("rope_lost"), std::string::npos) << r.record.stop_reason;
+  EXPECT_EQ(r.record.unwraps, 2);
+  EXPECT_TRUE(logged(r, "wrap 2: on the initial drape: R 26.5 -> 21.5 mm, a shorter spiral"));
+  EXPECT_NEAR(r.record.wraps[1].radius_m, r.record.wraps[0].radius_m - 0.005, 1e-4);
+  EXPECT_NE(r.record.wraps[1].note.find(
+                "the rope left the gripper during the spiral: unwrapped, planned again; the rope "
+                "left the gripper during the spiral on the initial drape: reset, R one step "
+                "smaller, planned again"),
+            std::string::npos)
+      << r.record.wraps[1].note;
+}
+
+TEST(Session, ALaterWrapLosingTheRopeThriceStopsTheSessionAsRopeLost) {
+  SessionRun r;
+  ASSERT_NO_FATAL_FAILURE(faulty_session(0, 2, 2, r, false, 3, first_wrap_open));
+  EXPECT_EQ(r.record.wraps.size(), 1u);
+  EXPECT_EQ(r.record.stop_reason.rfind("rope_lost", 0), 0u) << r.record.stop_reason;
+  EXPECT_NE(
+      r.record.stop_reason.find("during the spiral (wrap 2), again after unwrapping the rope"),
+      std::string::npos)
+      << r.record.stop_reason;
+  EXPECT_EQ(r.record.unwraps, 2);
+  EXPECT_TRUE(logged(r, "wrap 2: on the initial drape: R 26.5 -> 21.5 mm"));
+}
+
 // The clamp's fixed section shows under the rod between the right gripper's finger tips, behind
 // the rod (rod1_rope3: a paracord on the 21 mm rod, one pre-wrap): read as the last turn's lowest
 // point it gave h = 9.2 mm on every wrap (truth 1.9-4.5 mm), and R fell to the rod's radius.
