@@ -97,6 +97,17 @@ FeedbackStep feedback_step(const ControllerConfig& c,
     note << "; the turn sprang (gap " << 1e3 * w.gap_m << " mm at a " << 1e3 * s.advance_m
          << " mm): R -> " << 1e3 * out.next.radius_m << " mm";
   }
+  // a turn that went back over earlier ones on a helix looser than the tightest slid over the
+  // previous turn when it was released: light-yarn turns at R = 1.26-1.5 r went back 14-23 mm
+  // at an a 1 mm below one that left them 3-4 mm open (variant_10_0, 11_3: 7 and 8 wraps of
+  // bisecting that cliff), where the physics sweep's light yarn at R = r lies tight from
+  // a = -40 to 10 mm, and the paper's system laid R = 1.01 r on Rod1: R goes to R_min
+  const bool went_back_loose = w.went_back && !s.radius_min_asked && s.radius_m > R_min + 1e-9;
+  if (went_back_loose) {
+    out.next.radius_m = R_min;
+    note << "; the turn went back at R " << 1e3 * s.radius_m << " mm: R -> "
+         << 1e3 * out.next.radius_m << " mm";
+  }
   // a crossing flag beside an open gap is a stiff rope's diagonal strand, not turns riding on
   // each other (measured: paracord, true gap 20 mm, flagged crossed): the gap rules
   const bool read_as_gap = w.crossed && !w.went_back && w.q_a >= c.crossed_max_q_a;
@@ -186,6 +197,10 @@ FeedbackStep feedback_step(const ControllerConfig& c,
   } else {
     note << "; a stays " << 1e3 * s.advance_m << " mm (learnt), q_a " << w.q_a;
   }
+  // a bracket seen on the loose helix does not hold on the tight one (variant_11_3: a = -16.6 mm
+  // left 0.1 mm at R 25.9 mm and went back 14 mm at R = r 20.6 mm)
+  if (went_back_loose) drop_advance_bracket(out.next);
+  if (out.next.radius_m <= R_min + 1e-9) out.next.radius_min_asked = true;
   // the bounds were seen at this wrap's R; the next wrap is asked for a helix more than a rope
   // wider or narrower, where they do not hold (on_radius_used keeps them if it is laid here)
   const bool r_moves = std::abs(out.next.radius_m - s.radius_m) > rope_diameter_m;

@@ -17,7 +17,9 @@
 // the previous one than the spiral could put it (gap > max(a, 0) + sprung_gap_excess · d) sprang
 // off a helix too loose to hold it: R goes to its lower bound R_min (the tightest helix; after
 // a 5 mm step most paracord turns sprang again), the wrap does not converge, and `sprung` tells
-// the session to unwrap it.
+// the session to unwrap it. A turn that went back over earlier ones on a helix looser than R_min
+// slid over the previous turn when it was released: R goes to R_min too, and the bracket, seen
+// on the loose helix, is dropped — once R_min has been asked for (`radius_min_asked`), neither.
 // The advance is also bracketed by what the wraps showed: the last a whose turn left an open gap
 // (too large) and the last a whose turn crossed or went back (too small). Between them, a step
 // of the paper's law that would leave the bracket, and every crossing or went-back step (those
@@ -67,6 +69,9 @@ struct FeedbackState {
   std::optional<double> advance_reach_m;
   //! The R of the wraps that saw the bracket and the reach (set by feedback_step with them)
   std::optional<double> advance_bracket_radius_m;
+  //! R's lower bound has been asked for (latched): a turn that goes back after it, on whatever R
+  //! the L′/R search lays for that ask, does not send R there again or drop the bracket
+  bool radius_min_asked{false};
 };
 
 struct FeedbackStep {

@@ -67,7 +67,8 @@ std::string session_to_json(const SessionRecord& r) {
                    {"advance_open_m", opt(r.feedback.advance_open_m)},
                    {"advance_back_m", opt(r.feedback.advance_back_m)},
                    {"advance_reach_m", opt(r.feedback.advance_reach_m)},
-                   {"advance_bracket_radius_m", opt(r.feedback.advance_bracket_radius_m)}};
+                   {"advance_bracket_radius_m", opt(r.feedback.advance_bracket_radius_m)},
+                   {"radius_min_asked", r.feedback.radius_min_asked}};
   j["wraps_since_unwrap"] = r.wraps_since_unwrap;
   j["unwraps"] = r.unwraps;
   j["captures"] = r.captures;
@@ -135,6 +136,9 @@ Result<SessionRecord> session_from_json(const std::string& text) {
     // absent before the bracket kept its R: on_radius_used takes the R asked for it
     if (fb.contains("advance_bracket_radius_m"))
       r.feedback.advance_bracket_radius_m = opt_in(fb.at("advance_bracket_radius_m"));
+    // absent in the session files of the version before it: not asked
+    if (fb.contains("radius_min_asked"))
+      r.feedback.radius_min_asked = fb.at("radius_min_asked").get<bool>();
     r.wraps_since_unwrap = j.at("wraps_since_unwrap").get<int>();
     r.unwraps = j.at("unwraps").get<int>();
     r.captures = j.at("captures").get<int>();

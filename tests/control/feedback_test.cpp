@@ -188,9 +188,11 @@ TEST(Feedback, ASteadyGapUpToHalfTheRopeWithTheAdvanceAtItsBoundIsLearntThere) {
 
 // rod1_rope3 with κ_y 30: a = 20 mm left q_a 0.92, the law's step to -16.8 mm made a turn that
 // went back, and its own step (+34.7 mm) went back up to 17.9 mm, where the turn sprang again
+// on the tightest helix, R = r: a turn that goes back on a looser one sends R there (below)
 TEST(Feedback, ATurnThatWentBackBetweenAGapAndItsAdvanceBisectsTheBracket) {
   const ControllerConfig c;
   FeedbackState s = initial_feedback_state(c, kRod);
+  s.radius_m = kRod;
   const FeedbackStep gap = feedback_step(c, kRod, kRope, s, {0.002, 0.92, false});
   EXPECT_NEAR(gap.next.advance_m, 0.020 - 0.04 * 0.92, 1e-12);  // the paper's step: no bracket yet
   ASSERT_TRUE(gap.next.advance_open_m.has_value());
@@ -202,6 +204,37 @@ TEST(Feedback, ATurnThatWentBackBetweenAGapAndItsAdvanceBisectsTheBracket) {
   EXPECT_NEAR(*back.next.advance_back_m, 0.020 - 0.04 * 0.92, 1e-12);
   EXPECT_NEAR(back.next.advance_m, 0.5 * (0.020 + 0.020 - 0.04 * 0.92), 1e-12);
   EXPECT_NE(back.note.find("between"), std::string::npos) << back.note;
+}
+
+// variant_11_3 (light yarn, r 20.6 mm, R 25.9 mm): 4.4 mm open at a = -15.7 mm, 0.1 mm at
+// -16.6 and gone back 14 mm at -17.5; bisecting that cliff took the session 8 wraps. A turn
+// that went back on a helix looser than R_min sends R there, and the bracket seen on the loose
+// helix goes with it (at R = r the same session's turns went back at -16.6 mm too)
+TEST(Feedback, ATurnThatWentBackOnALooseHelixSendsRToItsLowerBoundAndDropsTheBracket) {
+  const ControllerConfig c;
+  FeedbackState s = initial_feedback_state(c, kRod);
+  s.advance_m = -0.030;
+  s.advance_open_m = -0.0157;
+  const FeedbackStep back = feedback_step(c, kRod, kRope, s, {0.0035, 0.13, true, true, -0.0236});
+  EXPECT_NEAR(back.next.radius_m, kRod, 1e-12);
+  EXPECT_TRUE(back.next.radius_min_asked);
+  EXPECT_FALSE(back.next.advance_open_m || back.next.advance_back_m ||
+               back.next.advance_bracket_radius_m);
+  EXPECT_NEAR(back.next.advance_m, -0.030 + 0.0236, 1e-12);  // the went-back step, not bisected
+  EXPECT_FALSE(back.converged);
+  EXPECT_NE(back.note.find("the turn went back at R 31.5 mm: R -> 21 mm"), std::string::npos)
+      << back.note;
+  // once R_min was asked, a turn that goes back on the R the search laid for it (2 mm above)
+  // leaves R to the search and keeps the bracket: it is bisected
+  FeedbackState laid = back.next;
+  laid.radius_m = kRod + 0.002;
+  laid.advance_open_m = 0.010;
+  laid.advance_m = -0.010;
+  const FeedbackStep again =
+      feedback_step(c, kRod, kRope, laid, {0.0035, 0.13, true, true, -0.014});
+  EXPECT_NEAR(again.next.radius_m, kRod + 0.002, 1e-12);
+  EXPECT_NEAR(again.next.advance_m, 0.5 * (-0.010 + 0.010), 1e-12) << again.note;
+  EXPECT_EQ(again.note.find("the turn went back at R"), std::string::npos) << again.note;
 }
 
 // the controller at advance a with a bracket (too small, a gap) from earlier wraps at this R

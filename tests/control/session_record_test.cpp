@@ -17,7 +17,7 @@ TEST(SessionRecord, RoundTripsThroughJson) {
   r.rod_center_m = {0.45, -0.04, 0.4};
   r.hue_lo = 175.9;
   r.hue_hi = 4.86;
-  r.feedback = {0.0265, 0.0132, 0.164, true, 0.02, -0.0168, -0.025, 0.0212};
+  r.feedback = {0.0265, 0.0132, 0.164, true, 0.02, -0.0168, -0.025, 0.0212, true};
   r.captures = 4;
   r.unwraps = 1;
   WrapRecord w;
@@ -41,6 +41,7 @@ TEST(SessionRecord, RoundTripsThroughJson) {
   EXPECT_EQ(back->feedback.advance_back_m, -0.0168);
   EXPECT_EQ(back->feedback.advance_reach_m, -0.025);
   EXPECT_EQ(back->feedback.advance_bracket_radius_m, 0.0212);
+  EXPECT_TRUE(back->feedback.radius_min_asked);
   EXPECT_EQ(back->wraps[0].execution_s, 17.71);
   EXPECT_TRUE(back->wraps[0].truth.has_value());
   EXPECT_FALSE(back->wraps[1].truth.has_value());
@@ -49,21 +50,24 @@ TEST(SessionRecord, RoundTripsThroughJson) {
 }
 
 // The keys added since the first session files: the arm's reach, a wrap's robot time, the R the
-// advance's bracket was seen at.
+// advance's bracket was seen at, whether R's lower bound was asked.
 TEST(SessionRecord, AFileWrittenBeforeTheLaterKeysReadsAsNoneOfThem) {
   SessionRecord r;
   r.feedback.advance_reach_m = -0.025;
   r.feedback.advance_bracket_radius_m = 0.0212;
+  r.feedback.radius_min_asked = true;
   WrapRecord w;
   w.execution_s = 17.71;
   r.wraps.push_back(w);
   auto j = nlohmann::json::parse(session_to_json(r));
-  for (const char* key : {"advance_reach_m", "advance_bracket_radius_m"}) j["feedback"].erase(key);
+  for (const char* key : {"advance_reach_m", "advance_bracket_radius_m", "radius_min_asked"})
+    j["feedback"].erase(key);
   j["wraps"][0].erase("execution_s");
   auto back = session_from_json(j.dump());
   ASSERT_TRUE(back.ok()) << back.error().brief();
   EXPECT_FALSE(back->feedback.advance_reach_m.has_value());
   EXPECT_FALSE(back->feedback.advance_bracket_radius_m.has_value());
+  EXPECT_FALSE(back->feedback.radius_min_asked);
   ASSERT_EQ(back->wraps.size(), 1u);
   EXPECT_FALSE(back->wraps[0].execution_s.has_value());
 }
