@@ -69,8 +69,8 @@ struct FeedbackState {
   std::optional<double> advance_reach_m;
   //! The R of the wraps that saw the bracket and the reach (set by feedback_step with them)
   std::optional<double> advance_bracket_radius_m;
-  //! R's lower bound has been asked for (latched): a turn that goes back after it, on whatever R
-  //! the L′/R search lays for that ask, does not send R there again or drop the bracket
+  //! feedback_step has asked for R's lower bound (latched): a turn that goes back after it, on
+  //! whatever R the L′/R search lays for that ask, does not send R there again or drop the bracket
   bool radius_min_asked{false};
 };
 
