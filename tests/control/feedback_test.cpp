@@ -187,8 +187,8 @@ TEST(Feedback, ASteadyGapUpToHalfTheRopeWithTheAdvanceAtItsBoundIsLearntThere) {
 }
 
 // rod1_rope3 with κ_y 30: a = 20 mm left q_a 0.92, the law's step to -16.8 mm made a turn that
-// went back, and its own step (+34.7 mm) went back up to 17.9 mm, where the turn sprang again
-// on the tightest helix, R = r: a turn that goes back on a looser one sends R there (below)
+// went back, and its own step (+34.7 mm) went back up to 17.9 mm, where the turn sprang again.
+// Here at R = r, the tightest helix: a turn that goes back on a looser one sends R there (below)
 TEST(Feedback, ATurnThatWentBackBetweenAGapAndItsAdvanceBisectsTheBracket) {
   const ControllerConfig c;
   FeedbackState s = initial_feedback_state(c, kRod);
